@@ -1,0 +1,453 @@
+// The wfc command-line tool. The interface is kept stable (scripts rely on
+// it): encode, decode, info, check, demo. Errors go to stderr as
+// "wfc: error: ..."; exit codes are 0 (success), 2 (usage), and 10 + the
+// wfc::Error value for library errors (README "Exit codes").
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "file_io.h"
+#include "wfc/default_mesh.h"
+#include "wfc/mesh_io.h"
+#include "wfc/verify.h"
+#include "wfc/wfc.h"
+
+namespace {
+
+using namespace wfc;
+
+constexpr int kExitUsage = 2;
+int exitCodeOf(Error e) { return 10 + int(e); }
+
+const char* kUsage =
+    "usage: wfc COMMAND [options]\n"
+    "\n"
+    "commands:\n"
+    "  encode -i IN -o OUT.wfc [-q BITS] [--level N] [--keep-order] [--lossless]\n"
+    "         [--grid X,Y,Z,STEP] [--reconstruct=paper] [--format EXT] [--quiet]\n"
+    "  decode -i IN.wfc -o OUT [--format EXT]\n"
+    "  info   -i IN.wfc [--json]\n"
+    "  check  -i IN [--reconstruct=paper] [--format EXT] [--json]\n"
+    "  demo   [-q BITS] [--level N]     encode and decode the built-in default mesh\n"
+    "\n"
+    "'wfc COMMAND --help' describes each command. '-' as IN or OUT is stdin or stdout.\n";
+
+const std::map<std::string, std::string> kCommandHelp = {
+    {"encode",
+     "usage: wfc encode -i IN -o OUT.wfc [options]\n"
+     "Encode a mesh file (.ply .obj .off .stl) into a .wfc stream: vertices and edges,\n"
+     "plus the corrections that make the decoded faces exactly the input's.\n"
+     "  -i IN               mesh file, or - for stdin (then --format is required)\n"
+     "  -o OUT              output stream, or - for stdout; written atomically\n"
+     "  -q BITS             position quantization, 1..30 (default 14), Draco's grid\n"
+     "  --lossless          keep float32 positions bit for bit (no quantization)\n"
+     "  --grid X,Y,Z,STEP   quantize on this grid (origin and step) instead, e.g. so\n"
+     "                      that chunks of one model share a grid\n"
+     "  --level N           compression effort 0..10 (default 7), like Draco's -cl\n"
+     "  --keep-order        keep vertex order, face order and first corners\n"
+     "  --reconstruct=M     face reconstruction: paper (default)\n"
+     "  --format EXT        input format when reading stdin: ply, obj, off, stl\n"
+     "  --quiet             print nothing on success\n"
+     "The summary goes to stderr, so that -o - can be piped.\n"},
+    {"decode",
+     "usage: wfc decode -i IN.wfc -o OUT [--format EXT]\n"
+     "Decode a .wfc stream into a mesh file; the format comes from OUT's extension\n"
+     "(.ply binary, .obj, .off, .stl binary) or from --format (required with -o -).\n"
+     "STL stores no indices: unreferenced vertices and vertex identity are lost there.\n"},
+    {"info",
+     "usage: wfc info -i IN.wfc [--json]\n"
+     "Print a stream's header: version, flags, counts, grid, bytes and bits per\n"
+     "vertex per stream, and the number of correction triangles (JSON key\n"
+     "\"corrections\"). Reads the header only.\n"},
+    {"check",
+     "usage: wfc check -i IN [--reconstruct=paper] [--format EXT] [--json]\n"
+     "Does this mesh's wire-frame determine its faces? Runs the decoder's\n"
+     "reconstruction on the mesh's edge graph and reports candidates (3-cycles),\n"
+     "the triangles each stage accepted, and the corrections an encoder needs\n"
+     "(JSON key \"corrections\"). Exit code 0 whether or not corrections are needed.\n"},
+    {"demo",
+     "usage: wfc demo [-q BITS] [--level N]\n"
+     "Encode the built-in default mesh (a trefoil knot tube), decode it, verify the\n"
+     "result equals the input, and print sizes, bits per vertex and times.\n"},
+};
+
+int fail(const Status& st) {
+  std::fprintf(stderr, "wfc: error: %s (%s)\n", st.message.c_str(), errorName(st.code));
+  return exitCodeOf(st.code);
+}
+
+int usageError(const std::string& command, const std::string& why) {
+  std::fprintf(stderr, "wfc: error: %s\n", why.c_str());
+  std::fprintf(stderr, "%s", command.empty() ? kUsage : kCommandHelp.at(command).c_str());
+  return kExitUsage;
+}
+
+// Options as given: "--name value", "--name=value", "-x value", and flags.
+struct Args {
+  std::map<std::string, std::string> values;
+  std::map<std::string, bool> flags;
+  std::string error;
+
+  bool has(const std::string& k) const { return values.count(k) != 0; }
+  std::string get(const std::string& k, const std::string& fallback = "") const {
+    auto it = values.find(k);
+    return it == values.end() ? fallback : it->second;
+  }
+  bool flag(const std::string& k) const { return flags.count(k) != 0; }
+};
+
+Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>& valued,
+               const std::vector<std::string>& flag_names) {
+  Args a;
+  auto isIn = [](const std::vector<std::string>& list, const std::string& s) {
+    for (const auto& x : list)
+      if (x == s) return true;
+    return false;
+  };
+  for (int i = first; i < argc; ++i) {
+    std::string arg = argv[i], value;
+    bool inline_value = false;
+    size_t eq = arg.find('=');
+    if (arg.rfind("--", 0) == 0 && eq != std::string::npos) {
+      value = arg.substr(eq + 1);
+      arg = arg.substr(0, eq);
+      inline_value = true;
+    }
+    if (isIn(valued, arg)) {
+      if (!inline_value) {
+        if (i + 1 >= argc) {
+          a.error = "option " + arg + " needs a value";
+          return a;
+        }
+        value = argv[++i];
+      }
+      a.values[arg] = value;
+    } else if (isIn(flag_names, arg) && !inline_value) {
+      a.flags[arg] = true;
+    } else {
+      a.error = "unknown option '" + std::string(argv[i]) + "'";
+      return a;
+    }
+  }
+  return a;
+}
+
+bool parseInt(const std::string& s, int lo, int hi, int& out) {
+  char* end = nullptr;
+  long v = std::strtol(s.c_str(), &end, 10);
+  if (s.empty() || *end != '\0' || v < lo || v > hi) return false;
+  out = int(v);
+  return true;
+}
+
+bool parseReconstruction(const std::string& s, Reconstruction& r) {
+  if (s == "paper") {
+    r = Reconstruction::kPaper;
+    return true;
+  }
+  return false;
+}
+
+const char* reconstructionName(Reconstruction r) {
+  switch (r) {
+    case Reconstruction::kPaper: return "paper";
+  }
+  return "unknown";
+}
+
+bool formatFromName(const std::string& name, MeshFileFormat& f) { return meshFileFormatFromPath("x." + name, f); }
+
+Status loadMesh(const std::string& path, const Args& args, Mesh& mesh) {
+  MeshFileFormat format;
+  if (args.has("--format")) {
+    if (!formatFromName(args.get("--format"), format))
+      return Status::failure(Error::kUnsupportedFileFormat, "unknown format '" + args.get("--format") + "'");
+  } else if (path == "-") {
+    return Status::failure(Error::kUnsupportedFileFormat, "reading a mesh from stdin needs --format");
+  } else if (!meshFileFormatFromPath(path, format)) {
+    return Status::failure(Error::kUnsupportedFileFormat, path + ": unknown mesh file extension");
+  }
+  std::string bytes;
+  Status st = readAll(path, bytes);
+  if (!st.ok()) return st;
+  return readMesh(bytes, format, path == "-" ? "stdin" : path, mesh);
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+double bitsPerVertex(uint64_t bytes, uint64_t vertices) { return vertices ? 8.0 * double(bytes) / double(vertices) : 0; }
+
+void printStreamTable(FILE* out, const StreamInfo& info) {
+  std::fprintf(out, "  %-10s %10s %10s %8s\n", "stream", "bytes", "raw", "bits/v");
+  std::fprintf(out, "  %-10s %10llu %10s %8.3f\n", "header", (unsigned long long)info.header_bytes, "-",
+               bitsPerVertex(info.header_bytes, info.vertex_count));
+  for (int s = 0; s < StreamInfo::kStreamCount; ++s)
+    std::fprintf(out, "  %-10s %10llu %10llu %8.3f\n", info.stream_names[s], (unsigned long long)info.stored_bytes[s],
+                 (unsigned long long)info.raw_bytes[s], bitsPerVertex(info.stored_bytes[s], info.vertex_count));
+  std::fprintf(out, "  %-10s %10llu %10s %8.3f\n", "total", (unsigned long long)info.total_bytes, "",
+               bitsPerVertex(info.total_bytes, info.vertex_count));
+}
+
+std::string infoJson(const StreamInfo& info) {
+  char buf[512];
+  std::string j = "{";
+  std::snprintf(buf, sizeof buf,
+                "\"format_version\": %u, \"keep_order\": %s, \"lossless_positions\": %s, \"quantization_bits\": %d, "
+                "\"reconstruction\": \"%s\", \"vertices\": %llu, \"triangles\": %llu, \"edges\": %llu, "
+                "\"corrections\": %llu, \"grid_origin\": [%.9g, %.9g, %.9g], \"grid_step\": %.17g, "
+                "\"header_bytes\": %llu, \"total_bytes\": %llu, \"bits_per_vertex\": %.4f, \"streams\": {",
+                info.format_version, info.keep_order ? "true" : "false", info.lossless_positions ? "true" : "false",
+                info.quantization_bits, reconstructionName(info.reconstruction),
+                (unsigned long long)info.vertex_count, (unsigned long long)info.triangle_count,
+                (unsigned long long)info.edge_count, (unsigned long long)info.correction_count, info.grid_origin[0],
+                info.grid_origin[1], info.grid_origin[2], info.grid_step, (unsigned long long)info.header_bytes,
+                (unsigned long long)info.total_bytes, bitsPerVertex(info.total_bytes, info.vertex_count));
+  j += buf;
+  for (int s = 0; s < StreamInfo::kStreamCount; ++s) {
+    std::snprintf(buf, sizeof buf, "%s\"%s\": {\"bytes\": %llu, \"raw_bytes\": %llu, \"bits_per_vertex\": %.4f}",
+                  s ? ", " : "", info.stream_names[s], (unsigned long long)info.stored_bytes[s],
+                  (unsigned long long)info.raw_bytes[s], bitsPerVertex(info.stored_bytes[s], info.vertex_count));
+    j += buf;
+  }
+  return j + "}}";
+}
+
+bool parseEncodeOptions(const Args& args, EncodeOptions& options, std::string& why) {
+  if (args.has("-q") && !parseInt(args.get("-q"), 1, 30, options.quantization_bits)) {
+    why = "-q takes 1..30";
+    return false;
+  }
+  if (args.has("--level") && !parseInt(args.get("--level"), 0, 10, options.level)) {
+    why = "--level takes 0..10";
+    return false;
+  }
+  if (args.has("--reconstruct") && !parseReconstruction(args.get("--reconstruct"), options.reconstruction)) {
+    why = "--reconstruct takes: paper";
+    return false;
+  }
+  options.keep_order = args.flag("--keep-order");
+  options.lossless_positions = args.flag("--lossless");
+  if (options.lossless_positions && (args.has("-q") || args.has("--grid"))) {
+    why = "--lossless does not take -q or --grid";
+    return false;
+  }
+  if (args.has("--grid")) {
+    double v[4];
+    std::string s = args.get("--grid");
+    if (std::sscanf(s.c_str(), "%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3]) != 4) {
+      why = "--grid takes X,Y,Z,STEP";
+      return false;
+    }
+    options.explicit_grid = true;
+    for (int d = 0; d < 3; ++d) options.grid_origin[d] = float(v[d]);
+    options.grid_step = v[3];
+  }
+  return true;
+}
+
+int runEncode(int argc, char** argv) {
+  Args args = parseArgs(argc, argv, 2, {"-i", "-o", "-q", "--level", "--reconstruct", "--grid", "--format"},
+                        {"--keep-order", "--lossless", "--quiet"});
+  if (!args.error.empty()) return usageError("encode", args.error);
+  if (!args.has("-i") || !args.has("-o")) return usageError("encode", "encode needs -i and -o");
+  EncodeOptions options;
+  std::string why;
+  if (!parseEncodeOptions(args, options, why)) return usageError("encode", why);
+  Mesh mesh;
+  Status st = loadMesh(args.get("-i"), args, mesh);
+  if (!st.ok()) return fail(st);
+  auto start = std::chrono::steady_clock::now();
+  std::vector<uint8_t> stream;
+  EncodeReport report;
+  st = encode(mesh, options, stream, &report);
+  double seconds = secondsSince(start);
+  if (!st.ok()) return fail(st);
+  st = writeAtomically(args.get("-o"), std::string(stream.begin(), stream.end()));
+  if (!st.ok()) return fail(st);
+  if (!args.flag("--quiet")) {
+    std::fprintf(stderr, "wfc: encoded %llu vertices, %llu triangles, %llu edges into %llu bytes (%.3f bits/vertex) in %.3f s\n",
+                 (unsigned long long)report.info.vertex_count, (unsigned long long)report.info.triangle_count,
+                 (unsigned long long)report.info.edge_count, (unsigned long long)report.info.total_bytes,
+                 bitsPerVertex(report.info.total_bytes, report.info.vertex_count), seconds);
+    std::fprintf(stderr, "wfc: corrections: %llu (removed %llu, added %llu, explicit %llu), winding exceptions %llu\n",
+                 (unsigned long long)report.info.correction_count, (unsigned long long)report.removed,
+                 (unsigned long long)report.added_from_candidates, (unsigned long long)report.added_explicit,
+                 (unsigned long long)report.winding_exceptions);
+  }
+  return 0;
+}
+
+int runDecode(int argc, char** argv) {
+  Args args = parseArgs(argc, argv, 2, {"-i", "-o", "--format"}, {});
+  if (!args.error.empty()) return usageError("decode", args.error);
+  if (!args.has("-i") || !args.has("-o")) return usageError("decode", "decode needs -i and -o");
+  const std::string out_path = args.get("-o");
+  MeshFileFormat format;
+  if (args.has("--format")) {
+    if (!formatFromName(args.get("--format"), format))
+      return fail(Status::failure(Error::kUnsupportedFileFormat, "unknown format '" + args.get("--format") + "'"));
+  } else if (out_path == "-") {
+    return usageError("decode", "writing a mesh to stdout needs --format");
+  } else if (!meshFileFormatFromPath(out_path, format)) {
+    return fail(Status::failure(Error::kUnsupportedFileFormat, out_path + ": unknown mesh file extension"));
+  }
+  std::string bytes;
+  Status st = readAll(args.get("-i"), bytes);
+  if (!st.ok()) return fail(st);
+  Mesh mesh;
+  st = decode(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), DecodeLimits{}, mesh);
+  if (!st.ok()) return fail(st);
+  std::string file;
+  st = writeMesh(mesh, format, file);
+  if (!st.ok()) return fail(st);
+  st = writeAtomically(out_path, file);
+  if (!st.ok()) return fail(st);
+  return 0;
+}
+
+int runInfo(int argc, char** argv) {
+  Args args = parseArgs(argc, argv, 2, {"-i"}, {"--json"});
+  if (!args.error.empty()) return usageError("info", args.error);
+  if (!args.has("-i")) return usageError("info", "info needs -i");
+  std::string bytes;
+  Status st = readAll(args.get("-i"), bytes);
+  if (!st.ok()) return fail(st);
+  StreamInfo info;
+  st = readInfo(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), info);
+  if (!st.ok()) return fail(st);
+  if (args.flag("--json")) {
+    std::printf("%s\n", infoJson(info).c_str());
+    return 0;
+  }
+  std::printf("wfc stream, format version %u\n", info.format_version);
+  if (info.lossless_positions) std::printf("positions: float32, lossless\n");
+  else
+    std::printf("positions: %d bits, grid origin (%.9g, %.9g, %.9g), step %.9g\n", info.quantization_bits,
+                info.grid_origin[0], info.grid_origin[1], info.grid_origin[2], info.grid_step);
+  std::printf("order: %s; reconstruction: %s\n", info.keep_order ? "kept" : "canonical",
+              reconstructionName(info.reconstruction));
+  std::printf("vertices %llu, triangles %llu, edges %llu, corrections %llu\n", (unsigned long long)info.vertex_count,
+              (unsigned long long)info.triangle_count, (unsigned long long)info.edge_count,
+              (unsigned long long)info.correction_count);
+  printStreamTable(stdout, info);
+  return 0;
+}
+
+int runCheck(int argc, char** argv) {
+  Args args = parseArgs(argc, argv, 2, {"-i", "--reconstruct", "--format"}, {"--json"});
+  if (!args.error.empty()) return usageError("check", args.error);
+  if (!args.has("-i")) return usageError("check", "check needs -i");
+  Reconstruction method = Reconstruction::kPaper;
+  if (args.has("--reconstruct") && !parseReconstruction(args.get("--reconstruct"), method))
+    return usageError("check", "--reconstruct takes: paper");
+  Mesh mesh;
+  Status st = loadMesh(args.get("-i"), args, mesh);
+  if (!st.ok()) return fail(st);
+  EncodeReport r;
+  st = analyze(mesh, method, r);
+  if (!st.ok()) return fail(st);
+  uint64_t corrections = r.removed + r.added_from_candidates + r.added_explicit;
+  if (args.flag("--json")) {
+    std::printf("{\"file\": \"%s\", \"reconstruction\": \"%s\", \"vertices\": %zu, \"triangles\": %zu, "
+                "\"candidates\": %llu, \"accepted_stage1\": %llu, \"accepted_stage2\": %llu, \"accepted_stage3\": %llu, "
+                "\"rejected_stage4\": %llu, \"left_undecided\": %llu, \"open_border_vertices\": %llu, "
+                "\"removed\": %llu, \"added\": %llu, \"explicit\": %llu, \"corrections\": %llu, "
+                "\"winding_exceptions\": %llu, \"determined\": %s, \"seconds\": %.6f}\n",
+                args.get("-i").c_str(), reconstructionName(method), mesh.vertexCount(), mesh.triangleCount(),
+                (unsigned long long)r.candidate_triangles, (unsigned long long)r.accepted_per_stage[0],
+                (unsigned long long)r.accepted_per_stage[1], (unsigned long long)r.accepted_per_stage[2],
+                (unsigned long long)r.accepted_per_stage[3], (unsigned long long)r.left_undecided,
+                (unsigned long long)r.open_border_vertices, (unsigned long long)r.removed,
+                (unsigned long long)r.added_from_candidates, (unsigned long long)r.added_explicit,
+                (unsigned long long)corrections, (unsigned long long)r.winding_exceptions,
+                corrections == 0 ? "true" : "false", r.reconstruction_seconds);
+    return 0;
+  }
+  std::printf("%s: %zu vertices, %zu triangles; reconstruction: %s\n", args.get("-i").c_str(), mesh.vertexCount(),
+              mesh.triangleCount(), reconstructionName(method));
+  std::printf("candidates (3-cycles): %llu; accepted by stage 1/2/3: %llu/%llu/%llu; rejected by stage 4: %llu; "
+              "undecided: %llu\n",
+              (unsigned long long)r.candidate_triangles, (unsigned long long)r.accepted_per_stage[0],
+              (unsigned long long)r.accepted_per_stage[1], (unsigned long long)r.accepted_per_stage[2],
+              (unsigned long long)r.accepted_per_stage[3], (unsigned long long)r.left_undecided);
+  std::printf("corrections: %llu (remove %llu, add %llu, explicit %llu); winding exceptions: %llu\n",
+              (unsigned long long)corrections, (unsigned long long)r.removed,
+              (unsigned long long)r.added_from_candidates, (unsigned long long)r.added_explicit,
+              (unsigned long long)r.winding_exceptions);
+  std::printf(corrections == 0 ? "the wire-frame determines the faces\n"
+                               : "the wire-frame does not determine the faces under this reconstruction\n");
+  return 0;
+}
+
+int runDemo(int argc, char** argv) {
+  Args args = parseArgs(argc, argv, 2, {"-q", "--level"}, {});
+  if (!args.error.empty()) return usageError("demo", args.error);
+  EncodeOptions options;
+  std::string why;
+  if (!parseEncodeOptions(args, options, why)) return usageError("demo", why);
+  Mesh mesh = defaultMesh();
+  std::printf("wfc demo: built-in default mesh (trefoil knot tube): %zu vertices, %zu triangles\n", mesh.vertexCount(),
+              mesh.triangleCount());
+  std::vector<uint8_t> stream;
+  EncodeReport report;
+  auto t0 = std::chrono::steady_clock::now();
+  Status st = encode(mesh, options, stream, &report);
+  double encode_seconds = secondsSince(t0);
+  if (!st.ok()) return fail(st);
+  Mesh decoded;
+  auto t1 = std::chrono::steady_clock::now();
+  st = decode(stream.data(), stream.size(), DecodeLimits{}, decoded);
+  double decode_seconds = secondsSince(t1);
+  if (!st.ok()) return fail(st);
+  uint64_t raw_bytes = mesh.positions.size() * 4 + mesh.triangles.size() * 4;
+  std::printf("encoded at q=%d, level %d: %zu bytes (%.3f bits/vertex; float arrays take %llu bytes)\n",
+              options.quantization_bits, options.level, stream.size(),
+              bitsPerVertex(stream.size(), mesh.vertexCount()), (unsigned long long)raw_bytes);
+  printStreamTable(stdout, report.info);
+  std::printf("candidates %llu, corrections %llu, winding exceptions %llu\n",
+              (unsigned long long)report.candidate_triangles, (unsigned long long)report.info.correction_count,
+              (unsigned long long)report.winding_exceptions);
+  std::printf("encode %.2f ms, decode %.2f ms (%.1f million triangles/s)\n", 1e3 * encode_seconds,
+              1e3 * decode_seconds, decode_seconds > 0 ? 1e-6 * double(mesh.triangleCount()) / decode_seconds : 0.0);
+  st = verifyDecoded(mesh, options, decoded);
+  if (!st.ok()) return fail(st);
+  std::printf("decoded mesh equals the input: same %zu faces with the same winding, positions within half a step "
+              "(max error %.3g, step %.3g)\n",
+              decoded.triangleCount(), maxPositionError(mesh, options, decoded), gridStep(mesh, options));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "%s", kUsage);
+    return kExitUsage;
+  }
+  std::string command = argv[1];
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::printf("%s", kUsage);
+    return 0;
+  }
+  if (command == "--version") {
+    std::printf("wfc 0.1.0 (format version 1)\n");
+    return 0;
+  }
+  if (kCommandHelp.count(command) == 0) return usageError("", "unknown command '" + command + "'");
+  for (int i = 2; i < argc; ++i)
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      std::printf("%s", kCommandHelp.at(command).c_str());
+      return 0;
+    }
+  if (command == "encode") return runEncode(argc, argv);
+  if (command == "decode") return runDecode(argc, argv);
+  if (command == "info") return runInfo(argc, argv);
+  if (command == "check") return runCheck(argc, argv);
+  return runDemo(argc, argv);
+}

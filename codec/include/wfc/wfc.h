@@ -1,0 +1,151 @@
+// wfc: the wire-frame mesh codec. Public interface.
+//
+// A triangle mesh is stored as its vertices and its edges only; the decoder
+// rebuilds the faces from the edge graph (format-spec/wfc-format.md, section
+// "Face reconstruction") and applies the few corrections the encoder wrote, so
+// the decoded face multiset always equals the encoded one.
+//
+// This header names no OpenMesh, Draco or zstd type: callers link wfc and see
+// only the standard library.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace wfc {
+
+// A triangle mesh as flat arrays. positions holds x,y,z per vertex; triangles
+// holds three vertex indices per face, in the face's winding order.
+struct Mesh {
+  std::vector<float> positions;
+  std::vector<uint32_t> triangles;
+
+  size_t vertexCount() const { return positions.size() / 3; }
+  size_t triangleCount() const { return triangles.size() / 3; }
+};
+
+// Error codes. The numeric values are stable: they are part of the CLI's exit
+// codes and of scripts that read them. New codes are appended, never renumbered.
+enum class Error : int {
+  kOk = 0,
+  kInvalidArgument = 1,      // the caller passed options or a mesh the API refuses
+  kInvalidMesh = 2,          // the mesh breaks the rules (index out of range, NaN, ...)
+  kUnrepresentable = 3,      // valid mesh that this format cannot carry (e.g. grid overflow)
+  kTruncated = 4,            // the stream ends before a field it announces
+  kBadMagic = 5,             // not a wfc stream
+  kUnsupportedVersion = 6,   // a format version this decoder does not know
+  kReservedBitsSet = 7,      // a reserved field is not zero
+  kChecksumMismatch = 8,     // header or stream CRC-32 differs
+  kCorruptStream = 9,        // bytes that no encoder writes (bad varint, bad index, ...)
+  kTrailingBytes = 10,       // bytes after the last stream
+  kLimitExceeded = 11,       // a count is above the caller's DecodeLimits
+  kDecompressionFailed = 12, // zstd refused a stream frame
+  kIoError = 13,             // a file could not be read or written
+  kUnsupportedFileFormat = 14, // unknown mesh file extension
+  kMalformedFile = 15,       // a mesh file that cannot be parsed
+};
+
+// Stable lower_snake_case name of an error ("checksum_mismatch").
+const char* errorName(Error error);
+
+// An error value with a human-readable message saying where and why.
+struct Status {
+  Error code = Error::kOk;
+  std::string message;
+
+  bool ok() const { return code == Error::kOk; }
+  static Status success() { return Status{}; }
+  static Status failure(Error code, std::string message) { return Status{code, std::move(message)}; }
+};
+
+// Which face reconstruction the decoder runs (format-spec section 6).
+enum class Reconstruction : uint8_t {
+  kPaper = 0,  // Skala's staged algorithm (seed section 5), stages 1 to 4
+};
+
+struct EncodeOptions {
+  // Position quantization bits, 1..30, on Draco's grid: a cube whose side is
+  // the largest bounding-box extent, step = extent / (2^bits - 1).
+  int quantization_bits = 14;
+  // Keep float32 positions bit for bit instead of quantizing.
+  bool lossless_positions = false;
+  // Use the caller's grid (origin, step) instead of the bounding-box grid, so
+  // that chunks of one model share a grid. Ignored when lossless_positions.
+  bool explicit_grid = false;
+  float grid_origin[3] = {0.0f, 0.0f, 0.0f};
+  double grid_step = 0.0;
+  // Compression effort, 0 (fastest) to 10 (smallest), like Draco's -cl.
+  int level = 7;
+  // Preserve vertex order, face order and the first corner of each face.
+  bool keep_order = false;
+  Reconstruction reconstruction = Reconstruction::kPaper;
+};
+
+// Caller limits checked before any allocation the stream asks for.
+struct DecodeLimits {
+  uint64_t max_vertices = uint64_t(1) << 28;
+  uint64_t max_triangles = uint64_t(1) << 29;
+  uint64_t max_edges = uint64_t(1) << 29;
+  // Bytes of all decompressed streams together.
+  uint64_t max_stream_bytes = uint64_t(1) << 32;
+  // 3-cycles of the edge graph the decoder may list; 0 means the default,
+  // 4 * edge_count + 1024, far above any real mesh (false triangles are rare)
+  // and far below what a hostile dense graph would ask for.
+  uint64_t max_candidates = 0;
+};
+
+// What a stream's header says, without decoding its streams.
+struct StreamInfo {
+  static constexpr int kStreamCount = 5;
+  uint32_t format_version = 0;
+  bool keep_order = false;
+  bool lossless_positions = false;
+  int quantization_bits = 0;
+  Reconstruction reconstruction = Reconstruction::kPaper;
+  uint64_t vertex_count = 0;
+  uint64_t triangle_count = 0;
+  uint64_t edge_count = 0;
+  uint64_t correction_count = 0;  // triangles removed + triangles added
+  float grid_origin[3] = {0, 0, 0};
+  double grid_step = 0;
+  // Per stream (order: vertex, edge, correction, winding, order): bytes as
+  // stored in the file (zstd frames) and after decompression.
+  const char* stream_names[kStreamCount] = {"vertex", "edge", "correction", "winding", "order"};
+  uint64_t stored_bytes[kStreamCount] = {0, 0, 0, 0, 0};
+  uint64_t raw_bytes[kStreamCount] = {0, 0, 0, 0, 0};
+  uint64_t header_bytes = 0;
+  uint64_t total_bytes = 0;
+};
+
+// What the encoder did, for reports (wfc info, wfc check, the benchmark).
+struct EncodeReport {
+  StreamInfo info;
+  uint64_t candidate_triangles = 0;   // 3-cycles of the edge graph
+  uint64_t accepted_per_stage[4] = {0, 0, 0, 0};  // paper stages 1..3 accept; [3] = stage 4 rejects
+  uint64_t removed = 0;               // reconstructed triangles that are not faces
+  uint64_t added_from_candidates = 0; // faces the reconstruction missed (3-cycles)
+  uint64_t added_explicit = 0;        // faces with a repeated vertex, sent as triples
+  uint64_t winding_exceptions = 0;    // faces whose orientation propagation gets wrong
+  uint64_t left_undecided = 0;        // candidates no stage decided (rejected)
+  uint64_t open_border_vertices = 0;  // paper's border check: odd border degree after reconstruction
+  double reconstruction_seconds = 0;  // 3-cycle listing + reconstruction, as the decoder runs them
+};
+
+// Encode mesh into out (replaced). Deterministic: the same mesh and options
+// give the same bytes.
+Status encode(const Mesh& mesh, const EncodeOptions& options, std::vector<uint8_t>& out,
+              EncodeReport* report = nullptr);
+
+// Decode a whole stream. On error, out is left empty.
+Status decode(const uint8_t* data, size_t size, const DecodeLimits& limits, Mesh& out);
+
+// Read and check only the header (and its checksum).
+Status readInfo(const uint8_t* data, size_t size, StreamInfo& info);
+
+// Face statistics of a mesh's wire-frame under a reconstruction, without
+// writing a stream: how many corrections the encoder would need.
+Status analyze(const Mesh& mesh, Reconstruction reconstruction, EncodeReport& report);
+
+}  // namespace wfc

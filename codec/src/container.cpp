@@ -1,0 +1,205 @@
+#include "container.h"
+
+#include <zstd.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "byte_io.h"
+#include "crc32.h"
+
+namespace wfc {
+namespace {
+
+void writeHeaderFields(const Header& h, std::vector<uint8_t>& out) {
+  ByteWriter w(out);
+  w.bytes(kMagic, 4);
+  w.u8(h.version);
+  w.u8(h.flags);
+  w.u8(h.quantization_bits);
+  w.u8(h.reconstruction);
+  w.u32(h.vertex_count);
+  w.u32(h.triangle_count);
+  w.u32(h.edge_count);
+  w.u32(h.correction_count);
+  for (float o : h.grid_origin) w.f32(o);
+  w.f64(h.grid_step);
+  for (int s = 0; s < kStreamCount; ++s) {
+    w.u32(h.stored_size[s]);
+    w.u32(h.raw_size[s]);
+    w.u32(h.crc[s]);
+  }
+  w.u32(crc32(out.data(), out.size()));
+}
+
+const char* streamName(int s) { return StreamInfo{}.stream_names[s]; }
+
+}  // namespace
+
+Status writeContainer(Header header, const RawStreams& streams, int zstd_level, std::vector<uint8_t>& out) {
+  RawStreams stored;
+  for (int s = 0; s < kStreamCount; ++s) {
+    const std::vector<uint8_t>& raw = streams[s];
+    if (raw.size() > UINT32_MAX)
+      return Status::failure(Error::kUnrepresentable, std::string(streamName(s)) + " stream exceeds 4 GiB");
+    if (!raw.empty()) {
+      stored[s].resize(ZSTD_compressBound(raw.size()));
+      size_t n = ZSTD_compress(stored[s].data(), stored[s].size(), raw.data(), raw.size(), zstd_level);
+      if (ZSTD_isError(n))
+        return Status::failure(Error::kInvalidArgument, std::string("zstd: ") + ZSTD_getErrorName(n));
+      stored[s].resize(n);
+    }
+    if (stored[s].size() > UINT32_MAX)
+      return Status::failure(Error::kUnrepresentable, std::string(streamName(s)) + " stream exceeds 4 GiB");
+    header.stored_size[s] = uint32_t(stored[s].size());
+    header.raw_size[s] = uint32_t(raw.size());
+    header.crc[s] = crc32(stored[s].data(), stored[s].size());
+  }
+  out.clear();
+  writeHeaderFields(header, out);
+  for (int s = 0; s < kStreamCount; ++s) out.insert(out.end(), stored[s].begin(), stored[s].end());
+  return Status::success();
+}
+
+Status readHeader(const uint8_t* data, size_t size, Header& h) {
+  h = Header{};
+  if (size < 4 || std::memcmp(data, kMagic, 4) != 0)
+    return Status::failure(Error::kBadMagic, size < 4 ? "header: shorter than the magic number"
+                                                      : "header: not a wfc stream (magic number differs)");
+  ByteReader r(data, size, "header");
+  r.u32();  // magic, checked above
+  h.version = r.u8();
+  if (r.ok() && h.version != kFormatVersion)
+    return Status::failure(Error::kUnsupportedVersion,
+                           "header: format version " + std::to_string(h.version) + ", this decoder reads version " +
+                               std::to_string(kFormatVersion));
+  if (size < kHeaderBytes)
+    return Status::failure(Error::kTruncated, "header: " + std::to_string(size) + " bytes, a header takes " +
+                                                  std::to_string(kHeaderBytes));
+  // Checksum before the fields: a damaged header should say so, not report
+  // whatever its damaged fields happen to mean.
+  uint32_t expected = crc32(data, kHeaderBytes - 4);
+  h.flags = r.u8();
+  h.quantization_bits = r.u8();
+  h.reconstruction = r.u8();
+  h.vertex_count = r.u32();
+  h.triangle_count = r.u32();
+  h.edge_count = r.u32();
+  h.correction_count = r.u32();
+  for (float& o : h.grid_origin) o = r.f32();
+  h.grid_step = r.f64();
+  for (int s = 0; s < kStreamCount; ++s) {
+    h.stored_size[s] = r.u32();
+    h.raw_size[s] = r.u32();
+    h.crc[s] = r.u32();
+  }
+  uint32_t stored_crc = r.u32();
+  if (!r.ok()) return r.status();
+  if (stored_crc != expected) return Status::failure(Error::kChecksumMismatch, "header: checksum mismatch");
+  if (h.flags & kReservedFlags)
+    return Status::failure(Error::kReservedBitsSet, "header: reserved flag bits set");
+  bool float_positions = h.flags & kFlagFloatPositions;
+  if (float_positions ? (h.quantization_bits != 0 || (h.flags & kFlagExplicitGrid))
+                      : (h.quantization_bits < 1 || h.quantization_bits > 30))
+    return Status::failure(Error::kCorruptStream, "header: quantization_bits " + std::to_string(h.quantization_bits) +
+                                                      " does not fit the position flags");
+  if (h.reconstruction != uint8_t(Reconstruction::kPaper))
+    return Status::failure(Error::kCorruptStream, "header: unknown reconstruction " + std::to_string(h.reconstruction));
+  if (float_positions) {
+    if (h.grid_step != 0 || h.grid_origin[0] != 0 || h.grid_origin[1] != 0 || h.grid_origin[2] != 0)
+      return Status::failure(Error::kCorruptStream, "header: a float-position stream has a grid");
+  } else {
+    for (float o : h.grid_origin)
+      if (!std::isfinite(o)) return Status::failure(Error::kCorruptStream, "header: grid origin is not finite");
+    if (!std::isfinite(h.grid_step) || !(h.grid_step > 0))
+      return Status::failure(Error::kCorruptStream, "header: grid step must be finite and positive");
+  }
+  if (!(h.flags & kFlagKeepOrder) && h.stored_size[kOrderStream] != 0)
+    return Status::failure(Error::kCorruptStream, "header: order stream without KEEP_ORDER");
+  uint64_t total = kHeaderBytes;
+  for (int s = 0; s < kStreamCount; ++s) {
+    if ((h.raw_size[s] == 0) != (h.stored_size[s] == 0))
+      return Status::failure(Error::kCorruptStream, std::string("header: ") + streamName(s) +
+                                                        " stream: stored and raw sizes must both be zero or neither");
+    if (h.raw_size[s] > kMaxExpansion * h.stored_size[s])
+      return Status::failure(Error::kCorruptStream, std::string("header: ") + streamName(s) +
+                                                        " stream: raw size beyond what zstd can expand to");
+    total += h.stored_size[s];
+  }
+  if (size < total)
+    return Status::failure(Error::kTruncated, "stream: " + std::to_string(size) + " bytes, header announces " +
+                                                  std::to_string(total));
+  if (size > total)
+    return Status::failure(Error::kTrailingBytes, "stream: " + std::to_string(size - total) +
+                                                      " bytes after the last stream");
+  return Status::success();
+}
+
+Status readContainer(const uint8_t* data, size_t size, const DecodeLimits& limits, Header& h, RawStreams& streams) {
+  Status st = readHeader(data, size, h);
+  if (!st.ok()) return st;
+  if (h.vertex_count > limits.max_vertices)
+    return Status::failure(Error::kLimitExceeded, "header: " + std::to_string(h.vertex_count) + " vertices, limit " +
+                                                      std::to_string(limits.max_vertices));
+  if (h.triangle_count > limits.max_triangles)
+    return Status::failure(Error::kLimitExceeded, "header: " + std::to_string(h.triangle_count) +
+                                                      " triangles, limit " + std::to_string(limits.max_triangles));
+  if (h.edge_count > limits.max_edges)
+    return Status::failure(Error::kLimitExceeded, "header: " + std::to_string(h.edge_count) + " edges, limit " +
+                                                      std::to_string(limits.max_edges));
+  uint64_t raw_total = 0;
+  for (int s = 0; s < kStreamCount; ++s) raw_total += h.raw_size[s];
+  if (raw_total > limits.max_stream_bytes)
+    return Status::failure(Error::kLimitExceeded, "header: " + std::to_string(raw_total) +
+                                                      " decompressed stream bytes, limit " +
+                                                      std::to_string(limits.max_stream_bytes));
+  const uint8_t* p = data + kHeaderBytes;
+  for (int s = 0; s < kStreamCount; ++s) {
+    const uint32_t n = h.stored_size[s];
+    if (crc32(p, n) != h.crc[s])
+      return Status::failure(Error::kChecksumMismatch, std::string(streamName(s)) + " stream: checksum mismatch");
+    streams[s].clear();
+    if (n != 0) {
+      unsigned long long content = ZSTD_getFrameContentSize(p, n);
+      if (content != h.raw_size[s])
+        return Status::failure(Error::kDecompressionFailed,
+                               std::string(streamName(s)) + " stream: zstd frame does not declare the header's size");
+      if (ZSTD_findFrameCompressedSize(p, n) != n)
+        return Status::failure(Error::kDecompressionFailed,
+                               std::string(streamName(s)) + " stream: not exactly one zstd frame");
+      streams[s].resize(h.raw_size[s]);
+      size_t got = ZSTD_decompress(streams[s].data(), streams[s].size(), p, n);
+      if (ZSTD_isError(got) || got != h.raw_size[s])
+        return Status::failure(Error::kDecompressionFailed,
+                               std::string(streamName(s)) + " stream: " +
+                                   (ZSTD_isError(got) ? ZSTD_getErrorName(got) : "short zstd frame"));
+    }
+    p += n;
+  }
+  return Status::success();
+}
+
+StreamInfo streamInfoOf(const Header& h) {
+  StreamInfo info;
+  info.format_version = h.version;
+  info.keep_order = h.flags & kFlagKeepOrder;
+  info.lossless_positions = h.flags & kFlagFloatPositions;
+  info.quantization_bits = h.quantization_bits;
+  info.reconstruction = Reconstruction(h.reconstruction);
+  info.vertex_count = h.vertex_count;
+  info.triangle_count = h.triangle_count;
+  info.edge_count = h.edge_count;
+  info.correction_count = h.correction_count;
+  for (int d = 0; d < 3; ++d) info.grid_origin[d] = h.grid_origin[d];
+  info.grid_step = h.grid_step;
+  info.header_bytes = kHeaderBytes;
+  info.total_bytes = kHeaderBytes;
+  for (int s = 0; s < kStreamCount; ++s) {
+    info.stored_bytes[s] = h.stored_size[s];
+    info.raw_bytes[s] = h.raw_size[s];
+    info.total_bytes += h.stored_size[s];
+  }
+  return info;
+}
+
+}  // namespace wfc

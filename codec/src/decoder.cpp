@@ -1,0 +1,119 @@
+// wfc::decode and wfc::readInfo: container -> vertices and edges -> the
+// reconstruction -> corrections -> winding -> (order) -> mesh.
+#include <cmath>
+
+#include "container.h"
+#include "corrections.h"
+#include "edge_codec.h"
+#include "face_model.h"
+#include "order_codec.h"
+#include "quantization.h"
+#include "vertex_codec.h"
+#include "winding.h"
+#include "wfc/wfc.h"
+
+namespace wfc {
+namespace {
+
+Status decodePositions(const Header& h, const RawStreams& raw, std::vector<float>& positions) {
+  const std::vector<uint8_t>& s = raw[kVertexStream];
+  if (h.flags & kFlagFloatPositions) return readFloatVertices(s.data(), s.size(), h.vertex_count, positions);
+  // The default grid holds cells 0 .. 2^bits - 1; an explicit one any int32.
+  int64_t min_cell = 0, max_cell = (int64_t(1) << h.quantization_bits) - 1;
+  if (h.flags & kFlagExplicitGrid) min_cell = INT32_MIN, max_cell = INT32_MAX;
+  std::vector<int32_t> cells;
+  Status st = readQuantizedVertices(s.data(), s.size(), h.vertex_count, min_cell, max_cell, cells);
+  if (!st.ok()) return st;
+  positions.resize(cells.size());
+  for (size_t i = 0; i < cells.size(); ++i) {
+    positions[i] = dequantize(h.grid_origin[i % 3], h.grid_step, cells[i]);
+    if (!std::isfinite(positions[i]))
+      return Status::failure(Error::kCorruptStream, "vertex stream: vertex " + std::to_string(i / 3) +
+                                                        " decodes outside the float range");
+  }
+  return Status::success();
+}
+
+Status decodeCanonical(const Header& h, const RawStreams& raw, const DecodeLimits& limits, Mesh& mesh) {
+  Status st = decodePositions(h, raw, mesh.positions);
+  if (!st.ok()) return st;
+
+  FaceModel model;
+  const std::vector<uint8_t>& es = raw[kEdgeStream];
+  st = readEdges(es.data(), es.size(), h.vertex_count, h.edge_count, model.edges);
+  if (!st.ok()) return st;
+  uint64_t max_candidates = limits.max_candidates ? limits.max_candidates : defaultCandidateLimit(h.edge_count);
+  st = reconstructModel(h.vertex_count, Reconstruction(h.reconstruction), max_candidates, model);
+  if (!st.ok()) return st;
+
+  Corrections corrections;
+  const std::vector<uint8_t>& cs = raw[kCorrectionStream];
+  st = readCorrections(cs.data(), cs.size(), model.accepted, h.vertex_count, h.triangle_count, corrections);
+  if (!st.ok()) return st;
+  if (corrections.count() != h.correction_count)
+    return Status::failure(Error::kCorruptStream, "correction stream: " + std::to_string(corrections.count()) +
+                                                      " corrections, header says " +
+                                                      std::to_string(h.correction_count));
+  std::vector<uint32_t> instances = faceInstances(model.accepted, corrections);
+  if (instances.size() + corrections.explicit_faces.size() != h.triangle_count)
+    return Status::failure(Error::kCorruptStream,
+                           "decoded " + std::to_string(instances.size() + corrections.explicit_faces.size()) +
+                               " triangles, header says " + std::to_string(h.triangle_count));
+
+  std::vector<uint32_t> exceptions;
+  const std::vector<uint8_t>& ws = raw[kWindingStream];
+  st = readWinding(ws.data(), ws.size(), instances.size(), exceptions);
+  if (!st.ok()) return st;
+  std::vector<uint8_t> orientation = applyWindingExceptions(model.candidates, instances, h.edge_count, exceptions);
+
+  std::vector<CornerTriple> faces = canonicalFaces(model.candidates, instances, orientation, corrections);
+  mesh.triangles.resize(3 * faces.size());
+  for (size_t k = 0; k < faces.size(); ++k)
+    for (int j = 0; j < 3; ++j) mesh.triangles[3 * k + j] = faces[k][j];
+  return Status::success();
+}
+
+// KEEP_ORDER: move the canonical mesh into the input's order (format-spec 11).
+Status restoreOrder(const Header& h, const RawStreams& raw, Mesh& mesh) {
+  std::vector<uint32_t> vertex_of_canonical;
+  std::vector<uint64_t> face_codes;
+  const std::vector<uint8_t>& os = raw[kOrderStream];
+  Status st = readOrder(os.data(), os.size(), h.vertex_count, h.triangle_count, vertex_of_canonical, face_codes);
+  if (!st.ok()) return st;
+  Mesh out;
+  out.positions.resize(mesh.positions.size());
+  for (size_t i = 0; i < vertex_of_canonical.size(); ++i)
+    for (int d = 0; d < 3; ++d) out.positions[3 * size_t(vertex_of_canonical[i]) + d] = mesh.positions[3 * i + d];
+  out.triangles.resize(mesh.triangles.size());
+  for (size_t k = 0; k < face_codes.size(); ++k) {
+    const uint32_t* t = &mesh.triangles[3 * (face_codes[k] / 3)];
+    const uint32_t r = uint32_t(face_codes[k] % 3);
+    for (int j = 0; j < 3; ++j) out.triangles[3 * k + j] = vertex_of_canonical[t[(r + j) % 3]];
+  }
+  mesh = std::move(out);
+  return Status::success();
+}
+
+}  // namespace
+
+Status readInfo(const uint8_t* data, size_t size, StreamInfo& info) {
+  info = StreamInfo{};
+  Header h;
+  Status st = readHeader(data, size, h);
+  if (!st.ok()) return st;
+  info = streamInfoOf(h);
+  return Status::success();
+}
+
+Status decode(const uint8_t* data, size_t size, const DecodeLimits& limits, Mesh& out) {
+  out = Mesh{};
+  Header h;
+  RawStreams raw;
+  Status st = readContainer(data, size, limits, h, raw);
+  if (st.ok()) st = decodeCanonical(h, raw, limits, out);
+  if (st.ok() && (h.flags & kFlagKeepOrder)) st = restoreOrder(h, raw, out);
+  if (!st.ok()) out = Mesh{};
+  return st;
+}
+
+}  // namespace wfc

@@ -1,0 +1,19 @@
+// The edge stream (format-spec section 10): the undirected edge set, per
+// vertex a in canonical order, the neighbours b > a ascending.
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "wfc/wfc.h"
+
+namespace wfc {
+
+// edges: (a, b), a < b, sorted, unique.
+void writeEdges(uint32_t vertex_count, const std::vector<std::pair<uint32_t, uint32_t>>& edges,
+                std::vector<uint8_t>& out);
+Status readEdges(const uint8_t* data, size_t size, uint32_t vertex_count, uint32_t edge_count,
+                 std::vector<std::pair<uint32_t, uint32_t>>& edges);
+
+}  // namespace wfc

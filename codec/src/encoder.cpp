@@ -1,0 +1,268 @@
+// wfc::encode and wfc::analyze: input mesh -> canonical vertex order ->
+// edge set -> reconstruction (the decoder's own) -> corrections, winding,
+// order -> container.
+#include <algorithm>
+#include <cmath>
+
+#include "canonical_order.h"
+#include "container.h"
+#include "corrections.h"
+#include "edge_codec.h"
+#include "face_model.h"
+#include "order_codec.h"
+#include "quantization.h"
+#include "vertex_codec.h"
+#include "winding.h"
+#include "wfc/wfc.h"
+
+namespace wfc {
+namespace {
+
+// --level 0..10 (Draco's -cl scale) to a zstd level.
+int zstdLevelOf(int level) {
+  static const int kZstdLevels[11] = {1, 1, 2, 3, 4, 6, 7, 9, 12, 16, 19};
+  return kZstdLevels[level];
+}
+
+Status validateMesh(const Mesh& mesh) {
+  if (mesh.positions.size() % 3 != 0)
+    return Status::failure(Error::kInvalidMesh, "positions size is not a multiple of 3");
+  if (mesh.triangles.size() % 3 != 0)
+    return Status::failure(Error::kInvalidMesh, "triangles size is not a multiple of 3");
+  if (mesh.vertexCount() > UINT32_MAX || mesh.triangleCount() > UINT32_MAX)
+    return Status::failure(Error::kUnrepresentable, "more than 2^32 - 1 vertices or triangles");
+  for (size_t i = 0; i < mesh.positions.size(); ++i)
+    if (!std::isfinite(mesh.positions[i]))
+      return Status::failure(Error::kInvalidMesh, "vertex " + std::to_string(i / 3) + " has a non-finite coordinate");
+  const uint32_t n = uint32_t(mesh.vertexCount());
+  for (size_t i = 0; i < mesh.triangles.size(); ++i)
+    if (mesh.triangles[i] >= n)
+      return Status::failure(Error::kInvalidMesh, "triangle " + std::to_string(i / 3) + " references vertex " +
+                                                      std::to_string(mesh.triangles[i]) + " of " + std::to_string(n));
+  return Status::success();
+}
+
+// Everything the encoder derives before writing bytes.
+struct Prepared {
+  Grid grid;
+  std::vector<uint32_t> vertex_of_canonical;
+  std::vector<int32_t> cells;            // canonical order (quantized)
+  std::vector<float> float_positions;    // canonical order (lossless)
+  std::vector<CornerTriple> input_faces; // input order, canonical vertex ids
+  FaceModel model;
+  Corrections corrections;
+  std::vector<uint32_t> instances;
+  std::vector<uint8_t> orientation;
+  std::vector<uint32_t> exceptions;
+  std::vector<uint32_t> candidate_of_face;  // per input face; UINT32_MAX for explicit faces
+};
+
+bool hasRepeatedVertex(const CornerTriple& t) { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; }
+
+Status prepare(const Mesh& mesh, const EncodeOptions& options, Prepared& p) {
+  Status st = validateMesh(mesh);
+  if (!st.ok()) return st;
+  if (options.level < 0 || options.level > 10)
+    return Status::failure(Error::kInvalidArgument, "level must be 0..10, got " + std::to_string(options.level));
+  st = chooseGrid(mesh, options, p.grid);
+  if (!st.ok()) return st;
+  const uint32_t n = uint32_t(mesh.vertexCount());
+
+  // Canonical vertex order (format-spec 5.1) from the values the decoder sees.
+  std::vector<int32_t> input_cells;
+  std::vector<uint32_t> keys(mesh.positions.size());
+  if (options.lossless_positions) {
+    for (size_t i = 0; i < keys.size(); ++i) keys[i] = orderKeyOfFloat(mesh.positions[i]);
+  } else {
+    st = quantizePositions(mesh.positions, p.grid, input_cells);
+    if (!st.ok()) return st;
+    for (size_t i = 0; i < keys.size(); ++i) keys[i] = orderKeyOfCell(input_cells[i]);
+  }
+  p.vertex_of_canonical = canonicalVertexOrder(keys);
+  std::vector<uint32_t> canonical_of_vertex(n);
+  for (uint32_t i = 0; i < n; ++i) canonical_of_vertex[p.vertex_of_canonical[i]] = i;
+  if (options.lossless_positions) {
+    p.float_positions.resize(mesh.positions.size());
+    for (uint32_t i = 0; i < n; ++i)
+      for (int d = 0; d < 3; ++d) p.float_positions[3 * i + d] = mesh.positions[3 * size_t(p.vertex_of_canonical[i]) + d];
+  } else {
+    p.cells.resize(input_cells.size());
+    for (uint32_t i = 0; i < n; ++i)
+      for (int d = 0; d < 3; ++d) p.cells[3 * i + d] = input_cells[3 * size_t(p.vertex_of_canonical[i]) + d];
+  }
+
+  // Faces in canonical ids; edges of the faces with three distinct vertices.
+  const size_t f = mesh.triangleCount();
+  p.input_faces.resize(f);
+  std::vector<CornerTriple> explicit_faces;
+  p.model.edges.clear();
+  p.model.edges.reserve(3 * f);
+  for (size_t k = 0; k < f; ++k) {
+    CornerTriple t;
+    for (int j = 0; j < 3; ++j) t[j] = canonical_of_vertex[mesh.triangles[3 * k + j]];
+    p.input_faces[k] = t;
+    if (hasRepeatedVertex(t)) {
+      int r = smallestRotation(t.data());
+      explicit_faces.push_back({t[r], t[(r + 1) % 3], t[(r + 2) % 3]});
+      continue;
+    }
+    for (int j = 0; j < 3; ++j) {
+      uint32_t a = t[j], b = t[(j + 1) % 3];
+      p.model.edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  }
+  std::sort(p.model.edges.begin(), p.model.edges.end());
+  p.model.edges.erase(std::unique(p.model.edges.begin(), p.model.edges.end()), p.model.edges.end());
+  if (p.model.edges.size() > UINT32_MAX) return Status::failure(Error::kUnrepresentable, "more than 2^32 - 1 edges");
+
+  // The decoder's reconstruction, under the decoder's default limit, so that
+  // every stream we write decodes with default DecodeLimits.
+  st = reconstructModel(n, options.reconstruction, defaultCandidateLimit(p.model.edges.size()), p.model);
+  if (!st.ok()) return Status::failure(Error::kUnrepresentable, st.message);
+  const std::vector<Candidate>& cands = p.model.candidates;
+
+  // Match each proper face to its candidate; count faces per candidate and
+  // per orientation (0 when the corners are an even permutation of v0<v1<v2).
+  std::vector<uint32_t> want(cands.size(), 0), want_flipped(cands.size(), 0);
+  p.candidate_of_face.assign(f, UINT32_MAX);
+  std::vector<uint8_t> face_orientation(f, 0);
+  for (size_t k = 0; k < f; ++k) {
+    const CornerTriple& t = p.input_faces[k];
+    if (hasRepeatedVertex(t)) continue;
+    CornerTriple s = t;
+    std::sort(s.begin(), s.end());
+    auto it = std::lower_bound(cands.begin(), cands.end(), s, [](const Candidate& c, const CornerTriple& key) {
+      return std::lexicographical_compare(c.v, c.v + 3, key.begin(), key.end());
+    });
+    uint32_t c = uint32_t(it - cands.begin());  // every proper face is a 3-cycle of its own edges
+    p.candidate_of_face[k] = c;
+    int inversions = (t[0] > t[1]) + (t[0] > t[2]) + (t[1] > t[2]);
+    face_orientation[k] = uint8_t(inversions & 1);
+    ++want[c];
+    want_flipped[c] += face_orientation[k];
+  }
+  p.corrections = computeCorrections(p.model.accepted, want, std::move(explicit_faces));
+  p.instances = faceInstances(p.model.accepted, p.corrections);
+
+  // Instances of one candidate are interchangeable: orientation 0 ones first.
+  p.orientation.resize(p.instances.size());
+  for (size_t i = 0; i < p.instances.size();) {
+    uint32_t c = p.instances[i];
+    size_t end = i + want[c];
+    for (size_t j = i; j < end; ++j) p.orientation[j] = uint8_t(j >= end - want_flipped[c]);
+    i = end;
+  }
+  p.exceptions = windingExceptions(cands, p.instances, p.model.graph.edge_count, p.orientation);
+  return Status::success();
+}
+
+void fillReport(const Prepared& p, EncodeReport& report) {
+  report.candidate_triangles = p.model.candidates.size();
+  for (int s = 0; s < 3; ++s) report.accepted_per_stage[s] = p.model.stats.accepted_per_stage[s];
+  report.accepted_per_stage[3] = p.model.stats.rejected_stage4;
+  report.removed = p.corrections.removed.size();
+  report.added_from_candidates = p.corrections.added.size();
+  report.added_explicit = p.corrections.explicit_faces.size();
+  report.winding_exceptions = p.exceptions.size();
+  report.left_undecided = p.model.stats.left_undecided;
+  report.open_border_vertices = p.model.stats.open_border_vertices;
+  report.reconstruction_seconds = p.model.reconstruction_seconds;
+}
+
+// Order stream entries: input face k -> 3 * canonical face + rotation.
+std::vector<uint64_t> faceCodes(const Prepared& p) {
+  const size_t f = p.input_faces.size();
+  std::vector<uint64_t> codes(f);
+  // Canonical index of the first instance of each candidate, and how many of
+  // its orientation-0 / orientation-1 instances have been handed out.
+  std::vector<uint32_t> first_instance(p.model.candidates.size(), UINT32_MAX);
+  for (uint32_t i = uint32_t(p.instances.size()); i-- > 0;) first_instance[p.instances[i]] = i;
+  std::vector<uint32_t> used0(p.model.candidates.size(), 0), used1(p.model.candidates.size(), 0);
+  std::vector<uint32_t> count0(p.model.candidates.size(), 0);
+  for (size_t i = 0; i < p.instances.size(); ++i) count0[p.instances[i]] += p.orientation[i] == 0;
+  std::vector<std::pair<CornerTriple, uint32_t>> degenerate;
+  for (size_t k = 0; k < f; ++k) {
+    const CornerTriple& t = p.input_faces[k];
+    uint32_t c = p.candidate_of_face[k];
+    if (c == UINT32_MAX) {
+      int r = smallestRotation(t.data());
+      degenerate.push_back({{t[r], t[(r + 1) % 3], t[(r + 2) % 3]}, uint32_t(k)});
+      continue;
+    }
+    int inversions = (t[0] > t[1]) + (t[0] > t[2]) + (t[1] > t[2]);
+    uint64_t index = (inversions & 1) ? first_instance[c] + count0[c] + used1[c]++ : first_instance[c] + used0[c]++;
+    // Canonical corners start at the smallest vertex; the input starts at t[0].
+    const Candidate& cand = p.model.candidates[c];
+    CornerTriple canon = (inversions & 1) ? CornerTriple{cand.v[0], cand.v[2], cand.v[1]}
+                                          : CornerTriple{cand.v[0], cand.v[1], cand.v[2]};
+    uint64_t rotation = canon[0] == t[0] ? 0 : canon[1] == t[0] ? 1 : 2;
+    codes[k] = 3 * index + rotation;
+  }
+  std::stable_sort(degenerate.begin(), degenerate.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (size_t j = 0; j < degenerate.size(); ++j) {
+    const CornerTriple& t = p.input_faces[degenerate[j].second];
+    int r = smallestRotation(t.data());
+    codes[degenerate[j].second] = 3 * uint64_t(p.instances.size() + j) + uint64_t((3 - r) % 3);
+  }
+  return codes;
+}
+
+}  // namespace
+
+Status analyze(const Mesh& mesh, Reconstruction reconstruction, EncodeReport& report) {
+  report = EncodeReport{};
+  EncodeOptions options;
+  options.lossless_positions = true;  // topology only: no grid can fail
+  options.reconstruction = reconstruction;
+  Prepared p;
+  Status st = prepare(mesh, options, p);
+  if (!st.ok()) return st;
+  fillReport(p, report);
+  return Status::success();
+}
+
+Status encode(const Mesh& mesh, const EncodeOptions& options, std::vector<uint8_t>& out, EncodeReport* report) {
+  out.clear();
+  Prepared p;
+  Status st = prepare(mesh, options, p);
+  if (!st.ok()) return st;
+
+  Header h;
+  h.flags = uint8_t((options.keep_order ? kFlagKeepOrder : 0) | (options.lossless_positions ? kFlagFloatPositions : 0) |
+                    (p.grid.explicit_grid ? kFlagExplicitGrid : 0));
+  h.quantization_bits = uint8_t(p.grid.bits);
+  h.reconstruction = uint8_t(options.reconstruction);
+  h.vertex_count = uint32_t(mesh.vertexCount());
+  h.triangle_count = uint32_t(mesh.triangleCount());
+  h.edge_count = uint32_t(p.model.edges.size());
+  h.correction_count = uint32_t(p.corrections.count());
+  if (!options.lossless_positions) {
+    for (int d = 0; d < 3; ++d) h.grid_origin[d] = p.grid.origin[d];
+    h.grid_step = p.grid.step;
+  }
+
+  RawStreams raw;
+  if (options.lossless_positions) writeFloatVertices(p.float_positions, raw[kVertexStream]);
+  else writeQuantizedVertices(p.cells, raw[kVertexStream]);
+  writeEdges(h.vertex_count, p.model.edges, raw[kEdgeStream]);
+  writeCorrections(p.corrections, raw[kCorrectionStream]);
+  writeWinding(p.exceptions, raw[kWindingStream]);
+  if (options.keep_order) writeOrder(p.vertex_of_canonical, faceCodes(p), raw[kOrderStream]);
+
+  st = writeContainer(h, raw, zstdLevelOf(options.level), out);
+  if (!st.ok()) {
+    out.clear();
+    return st;
+  }
+  if (report) {
+    *report = EncodeReport{};
+    fillReport(p, *report);
+    Header written;
+    readHeader(out.data(), out.size(), written);
+    report->info = streamInfoOf(written);
+  }
+  return Status::success();
+}
+
+}  // namespace wfc

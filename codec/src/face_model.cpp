@@ -1,0 +1,32 @@
+#include "face_model.h"
+
+#include <chrono>
+
+namespace wfc {
+
+uint64_t defaultCandidateLimit(uint64_t edge_count) { return 4 * edge_count + 1024; }
+
+Status reconstructModel(uint32_t vertex_count, Reconstruction method, uint64_t max_candidates, FaceModel& model) {
+  auto start = std::chrono::steady_clock::now();
+  model.graph = buildEdgeGraph(vertex_count, model.edges);
+  Status st = enumerateTriangles(model.graph, max_candidates, model.candidates);
+  if (!st.ok()) return st;
+  reconstructFaces(method, model.candidates, model.graph.edge_count, model.accepted, model.stats);
+  model.reconstruction_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return Status::success();
+}
+
+std::vector<CornerTriple> canonicalFaces(const std::vector<Candidate>& candidates,
+                                         const std::vector<uint32_t>& instances,
+                                         const std::vector<uint8_t>& orientation, const Corrections& corrections) {
+  std::vector<CornerTriple> faces;
+  faces.reserve(instances.size() + corrections.explicit_faces.size());
+  for (size_t i = 0; i < instances.size(); ++i) {
+    const Candidate& c = candidates[instances[i]];
+    faces.push_back(orientation[i] ? CornerTriple{c.v[0], c.v[2], c.v[1]} : CornerTriple{c.v[0], c.v[1], c.v[2]});
+  }
+  faces.insert(faces.end(), corrections.explicit_faces.begin(), corrections.explicit_faces.end());
+  return faces;
+}
+
+}  // namespace wfc

@@ -1,0 +1,41 @@
+// What encoder and decoder share about a mesh's faces once its vertices are
+// in canonical order: the edge set, the candidates, the reconstruction and
+// the decoded face instances (format-spec sections 5 to 8). The encoder
+// builds it from the input faces, the decoder from the streams; both then
+// run the same reconstruction on it.
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "corrections.h"
+#include "edge_graph.h"
+#include "reconstruction.h"
+#include "triangle_enumeration.h"
+#include "wfc/wfc.h"
+
+namespace wfc {
+
+struct FaceModel {
+  std::vector<std::pair<uint32_t, uint32_t>> edges;  // (a, b), a < b, sorted unique
+  EdgeGraph graph;
+  std::vector<Candidate> candidates;
+  std::vector<uint8_t> accepted;
+  ReconstructionStats stats;
+  double reconstruction_seconds = 0;
+};
+
+// The decoder's default candidate limit for an edge count (DecodeLimits).
+uint64_t defaultCandidateLimit(uint64_t edge_count);
+
+// Lists the 3-cycles of model.edges and runs the reconstruction.
+Status reconstructModel(uint32_t vertex_count, Reconstruction method, uint64_t max_candidates, FaceModel& model);
+
+// The decoded faces, canonical order (format-spec 5.2): the face instances
+// with their orientation, then the explicit faces.
+std::vector<CornerTriple> canonicalFaces(const std::vector<Candidate>& candidates,
+                                         const std::vector<uint32_t>& instances,
+                                         const std::vector<uint8_t>& orientation, const Corrections& corrections);
+
+}  // namespace wfc

@@ -1,0 +1,22 @@
+// The 3-cycles of the edge graph: the candidate triangles (format-spec 6.2).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "edge_graph.h"
+#include "wfc/wfc.h"
+
+namespace wfc {
+
+// A 3-cycle with v[0] < v[1] < v[2]; e[0] = {v0,v1}, e[1] = {v1,v2}, e[2] = {v0,v2}.
+struct Candidate {
+  uint32_t v[3];
+  uint32_t e[3];
+};
+
+// All 3-cycles, sorted lexicographically by (v0, v1, v2). Degree-ordered
+// listing: O(E * arboricity). Stops with kLimitExceeded past max_candidates.
+Status enumerateTriangles(const EdgeGraph& graph, uint64_t max_candidates, std::vector<Candidate>& out);
+
+}  // namespace wfc
