@@ -11,6 +11,7 @@ endif()
 option(WFC_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(WFC_BUILD_BENCH "Build the benchmark against Draco" ON)
 option(WFC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(WFC_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 if(WFC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

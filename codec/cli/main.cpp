@@ -33,6 +33,7 @@ const char* kUsage =
     "  info   -i IN.wfc [--json]\n"
     "  check  -i IN [--reconstruct=paper] [--format EXT] [--json]\n"
     "  demo   [-q BITS] [--level N]     encode and decode the built-in default mesh\n"
+    "  compare -i ORIGINAL -d DECODED [-q BITS | --lossless | --grid X,Y,Z,STEP] [--keep-order]\n"
     "\n"
     "'wfc COMMAND --help' describes each command. '-' as IN or OUT is stdin or stdout.\n";
 
@@ -69,6 +70,13 @@ const std::map<std::string, std::string> kCommandHelp = {
      "reconstruction on the mesh's edge graph and reports candidates (3-cycles),\n"
      "the triangles each stage accepted, and the corrections an encoder needs\n"
      "(JSON key \"corrections\"). Exit code 0 whether or not corrections are needed.\n"},
+    {"compare",
+     "usage: wfc compare -i ORIGINAL -d DECODED [-q BITS | --lossless | --grid X,Y,Z,STEP] [--keep-order]\n"
+     "Is DECODED (a mesh file written by wfc decode) exactly ORIGINAL as encoded with\n"
+     "these options? Same vertex count, positions within half a grid step (bit for\n"
+     "bit with --lossless), the same faces with the same winding; with --keep-order\n"
+     "also the same vertex order, face order and first corners. Exit code 0 when\n"
+     "equal, 12 (invalid_mesh) with the first difference otherwise.\n"},
     {"demo",
      "usage: wfc demo [-q BITS] [--level N]\n"
      "Encode the built-in default mesh (a trefoil knot tube), decode it, verify the\n"
@@ -385,6 +393,24 @@ int runCheck(int argc, char** argv) {
   return 0;
 }
 
+int runCompare(int argc, char** argv) {
+  Args args = parseArgs(argc, argv, 2, {"-i", "-d", "-q", "--grid"}, {"--keep-order", "--lossless"});
+  if (!args.error.empty()) return usageError("compare", args.error);
+  if (!args.has("-i") || !args.has("-d")) return usageError("compare", "compare needs -i and -d");
+  EncodeOptions options;
+  std::string why;
+  if (!parseEncodeOptions(args, options, why)) return usageError("compare", why);
+  Mesh original, decoded;
+  Status st = loadMesh(args.get("-i"), Args{}, original);
+  if (st.ok()) st = loadMesh(args.get("-d"), Args{}, decoded);
+  if (st.ok()) st = verifyDecoded(original, options, decoded);
+  if (!st.ok()) return fail(st);
+  std::printf("equal: %zu vertices, %zu faces with their winding, max position error %.3g (step %.3g)\n",
+              original.vertexCount(), original.triangleCount(), maxPositionError(original, options, decoded),
+              gridStep(original, options));
+  return 0;
+}
+
 int runDemo(int argc, char** argv) {
   Args args = parseArgs(argc, argv, 2, {"-q", "--level"}, {});
   if (!args.error.empty()) return usageError("demo", args.error);
@@ -449,5 +475,6 @@ int main(int argc, char** argv) {
   if (command == "decode") return runDecode(argc, argv);
   if (command == "info") return runInfo(argc, argv);
   if (command == "check") return runCheck(argc, argv);
+  if (command == "compare") return runCompare(argc, argv);
   return runDemo(argc, argv);
 }

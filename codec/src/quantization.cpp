@@ -39,7 +39,9 @@ Status chooseGrid(const Mesh& mesh, const EncodeOptions& options, Grid& grid) {
   // rounds back to the same float, so decode -> encode finds the same grid.
   double extent = 0;
   for (int d = 0; d < 3; ++d) {
-    grid.origin[d] = lo[d];
+    // + 0.0f turns a -0.0 minimum into +0.0: cell 0 decodes to +0.0, and the
+    // origin must not depend on which zero the scan met first.
+    grid.origin[d] = lo[d] + 0.0f;
     extent = std::max(extent, double(hi[d]) - double(lo[d]));
   }
   double cells = double((uint32_t(1) << grid.bits) - 1);

@@ -1,0 +1,42 @@
+// libFuzzer target: build a mesh from the fuzzer's bytes, encode it, decode
+// it: the result must equal the input (wfc::verifyDecoded), and encoding
+// twice must give identical bytes.
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+
+#include "wfc/verify.h"
+#include "wfc/wfc.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  if (size < 2) return 0;
+  const uint8_t mode = data[0];
+  const uint32_t vertices = 1 + data[1] % 24;  // few vertices: many shared edges and 3-cycles
+  data += 2;
+  size -= 2;
+  wfc::EncodeOptions options;
+  options.keep_order = mode & 1;
+  options.lossless_positions = mode & 2;
+  options.quantization_bits = 1 + (mode >> 3) % 30;
+  options.level = (mode >> 2) & 1 ? 10 : 1;
+  wfc::Mesh mesh;
+  // Positions on a small integer lattice so that equal positions and exact
+  // duplicates occur, as in real files.
+  for (uint32_t i = 0; i < 3 * vertices; ++i) mesh.positions.push_back(float(i < size ? data[i] % 8 : i % 5));
+  size_t offset = std::min<size_t>(size, 3 * vertices);
+  for (size_t i = offset; i + 3 <= size && mesh.triangles.size() < 3 * 200; i += 3)
+    for (int k = 0; k < 3; ++k) mesh.triangles.push_back(data[i + k] % vertices);
+
+  std::vector<uint8_t> first, second;
+  wfc::Status st = wfc::encode(mesh, options, first);
+  if (!st.ok()) {
+    // Only a grid that cannot hold the mesh may be refused; this input has none.
+    std::abort();
+  }
+  if (!wfc::encode(mesh, options, second).ok() || first != second) std::abort();
+  wfc::Mesh decoded;
+  if (!wfc::decode(first.data(), first.size(), wfc::DecodeLimits{}, decoded).ok()) std::abort();
+  if (!wfc::verifyDecoded(mesh, options, decoded).ok()) std::abort();
+  return 0;
+}

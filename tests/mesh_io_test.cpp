@@ -1,0 +1,590 @@
+// Mesh file I/O: every face and vertex a file has is loaded as written, STL is
+// welded exactly, writes round-trip bit for bit, and bad files give their own
+// errors. Files are written by hand here (text, or bytes for binary formats);
+// expectations come from reading the same text independently, not from the
+// loader.
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "wfc/mesh_io.h"
+#include "wfc/wfc.h"
+
+namespace {
+
+using wfc::Error;
+using wfc::Mesh;
+using wfc::MeshFileFormat;
+using Triangles = std::vector<uint32_t>;
+
+Mesh load(const std::string& bytes, MeshFileFormat format) {
+  Mesh mesh;
+  wfc::Status status = wfc::readMesh(bytes, format, "test", mesh);
+  EXPECT_TRUE(status.ok()) << status.message;
+  return mesh;
+}
+
+Error loadError(const std::string& bytes, MeshFileFormat format) {
+  Mesh mesh;
+  wfc::Status status = wfc::readMesh(bytes, format, "test", mesh);
+  EXPECT_FALSE(status.ok());
+  if (!status.ok()) {
+    EXPECT_EQ(status.message.rfind("test: ", 0), 0u) << "message does not name the file: " << status.message;
+    EXPECT_EQ(mesh.vertexCount(), 0u);
+  }
+  return status.code;
+}
+
+uint32_t floatBits(float value) {
+  uint32_t bits;
+  std::memcpy(&bits, &value, 4);
+  return bits;
+}
+
+// Positions compared as bit patterns: -0 and 0 differ, as do NaN payloads.
+void expectSameBits(const std::vector<float>& expected, const std::vector<float>& actual) {
+  ASSERT_EQ(expected.size(), actual.size());
+  for (size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(floatBits(expected[i]), floatBits(actual[i])) << "coordinate " << i << ": " << expected[i] << " vs " << actual[i];
+  }
+}
+
+// Little-endian byte writers for binary files.
+struct Bytes {
+  std::string data;
+  Bytes& text(const std::string& s) { data += s; return *this; }
+  Bytes& u8(uint8_t v) { data.push_back(char(v)); return *this; }
+  Bytes& u16(uint16_t v) { return raw(&v, 2); }
+  Bytes& i32(int32_t v) { return raw(&v, 4); }
+  Bytes& u32(uint32_t v) { return raw(&v, 4); }
+  Bytes& f32(float v) { return raw(&v, 4); }
+  Bytes& f64(double v) { return raw(&v, 8); }
+  Bytes& raw(const void* p, size_t n) { data.append(static_cast<const char*>(p), n); return *this; }
+};
+
+// Independent reading of an OBJ text: number of "v" lines and the fan
+// triangulation of the "f" lines, indices resolved by hand.
+struct ObjCounts {
+  size_t vertices = 0;
+  size_t triangles = 0;
+};
+ObjCounts countObj(const std::string& text) {
+  ObjCounts counts;
+  std::istringstream lines(text);
+  std::string line;
+  while (std::getline(lines, line)) {
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    size_t corners = 0;
+    std::string word;
+    while (words >> word) ++corners;
+    if (keyword == "v") ++counts.vertices;
+    if (keyword == "f" && corners >= 3) counts.triangles += corners - 2;
+  }
+  return counts;
+}
+
+// Five vertices; three triangles share the edge 0-1, which OpenMesh's own mesh
+// types refuse as a "complex edge".
+const Triangles kThreeOnOneEdge = {0, 1, 2, 1, 0, 3, 0, 1, 4};
+
+TEST(MeshIo, loaderKeepsThreeTrianglesOnOneEdge) {
+  const std::string obj =
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\n"
+      "f 1 2 3\nf 2 1 4\nf 1 2 5\n";
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 3\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n";
+  const std::string off = "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n";
+  for (auto [bytes, format] : {std::pair{obj, MeshFileFormat::kObj}, std::pair{ply, MeshFileFormat::kPly},
+                               std::pair{off, MeshFileFormat::kOff}}) {
+    Mesh mesh = load(bytes, format);
+    EXPECT_EQ(mesh.vertexCount(), 5u);
+    EXPECT_EQ(mesh.triangles, kThreeOnOneEdge);
+  }
+}
+
+TEST(MeshIo, objLoadsEveryVertexAndFaceAsWritten) {
+  // Texture coordinates and normals (which OpenMesh may use to split
+  // vertices), every corner form, negative indices, a quad and a pentagon,
+  // a duplicate face, a face with a repeated vertex, an unreferenced vertex,
+  // comments, CRLF, a line continuation and a material file that does not
+  // exist.
+  const std::string obj =
+      "# comment\r\n"
+      "mtllib missing.mtl\r\n"
+      "o thing\r\n"
+      "v 0 0 0\r\n"
+      "v 1 0 0\r\n"
+      "v 1 1 0 0.5 0.5 0.5\r\n"
+      "v 0 1 0\r\n"
+      "v 0.5 2 0\r\n"
+      "v 9 9 9\r\n"  // unreferenced
+      "vt 0 0\r\nvt 1 0\r\nvt 1 1\r\n"
+      "vn 0 0 1\r\n"
+      "usemtl none\r\n"
+      "s off\r\n"
+      "f 1/1/1 2/2/1 3/3/1\r\n"
+      "f 1//1 3//1 4//1\r\n"
+      "f 1/1 2/2 3/3 4/1\r\n"
+      "f -6 -5 -4 \\\r\n  -3 -2\r\n"
+      "f 1 2 3\r\n"
+      "f 1 2 1\r\n";
+  Mesh mesh = load(obj, MeshFileFormat::kObj);
+  ObjCounts counts = countObj(obj);
+  EXPECT_EQ(mesh.vertexCount(), counts.vertices);
+  EXPECT_EQ(mesh.vertexCount(), 6u);
+  const Triangles expected = {0, 1, 2,                     // f 1 2 3
+                              0, 2, 3,                     // f 1 3 4
+                              0, 1, 2, 0, 2, 3,            // quad
+                              0, 1, 2, 0, 2, 3, 0, 3, 4,  // pentagon, relative indices
+                              0, 1, 2,                     // duplicate
+                              0, 1, 0};                    // repeated vertex
+  EXPECT_EQ(mesh.triangles, expected);
+  expectSameBits({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0.5f, 2, 0, 9, 9, 9}, mesh.positions);
+}
+
+TEST(MeshIo, objTriangleCountIsTheFanTriangulationOfItsFaceLines) {
+  std::string obj;
+  for (int i = 0; i < 8; ++i) obj += "v " + std::to_string(i) + " " + std::to_string(i * i) + " 0.25\n";
+  obj += "f 1 2 3 4 5 6 7 8\nf 8 7 6\nf 1 2 3 4\n";
+  Mesh mesh = load(obj, MeshFileFormat::kObj);
+  ObjCounts counts = countObj(obj);
+  EXPECT_EQ(mesh.vertexCount(), counts.vertices);
+  EXPECT_EQ(mesh.triangleCount(), counts.triangles);
+  EXPECT_EQ(mesh.triangleCount(), 6u + 1u + 2u);
+}
+
+const char* kPlyVertexHeader =
+    "element vertex 6\nproperty float x\nproperty float y\nproperty float z\nproperty float confidence\n";
+
+TEST(MeshIo, plyAsciiLoadsEveryFaceAsWritten) {
+  const std::string ply = std::string("ply\nformat ascii 1.0\ncomment made by hand\n") + kPlyVertexHeader +
+                          "element face 5\nproperty list uchar int vertex_indices\nproperty uchar red\n"
+                          "end_header\n"
+                          "0 0 0 1\n1 0 0 1\n1 1 0 1\n0 1 0 1\n0.5 2 0 1\n-0 1e-3 -7.25 1\n"
+                          "3 0 1 2 255\n4 0 1 2 3 0\n5 0 1 2 3 4 7\n3 0 1 2 1\n3 2 2 1 0\n";
+  Mesh mesh = load(ply, MeshFileFormat::kPly);
+  EXPECT_EQ(mesh.vertexCount(), 6u);  // header count, vertex 5 unreferenced
+  const Triangles expected = {0, 1, 2, 0, 1, 2, 0, 2, 3, 0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 1, 2, 2, 2, 1};
+  EXPECT_EQ(mesh.triangles, expected);
+  expectSameBits({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0.5f, 2, 0, -0.0f, 1e-3f, -7.25f}, mesh.positions);
+}
+
+// A binary PLY with every kind of face, positions with awkward bits.
+const std::vector<float> kAwkwardPositions = {0.1f, -0.0f, 1e-45f, 3.14159274f, 1.0f / 3.0f, 123456.789f,
+                                              1e30f, -2.0f, std::numeric_limits<float>::min(),
+                                              std::numeric_limits<float>::max(), 0.0f, -1e-30f};
+
+std::string binaryPly(bool big_endian, const std::string& line_end) {
+  Bytes b;
+  b.text("ply" + line_end + "format " + (big_endian ? "binary_big_endian" : "binary_little_endian") + " 1.0" + line_end);
+  b.text("comment last line before end_header is a comment" + line_end);
+  b.text("element vertex 4" + line_end + "property float x" + line_end + "property float y" + line_end +
+         "property float z" + line_end);
+  b.text("element face 4" + line_end + "property list uchar int vertex_indices" + line_end);
+  b.text("comment trailing" + line_end + "end_header" + line_end);
+  auto put32 = [&](uint32_t v) {
+    if (big_endian) v = (v >> 24) | ((v >> 8) & 0xff00) | ((v << 8) & 0xff0000) | (v << 24);
+    b.u32(v);
+  };
+  for (float value : kAwkwardPositions) put32(floatBits(value));
+  const std::vector<std::vector<int32_t>> faces = {{0, 1, 2}, {0, 1, 2, 3}, {0, 1, 2}, {3, 3, 3}};
+  for (const auto& face : faces) {
+    b.u8(uint8_t(face.size()));
+    for (int32_t index : face) put32(uint32_t(index));
+  }
+  return b.data;
+}
+
+TEST(MeshIo, plyBinaryLoadsEveryFaceAsWrittenBitForBit) {
+  for (bool big_endian : {false, true}) {
+    for (std::string line_end : {"\n", "\r\n", "\r"}) {
+      SCOPED_TRACE(std::string(big_endian ? "big" : "little") + " endian, line end " +
+                   (line_end == "\n" ? "LF" : line_end == "\r" ? "CR" : "CRLF"));
+      Mesh mesh = load(binaryPly(big_endian, line_end), MeshFileFormat::kPly);
+      expectSameBits(kAwkwardPositions, mesh.positions);
+      const Triangles expected = {0, 1, 2, 0, 1, 2, 0, 2, 3, 0, 1, 2, 3, 3, 3};
+      EXPECT_EQ(mesh.triangles, expected);
+    }
+  }
+}
+
+TEST(MeshIo, plyKeepsVerticesListedAfterOtherElementsAndSkipsUnknownLists) {
+  // An unknown element with a list before the faces, int32 list counts and
+  // double positions: layouts OpenMesh misreads, read by our parser.
+  Bytes b;
+  b.text("ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
+         "property double z\nelement extra 2\nproperty list uint8 float values\nelement face 1\n"
+         "property list int32 uint32 vertex_indices\nend_header\n");
+  b.f64(0.5).f64(-0.0).f64(1e-300).f64(1).f64(2).f64(3).f64(0.1).f64(0.2).f64(0.3);
+  b.u8(2).f32(1).f32(2).u8(0);
+  b.i32(3).u32(2).u32(1).u32(0);
+  Mesh mesh = load(b.data, MeshFileFormat::kPly);
+  expectSameBits({0.5f, -0.0f, 0.0f, 1, 2, 3, 0.1f, 0.2f, 0.3f}, mesh.positions);
+  EXPECT_EQ(mesh.triangles, (Triangles{2, 1, 0}));
+}
+
+TEST(MeshIo, plyTristripsLoadAsTrianglesWithAlternatingWinding) {
+  // Strip 0 1 2 3 4 gives (0,1,2) (2,1,3) (2,3,4): every other triangle swaps
+  // its first two corners so that all keep the strip's orientation. -1 starts
+  // a new strip.
+  const Triangles expected = {0, 1, 2, 2, 1, 3, 2, 3, 4, 5, 6, 7};
+  const std::string ascii =
+      "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\n"
+      "element tristrips 1\nproperty list int int vertex_indices\nend_header\n"
+      "0 0 0\n0 1 0\n1 0 0\n1 1 0\n2 0 0\n5 5 5\n5 6 5\n6 5 5\n"
+      "9 0 1 2 3 4 -1 5 6 7\n";
+  EXPECT_EQ(load(ascii, MeshFileFormat::kPly).triangles, expected);
+
+  Bytes b;
+  b.text("ply\nformat binary_little_endian 1.0\nelement vertex 8\nproperty float x\nproperty float y\n"
+         "property float z\nelement tristrips 1\nproperty list int int vertex_indices\nend_header\n");
+  for (int i = 0; i < 24; ++i) b.f32(float(i));
+  b.i32(10);
+  for (int32_t index : {0, 1, 2, 3, 4, -1, 5, 6, 7, -1}) b.i32(index);
+  Mesh mesh = load(b.data, MeshFileFormat::kPly);
+  EXPECT_EQ(mesh.vertexCount(), 8u);
+  EXPECT_EQ(mesh.triangles, expected);
+}
+
+TEST(MeshIo, offLoadsEveryFaceAsWritten) {
+  // Faces over several lines, a quad, a duplicate face, a repeated vertex,
+  // an unreferenced vertex; counts on the keyword line or the next.
+  const std::string body =
+      "0 0 0\n1 0 0\n1 1 0\n0 1 0\n7 7 7\n"
+      "3 0 1 2\n4 0\n1\n2\n3\n3 0 1 2\n3 1 1 2\n";
+  const Triangles expected = {0, 1, 2, 0, 1, 2, 0, 2, 3, 0, 1, 2, 1, 1, 2};
+  for (std::string header : {"OFF\n5 4 0\n", "OFF 5 4 0\n", "OFF\r\n5 4 0\r\n", "# comment\nOFF\n# counts\n5 4 0\n"}) {
+    Mesh mesh = load(header + body, MeshFileFormat::kOff);
+    EXPECT_EQ(mesh.vertexCount(), 5u);  // header count
+    EXPECT_EQ(mesh.triangles, expected);
+  }
+}
+
+TEST(MeshIo, offSkipsColorsNormalsAndComments) {
+  // Geomview OFF allows a color after a face's indices with or without "C";
+  // OpenMesh reads face colors only after "COFF".
+  const std::string off =
+      "OFF\n4 2 0\n0 0 0\n1 0 0 # a comment\n0 1 0\n0 0 1\n"
+      "3 0 1 2 255 0 0\n# faces with colors\n3 0 1 3 0.5 0.5 0.5 1\n";
+  EXPECT_EQ(load(off, MeshFileFormat::kOff).triangles, (Triangles{0, 1, 2, 0, 1, 3}));
+  const std::string cnoff =
+      "CNOFF\n3 1 0\n0 0 0 0 0 1 255 0 0 255\n1 0 0 0 0 1 0 255 0 255\n0 1 0 0 0 1 0 0 255 255\n"
+      "3 2 1 0 1 1 1\n";
+  Mesh mesh = load(cnoff, MeshFileFormat::kOff);
+  expectSameBits({0, 0, 0, 1, 0, 0, 0, 1, 0}, mesh.positions);
+  EXPECT_EQ(mesh.triangles, (Triangles{2, 1, 0}));
+}
+
+// Binary STL of the given facets (9 floats each).
+std::string binaryStl(const std::vector<std::array<float, 9>>& facets) {
+  Bytes b;
+  b.text(std::string(80, ' ').replace(0, 5, "solid"));  // binary headers may start with "solid"
+  b.u32(uint32_t(facets.size()));
+  for (const auto& facet : facets) {
+    b.f32(0).f32(0).f32(1);
+    for (float value : facet) b.f32(value);
+    b.u16(0);
+  }
+  return b.data;
+}
+
+TEST(MeshIo, stlWeldsBitwiseEqualCornersOnly) {
+  const float one_and_a_bit = std::nextafter(1.0f, 2.0f);
+  const std::vector<std::array<float, 9>> facets = {
+      {0, 0, 0, 1, 0, 0, 0, 1, 0},
+      {1, 0, 0, 0, 0, 0, 0, 0, 1},               // shares two corners with facet 0
+      {one_and_a_bit, 0, 0, -0.0f, 0, 0, 0, 1, 0},  // last bit / sign of zero differ: new vertices
+      {0, 0, 0, 0, 0, 0, 1, 0, 0}};              // degenerate facet: kept
+  Mesh mesh = load(binaryStl(facets), MeshFileFormat::kStl);
+  EXPECT_EQ(mesh.triangleCount(), facets.size());
+  EXPECT_EQ(mesh.vertexCount(), 6u);
+  const Triangles expected = {0, 1, 2, 1, 0, 3, 4, 5, 2, 0, 0, 1};
+  EXPECT_EQ(mesh.triangles, expected);
+  expectSameBits({0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, one_and_a_bit, 0, 0, -0.0f, 0, 0}, mesh.positions);
+}
+
+TEST(MeshIo, stlAsciiWeldsEqualFloatsAcrossSolids) {
+  // "1", "1.0" and "1e0" are the same float; 1.00000012 is the next one.
+  const std::string stl =
+      "solid a\n"
+      "  facet normal 0 0 1\n    outer loop\n      vertex 0 0 0\n      vertex 1 0 0\n      vertex 0 1 0\n"
+      "    endloop\n  endfacet\n"
+      "  facet normal 0 0 1\n    outer loop\n      vertex 1.0 0 0\n      vertex 0 0 0\n      vertex 1.00000012 1 0\n"
+      "    endloop\n  endfacet\n"
+      "endsolid a\n"
+      "SOLID b\n"
+      "  FACET NORMAL 0 0 1\n    OUTER LOOP\n      VERTEX 1e0 0 0\n      VERTEX 0 1 0\n      VERTEX 0 0 0\n"
+      "    ENDLOOP\n  ENDFACET\n"
+      "ENDSOLID b\n";
+  Mesh mesh = load(stl, MeshFileFormat::kStl);
+  EXPECT_EQ(mesh.triangleCount(), 3u);  // facets in the file
+  EXPECT_EQ(mesh.vertexCount(), 4u);
+  EXPECT_EQ(mesh.triangles, (Triangles{0, 1, 2, 1, 0, 3, 1, 2, 0}));
+}
+
+Mesh awkwardMesh() {
+  Mesh mesh;
+  mesh.positions = kAwkwardPositions;
+  mesh.positions.insert(mesh.positions.end(), {7.0f, 8.0f, 9.0f, -1.5f, 2.5e-8f, 6.02e23f});
+  // Non-manifold edge 0-1, duplicate face, repeated vertex, vertex 5 unreferenced.
+  mesh.triangles = {0, 1, 2, 1, 0, 3, 0, 1, 4, 0, 1, 2, 2, 2, 3};
+  return mesh;
+}
+
+TEST(MeshIo, writeThenReadPreservesPositionsAndFacesExactly) {
+  const Mesh mesh = awkwardMesh();
+  for (MeshFileFormat format : {MeshFileFormat::kPly, MeshFileFormat::kObj, MeshFileFormat::kOff}) {
+    SCOPED_TRACE(int(format));
+    std::string bytes;
+    wfc::Status status = wfc::writeMesh(mesh, format, bytes);
+    ASSERT_TRUE(status.ok()) << status.message;
+    Mesh back = load(bytes, format);
+    expectSameBits(mesh.positions, back.positions);
+    EXPECT_EQ(back.triangles, mesh.triangles);
+  }
+}
+
+TEST(MeshIo, stlWriteThenReadPreservesFacesAsPositions) {
+  const Mesh mesh = awkwardMesh();
+  std::string bytes;
+  ASSERT_TRUE(wfc::writeMesh(mesh, MeshFileFormat::kStl, bytes).ok());
+  EXPECT_EQ(bytes.size(), 84 + 50 * mesh.triangleCount());
+  Mesh back = load(bytes, MeshFileFormat::kStl);
+  ASSERT_EQ(back.triangleCount(), mesh.triangleCount());
+  for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+    for (int c = 0; c < 3; ++c) {
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_EQ(floatBits(mesh.positions[3 * mesh.triangles[3 * t + c] + k]),
+                  floatBits(back.positions[3 * back.triangles[3 * t + c] + k]))
+            << "triangle " << t << " corner " << c;
+      }
+    }
+  }
+  EXPECT_EQ(back.vertexCount(), 5u);  // the unreferenced vertex has no facet
+}
+
+TEST(MeshIo, emptyMeshRoundTripsThroughPlyObjOff) {
+  for (MeshFileFormat format : {MeshFileFormat::kPly, MeshFileFormat::kObj, MeshFileFormat::kOff}) {
+    std::string bytes;
+    ASSERT_TRUE(wfc::writeMesh(Mesh(), format, bytes).ok());
+    Mesh back = load(bytes, format);
+    EXPECT_EQ(back.vertexCount(), 0u);
+    EXPECT_EQ(back.triangleCount(), 0u);
+  }
+}
+
+TEST(MeshIo, writeRejectsIndexOutOfRange) {
+  Mesh mesh;
+  mesh.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  mesh.triangles = {0, 1, 3};
+  std::string bytes;
+  EXPECT_EQ(wfc::writeMesh(mesh, MeshFileFormat::kPly, bytes).code, Error::kInvalidMesh);
+}
+
+TEST(MeshIo, loadingAndWritingPrintNothing) {
+  // OpenMesh warns about unknown PLY elements and logs every OBJ write.
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement material 1\nproperty uchar red\nelement vertex 3\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "5\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  testing::internal::CaptureStderr();
+  testing::internal::CaptureStdout();
+  Mesh mesh = load(ply, MeshFileFormat::kPly);
+  std::string bytes;
+  for (MeshFileFormat format : {MeshFileFormat::kPly, MeshFileFormat::kObj, MeshFileFormat::kOff, MeshFileFormat::kStl}) {
+    EXPECT_TRUE(wfc::writeMesh(mesh, format, bytes).ok());
+  }
+  std::string out = testing::internal::GetCapturedStdout();
+  std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(mesh.triangleCount(), 1u);
+  EXPECT_EQ(out, "");
+  EXPECT_EQ(err, "");
+}
+
+TEST(MeshIo, meshFileFormatFromPathIgnoresCase) {
+  MeshFileFormat format;
+  ASSERT_TRUE(wfc::meshFileFormatFromPath("a/b.PLY", format));
+  EXPECT_EQ(format, MeshFileFormat::kPly);
+  ASSERT_TRUE(wfc::meshFileFormatFromPath("x.Obj", format));
+  EXPECT_EQ(format, MeshFileFormat::kObj);
+  ASSERT_TRUE(wfc::meshFileFormatFromPath("x.off", format));
+  EXPECT_EQ(format, MeshFileFormat::kOff);
+  ASSERT_TRUE(wfc::meshFileFormatFromPath("x.sTl", format));
+  EXPECT_EQ(format, MeshFileFormat::kStl);
+  EXPECT_FALSE(wfc::meshFileFormatFromPath("x.wfc", format));
+  EXPECT_FALSE(wfc::meshFileFormatFromPath("ply", format));
+  EXPECT_FALSE(wfc::meshFileFormatFromPath("dir.ply/file", format));
+}
+
+// A fresh directory for files this test writes.
+class MeshIoFiles : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("wfc_mesh_io_test_" + std::to_string(::getpid()) + "_" +
+            testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string write(const std::string& file, const std::string& bytes) {
+    std::string path = (dir_ / file).string();
+    std::ofstream(path, std::ios::binary) << bytes;
+    return path;
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(MeshIoFiles, readMeshFileReadsWhatWriteMeshWrote) {
+  const Mesh mesh = awkwardMesh();
+  std::string bytes;
+  ASSERT_TRUE(wfc::writeMesh(mesh, MeshFileFormat::kPly, bytes).ok());
+  Mesh back;
+  wfc::Status status = wfc::readMeshFile(write("mesh.PLY", bytes), back);
+  ASSERT_TRUE(status.ok()) << status.message;
+  expectSameBits(mesh.positions, back.positions);
+  EXPECT_EQ(back.triangles, mesh.triangles);
+}
+
+TEST_F(MeshIoFiles, readMeshFileReportsMissingFileAsIoError) {
+  Mesh mesh;
+  std::string path = (dir_ / "missing.obj").string();
+  wfc::Status status = wfc::readMeshFile(path, mesh);
+  EXPECT_EQ(status.code, Error::kIoError);
+  EXPECT_NE(status.message.find(path), std::string::npos);
+}
+
+TEST_F(MeshIoFiles, readMeshFileRejectsUnknownExtension) {
+  Mesh mesh;
+  wfc::Status status = wfc::readMeshFile(write("mesh.xyz", "v 0 0 0\n"), mesh);
+  EXPECT_EQ(status.code, Error::kUnsupportedFileFormat);
+  EXPECT_NE(status.message.find("mesh.xyz"), std::string::npos);
+}
+
+TEST_F(MeshIoFiles, readMeshFileRejectsEmptyFile) {
+  for (const char* file : {"empty.ply", "empty.obj", "empty.off", "empty.stl"}) {
+    Mesh mesh;
+    wfc::Status status = wfc::readMeshFile(write(file, ""), mesh);
+    EXPECT_EQ(status.code, Error::kMalformedFile) << file;
+    EXPECT_NE(status.message.find(file), std::string::npos);
+  }
+}
+
+TEST(MeshIo, plyHeaderDeclaringBillionVerticesIsMalformed) {
+  std::string ply =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\n"
+      "property float z\nend_header\n";
+  ply.resize(200, '\0');
+  EXPECT_EQ(loadError(ply, MeshFileFormat::kPly), Error::kMalformedFile);
+  std::string ascii = "ply\nformat ascii 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\n"
+                      "property float z\nelement face 1000000000\nproperty list uchar int vertex_indices\n"
+                      "end_header\n0 0 0\n";
+  EXPECT_EQ(loadError(ascii, MeshFileFormat::kPly), Error::kMalformedFile);
+}
+
+TEST(MeshIo, truncatedBinaryPlyIsMalformedAtEveryLength) {
+  const std::string ply = binaryPly(false, "\n");
+  for (size_t size = 0; size < ply.size(); ++size) {
+    EXPECT_EQ(loadError(ply.substr(0, size), MeshFileFormat::kPly), Error::kMalformedFile) << "size " << size;
+  }
+}
+
+TEST(MeshIo, plyWithBytesAfterTheLastElementIsMalformed) {
+  EXPECT_EQ(loadError(binaryPly(false, "\n") + '\0', MeshFileFormat::kPly), Error::kMalformedFile);
+}
+
+TEST(MeshIo, plyHeaderWithoutEndHeaderIsMalformed) {
+  // OpenMesh 9 loops forever on this one.
+  EXPECT_EQ(loadError("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n", MeshFileFormat::kPly),
+            Error::kMalformedFile);
+}
+
+TEST(MeshIo, truncatedBinaryStlIsMalformedAtEveryLength) {
+  const std::string stl = binaryStl({{0, 0, 0, 1, 0, 0, 0, 1, 0}, {1, 0, 0, 0, 0, 0, 0, 0, 1}});
+  for (size_t size = 0; size < stl.size(); ++size) {
+    EXPECT_EQ(loadError(stl.substr(0, size), MeshFileFormat::kStl), Error::kMalformedFile) << "size " << size;
+  }
+  EXPECT_EQ(loadError(stl + "x", MeshFileFormat::kStl), Error::kMalformedFile);
+}
+
+TEST(MeshIo, objFaceIndexOutOfRangeIsInvalidMesh) {
+  const std::string vertices = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  EXPECT_EQ(loadError(vertices + "f 1 2 4\n", MeshFileFormat::kObj), Error::kInvalidMesh);
+  EXPECT_EQ(loadError(vertices + "f 0 1 2\n", MeshFileFormat::kObj), Error::kInvalidMesh);
+  EXPECT_EQ(loadError(vertices + "f -4 1 2\n", MeshFileFormat::kObj), Error::kInvalidMesh);
+  EXPECT_EQ(loadError("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n" +
+                          std::string("0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"),
+                      MeshFileFormat::kPly),
+            Error::kInvalidMesh);
+  EXPECT_EQ(loadError("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 -1\n", MeshFileFormat::kOff), Error::kInvalidMesh);
+}
+
+TEST(MeshIo, objFaceWithTwoVerticesIsInvalidMesh) {
+  EXPECT_EQ(loadError("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n", MeshFileFormat::kObj), Error::kInvalidMesh);
+  EXPECT_EQ(loadError("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", MeshFileFormat::kOff), Error::kInvalidMesh);
+}
+
+TEST(MeshIo, nanCoordinateIsInvalidMesh) {
+  EXPECT_EQ(loadError("v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", MeshFileFormat::kObj), Error::kInvalidMesh);
+  EXPECT_EQ(loadError("OFF\n1 0 0\n0 NaN 0\n", MeshFileFormat::kOff), Error::kInvalidMesh);
+  EXPECT_EQ(loadError("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                      "property float z\nend_header\n0 0 nan\n",
+                      MeshFileFormat::kPly),
+            Error::kInvalidMesh);
+  Bytes ply;
+  ply.text("ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+           "property float z\nend_header\n");
+  ply.f32(0).f32(std::numeric_limits<float>::quiet_NaN()).f32(0);
+  EXPECT_EQ(loadError(ply.data, MeshFileFormat::kPly), Error::kInvalidMesh);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(loadError(binaryStl({{0, 0, 0, 1, nan, 0, 0, 1, 0}}), MeshFileFormat::kStl), Error::kInvalidMesh);
+}
+
+TEST(MeshIo, infiniteCoordinateIsInvalidMesh) {
+  EXPECT_EQ(loadError("v inf 0 0\n", MeshFileFormat::kObj), Error::kInvalidMesh);
+  EXPECT_EQ(loadError("v 0 -infinity 0\n", MeshFileFormat::kObj), Error::kInvalidMesh);
+  EXPECT_EQ(loadError("v 0 0 1e39\n", MeshFileFormat::kObj), Error::kInvalidMesh);  // overflows float
+  EXPECT_EQ(loadError("solid s\nfacet normal 0 0 0\nouter loop\nvertex 0 0 inf\nvertex 1 0 0\nvertex 0 1 0\n"
+                      "endloop\nendfacet\nendsolid s\n",
+                      MeshFileFormat::kStl),
+            Error::kInvalidMesh);
+  const float inf = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(loadError(binaryStl({{0, 0, 0, 1, 0, -inf, 0, 1, 0}}), MeshFileFormat::kStl), Error::kInvalidMesh);
+}
+
+TEST(MeshIo, offLyingHeaderIsMalformed) {
+  const std::string body = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n";
+  EXPECT_EQ(loadError("OFF\n4 3 0\n" + body, MeshFileFormat::kOff), Error::kMalformedFile);  // more faces
+  EXPECT_EQ(loadError("OFF\n4 1 0\n" + body, MeshFileFormat::kOff), Error::kMalformedFile);  // fewer faces
+  EXPECT_EQ(loadError("OFF\n3 2 0\n" + body, MeshFileFormat::kOff), Error::kMalformedFile);  // fewer vertices
+  EXPECT_EQ(loadError("OFF\n1000000000 1000000000 0\n" + body, MeshFileFormat::kOff), Error::kMalformedFile);
+  EXPECT_EQ(loadError("OFF\n4 two 0\n" + body, MeshFileFormat::kOff), Error::kMalformedFile);
+}
+
+TEST(MeshIo, garbageIsMalformed) {
+  EXPECT_EQ(loadError("v 0 0\n", MeshFileFormat::kObj), Error::kMalformedFile);
+  EXPECT_EQ(loadError("v 0 zero 0\n", MeshFileFormat::kObj), Error::kMalformedFile);
+  EXPECT_EQ(loadError("v 0 0 0\nf 1 a 1\n", MeshFileFormat::kObj), Error::kMalformedFile);
+  EXPECT_EQ(loadError("not a ply\n", MeshFileFormat::kPly), Error::kMalformedFile);
+  EXPECT_EQ(loadError("NOT OFF\n", MeshFileFormat::kOff), Error::kMalformedFile);
+  EXPECT_EQ(loadError("solid s\nfacet normal 0 0 0\nouter loop\nvertex 0 0 0\n", MeshFileFormat::kStl),
+            Error::kMalformedFile);
+}
+
+}  // namespace

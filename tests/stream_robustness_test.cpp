@@ -1,0 +1,177 @@
+// The decoder against damaged and hostile streams (format-spec section 13):
+// each kind of damage gets its own error, and no damage crashes the decoder or
+// makes it return a mesh that breaks the rules. Run under ASan/UBSan
+// (-DWFC_SANITIZE=ON) these also check memory safety: every prefix is copied
+// into its own exact-size heap buffer so an over-read is caught.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <memory>
+#include <vector>
+
+#include "crc32.h"
+#include "wfc/default_mesh.h"
+#include "wfc/wfc.h"
+
+namespace {
+
+using wfc::Error;
+
+std::vector<uint8_t> encodeOrDie(const wfc::Mesh& mesh, const wfc::EncodeOptions& options = {}) {
+  std::vector<uint8_t> stream;
+  wfc::Status st = wfc::encode(mesh, options, stream);
+  EXPECT_TRUE(st.ok()) << st.message;
+  return stream;
+}
+
+// A small mesh with every stream in use: a non-manifold book of three
+// triangles (corrections), a flipped face (winding), a repeated-vertex face
+// (explicit correction), an isolated vertex.
+wfc::Mesh awkwardMesh() {
+  wfc::Mesh m;
+  m.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, -1, 0.5f, 2, 2, 2, 1, 1, 1};
+  m.triangles = {0, 1, 2, 1, 0, 3, 0, 1, 4, 2, 1, 3, 5, 5, 6};
+  return m;
+}
+
+Error decodeCopy(const uint8_t* data, size_t size, wfc::Mesh& out) {
+  // Exact-size allocation: reading one byte past the end is an ASan error.
+  std::unique_ptr<uint8_t[]> copy(new uint8_t[size ? size : 1]);
+  if (size) std::memcpy(copy.get(), data, size);
+  return wfc::decode(copy.get(), size, wfc::DecodeLimits{}, out).code;
+}
+
+void expectValidMesh(const wfc::Mesh& m) {
+  ASSERT_EQ(m.positions.size() % 3, 0u);
+  ASSERT_EQ(m.triangles.size() % 3, 0u);
+  for (uint32_t v : m.triangles) ASSERT_LT(v, m.vertexCount());
+}
+
+// Rewrites header byte `offset` and fixes the header checksum, so the check
+// under test is the one that fires, not the checksum.
+std::vector<uint8_t> withHeaderByte(std::vector<uint8_t> s, size_t offset, uint8_t value) {
+  s[offset] = value;
+  uint32_t crc = wfc::crc32(s.data(), 104);
+  for (int i = 0; i < 4; ++i) s[104 + i] = uint8_t(crc >> (8 * i));
+  return s;
+}
+
+TEST(StreamRobustness, everyPrefixIsRejectedAsTruncated) {
+  for (const wfc::Mesh& mesh : {awkwardMesh(), wfc::defaultMesh(24, 6)}) {
+    std::vector<uint8_t> s = encodeOrDie(mesh);
+    for (size_t n = 0; n < s.size(); ++n) {
+      wfc::Mesh out;
+      Error e = decodeCopy(s.data(), n, out);
+      // Shorter than the magic number: not recognisably a wfc stream.
+      if (n < 4) EXPECT_EQ(e, Error::kBadMagic) << "prefix " << n;
+      else EXPECT_EQ(e, Error::kTruncated) << "prefix " << n;
+      EXPECT_EQ(out.vertexCount(), 0u);
+    }
+    wfc::Mesh out;
+    EXPECT_EQ(decodeCopy(s.data(), s.size(), out), Error::kOk);
+  }
+}
+
+TEST(StreamRobustness, everyBitFlipGivesAnErrorOrAValidMesh) {
+  std::vector<uint8_t> s = encodeOrDie(awkwardMesh());
+  size_t decoded_ok = 0;
+  for (size_t bit = 0; bit < 8 * s.size(); ++bit) {
+    std::vector<uint8_t> damaged = s;
+    damaged[bit / 8] ^= uint8_t(1u << (bit % 8));
+    wfc::Mesh out;
+    Error e = decodeCopy(damaged.data(), damaged.size(), out);
+    if (e == Error::kOk) {
+      ++decoded_ok;
+      expectValidMesh(out);
+    } else {
+      EXPECT_EQ(out.vertexCount(), 0u);
+    }
+  }
+  // Every byte is covered by a CRC-32, which catches all single-bit errors.
+  EXPECT_EQ(decoded_ok, 0u);
+}
+
+TEST(StreamRobustness, decodeRejectsTrailingBytes) {
+  std::vector<uint8_t> s = encodeOrDie(awkwardMesh());
+  s.push_back(0);
+  wfc::Mesh out;
+  EXPECT_EQ(decodeCopy(s.data(), s.size(), out), Error::kTrailingBytes);
+}
+
+TEST(StreamRobustness, decodeRejectsBadMagic) {
+  std::vector<uint8_t> s = encodeOrDie(awkwardMesh());
+  s[0] = 'X';
+  wfc::Mesh out;
+  EXPECT_EQ(decodeCopy(s.data(), s.size(), out), Error::kBadMagic);
+}
+
+TEST(StreamRobustness, decodeRejectsUnknownVersion) {
+  std::vector<uint8_t> s = withHeaderByte(encodeOrDie(awkwardMesh()), 4, 2);
+  wfc::Mesh out;
+  EXPECT_EQ(decodeCopy(s.data(), s.size(), out), Error::kUnsupportedVersion);
+}
+
+TEST(StreamRobustness, decodeRejectsReservedFlagBits) {
+  std::vector<uint8_t> base = encodeOrDie(awkwardMesh());
+  for (int bit = 3; bit < 8; ++bit) {
+    std::vector<uint8_t> s = withHeaderByte(base, 5, uint8_t(base[5] | (1u << bit)));
+    wfc::Mesh out;
+    EXPECT_EQ(decodeCopy(s.data(), s.size(), out), Error::kReservedBitsSet) << "bit " << bit;
+  }
+}
+
+TEST(StreamRobustness, decodeRejectsHeaderChecksumMismatch) {
+  std::vector<uint8_t> s = encodeOrDie(awkwardMesh());
+  s[8] ^= 1;  // vertex_count, without fixing the checksum
+  wfc::Mesh out;
+  EXPECT_EQ(decodeCopy(s.data(), s.size(), out), Error::kChecksumMismatch);
+}
+
+TEST(StreamRobustness, decodeRejectsStreamChecksumMismatch) {
+  std::vector<uint8_t> s = encodeOrDie(awkwardMesh());
+  s.back() ^= 0x80;  // inside the last stream
+  wfc::Mesh out;
+  EXPECT_EQ(decodeCopy(s.data(), s.size(), out), Error::kChecksumMismatch);
+}
+
+TEST(StreamRobustness, decodeRejectsCountsAboveCallerLimits) {
+  std::vector<uint8_t> s = encodeOrDie(wfc::defaultMesh(24, 6));
+  wfc::DecodeLimits limits;
+  limits.max_vertices = 24 * 6 - 1;
+  wfc::Mesh out;
+  EXPECT_EQ(wfc::decode(s.data(), s.size(), limits, out).code, Error::kLimitExceeded);
+  limits = wfc::DecodeLimits{};
+  limits.max_candidates = 10;
+  EXPECT_EQ(wfc::decode(s.data(), s.size(), limits, out).code, Error::kLimitExceeded);
+}
+
+TEST(StreamRobustness, decodeRejectsACountTheStreamCannotHold) {
+  // vertex_count raised with a valid header checksum: the vertex stream is
+  // too short for it, which must be found before allocating.
+  std::vector<uint8_t> base = encodeOrDie(awkwardMesh());
+  std::vector<uint8_t> s = withHeaderByte(base, 11, 0x7f);  // vertex_count ~ 2^31
+  wfc::DecodeLimits limits;
+  limits.max_vertices = uint64_t(1) << 32;
+  wfc::Mesh out;
+  EXPECT_EQ(wfc::decode(s.data(), s.size(), limits, out).code, Error::kCorruptStream);
+}
+
+TEST(StreamRobustness, readInfoReadsOnlyTheHeader) {
+  std::vector<uint8_t> s = encodeOrDie(awkwardMesh());
+  s.back() ^= 0x80;  // a damaged stream body does not concern readInfo
+  wfc::StreamInfo info;
+  ASSERT_TRUE(wfc::readInfo(s.data(), s.size(), info).ok());
+  EXPECT_EQ(info.vertex_count, 7u);
+  EXPECT_EQ(info.triangle_count, 5u);
+}
+
+TEST(StreamRobustness, errorNamesAreStable) {
+  EXPECT_STREQ(wfc::errorName(Error::kOk), "ok");
+  EXPECT_STREQ(wfc::errorName(Error::kTruncated), "truncated");
+  EXPECT_STREQ(wfc::errorName(Error::kChecksumMismatch), "checksum_mismatch");
+  EXPECT_STREQ(wfc::errorName(Error::kMalformedFile), "malformed_file");
+  EXPECT_EQ(int(Error::kCorruptStream), 9);
+  EXPECT_EQ(int(Error::kMalformedFile), 15);
+}
+
+}  // namespace
