@@ -11,6 +11,8 @@ add_library(wfc_codec STATIC
   src/triangle_enumeration.cpp
   src/reconstruction.cpp
   src/reconstruction_paper.cpp
+  src/reconstruction_propagate.cpp
+  src/decision_codec.cpp
   src/face_model.cpp
   src/corrections.cpp
   src/winding.cpp
@@ -27,7 +29,9 @@ add_library(wfc_codec STATIC
 set_target_properties(wfc_codec PROPERTIES OUTPUT_NAME wfc)
 target_include_directories(wfc_codec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_options(wfc_codec PRIVATE -Wall -Wextra)
+# -ffp-contract=off: dequantization is two roundings (format-spec 4); a fused
+# multiply-add would decode other floats on FMA targets.
+target_compile_options(wfc_codec PRIVATE -Wall -Wextra -ffp-contract=off)
 # zstd and OpenMesh stay private: the public headers name none of their types.
 target_link_libraries(wfc_codec PRIVATE zstd::libzstd_shared OpenMeshCore)
 

@@ -26,12 +26,17 @@ struct CodecConfig {
   int bits;
   bool lossless;
   bool keep_order;
+  wfc::Reconstruction reconstruction;
 };
 
+constexpr wfc::Reconstruction kPropagate = wfc::Reconstruction::kPropagate;
+constexpr wfc::Reconstruction kPaper = wfc::Reconstruction::kPaper;
 const CodecConfig kConfigs[] = {
-    {"q14", 14, false, false},          {"q14_keep_order", 14, false, true},
-    {"q11", 11, false, false},          {"q11_keep_order", 11, false, true},
-    {"lossless", 14, true, false},      {"lossless_keep_order", 14, true, true},
+    {"q14", 14, false, false, kPropagate},          {"q14_keep_order", 14, false, true, kPropagate},
+    {"q11", 11, false, false, kPropagate},          {"q11_keep_order", 11, false, true, kPropagate},
+    {"lossless", 14, true, false, kPropagate},      {"lossless_keep_order", 14, true, true, kPropagate},
+    {"q14_paper", 14, false, false, kPaper},        {"q14_keep_order_paper", 14, false, true, kPaper},
+    {"lossless_paper", 14, true, false, kPaper},    {"lossless_keep_order_paper", 14, true, true, kPaper},
 };
 constexpr size_t kConfigCount = sizeof(kConfigs) / sizeof(kConfigs[0]);
 
@@ -40,6 +45,7 @@ wfc::EncodeOptions optionsFor(const CodecConfig& config) {
   options.quantization_bits = config.bits;
   options.lossless_positions = config.lossless;
   options.keep_order = config.keep_order;
+  options.reconstruction = config.reconstruction;
   return options;
 }
 
@@ -161,7 +167,7 @@ TEST_P(MeshRoundTrip, streamHeaderDescribesMesh) {
   EXPECT_EQ(info.triangle_count, mesh.triangleCount());
   EXPECT_EQ(info.keep_order, config.keep_order);
   EXPECT_EQ(info.lossless_positions, config.lossless);
-  EXPECT_EQ(info.reconstruction, wfc::Reconstruction::kPaper);
+  EXPECT_EQ(info.reconstruction, config.reconstruction);
   if (!config.lossless) {
     EXPECT_EQ(info.quantization_bits, config.bits);
   }
@@ -216,16 +222,17 @@ TEST_P(MeshRoundTrip, reencodingDecodedMeshGivesSameBytes) {
 TEST_P(MeshRoundTrip, analyzeAgreesWithEncodeReport) {
   const NamedMesh& named = meshOf(GetParam());
   const wfc::Mesh& mesh = named.mesh;
-  Encoded encoded = encodeMesh(mesh, optionsFor(configOf(GetParam())));
+  const wfc::EncodeOptions options = optionsFor(configOf(GetParam()));
+  Encoded encoded = encodeMesh(mesh, options);
   ASSERT_TRUE(encoded.status.ok()) << statusText(encoded.status);
   wfc::EncodeReport analyzed;
-  wfc::Status status = wfc::analyze(mesh, wfc::Reconstruction::kPaper, analyzed);
+  wfc::Status status = wfc::analyze(mesh, options, analyzed);
   ASSERT_TRUE(status.ok()) << statusText(status);
 
-  // Reconstruction sees only the edge graph, so neither positions nor the
-  // vertex order the encoder chose may change what it needs.
+  // analyze() is the encoder without the bytes: the same counts.
   const wfc::EncodeReport& report = encoded.report;
   EXPECT_EQ(analyzed.candidate_triangles, report.candidate_triangles);
+  EXPECT_EQ(analyzed.decisions, report.decisions);
   for (int stage = 0; stage < 4; ++stage) {
     EXPECT_EQ(analyzed.accepted_per_stage[stage], report.accepted_per_stage[stage]) << "stage " << stage + 1;
   }
@@ -664,16 +671,16 @@ TEST(PaperClaims, paperFig9ReconstructsWithoutCorrections) {
   // tetrahedra of Fig. 9 / Tables 1-2 from its edges alone.
   const wfc::Mesh& mesh = testMesh("paper_fig9").mesh;
   wfc::EncodeReport analyzed;
-  wfc::Status status = wfc::analyze(mesh, wfc::Reconstruction::kPaper, analyzed);
+  wfc::Status status = wfc::analyze(mesh, optionsFor(configNamed("q14_paper")), analyzed);
   ASSERT_TRUE(status.ok()) << statusText(status);
   EXPECT_EQ(analyzed.candidate_triangles, 7u);  // 6 faces + the glued face 234
   EXPECT_EQ(corrections(analyzed), 0u) << "removed " << analyzed.removed << ", added "
                                        << analyzed.added_from_candidates << " + " << analyzed.added_explicit;
   wfc::EncodeReport report;
   wfc::Mesh decoded;
-  ASSERT_TRUE(roundTrip(mesh, optionsFor(configNamed("q14")), decoded, &report));
+  ASSERT_TRUE(roundTrip(mesh, optionsFor(configNamed("q14_paper")), decoded, &report));
   EXPECT_EQ(corrections(report), 0u);
-  EXPECT_TRUE(sameMesh(configNamed("q14"), mesh, decoded));
+  EXPECT_TRUE(sameMesh(configNamed("q14_paper"), mesh, decoded));
 }
 
 TEST(PaperClaims, closedIcosphereReconstructsWithoutCorrections) {
@@ -683,7 +690,7 @@ TEST(PaperClaims, closedIcosphereReconstructsWithoutCorrections) {
     SCOPED_TRACE(name);
     const wfc::Mesh& mesh = testMesh(name).mesh;
     wfc::EncodeReport report;
-    wfc::Status status = wfc::analyze(mesh, wfc::Reconstruction::kPaper, report);
+    wfc::Status status = wfc::analyze(mesh, optionsFor(configNamed("q14_paper")), report);
     ASSERT_TRUE(status.ok()) << statusText(status);
     EXPECT_EQ(report.candidate_triangles, mesh.triangleCount());
     EXPECT_EQ(report.accepted_per_stage[0], mesh.triangleCount());
@@ -692,15 +699,18 @@ TEST(PaperClaims, closedIcosphereReconstructsWithoutCorrections) {
 }
 
 TEST(PaperClaims, csaszarTorusNeedsCorrectionsYetRoundTrips) {
-  // K7: every edge is in five 3-cycles; the stages cannot pick the 14 faces
-  // out of 35 candidates without help.
+  // K7: every edge is in five 3-cycles; no reconstruction can pick the 14
+  // faces out of 35 candidates from the graph alone (its automorphisms move
+  // the torus to other tori on the same K7): the stream must say something,
+  // corrections under the paper's stages, decisions or corrections otherwise.
   const wfc::Mesh& mesh = testMesh("csaszar_torus").mesh;
-  for (const char* name : {"q14", "q14_keep_order", "lossless"}) {
+  for (const char* name : {"q14", "q14_keep_order", "lossless", "q14_paper", "lossless_paper"}) {
     SCOPED_TRACE(name);
     wfc::EncodeReport report;
     wfc::Mesh decoded;
     ASSERT_TRUE(roundTrip(mesh, optionsFor(configNamed(name)), decoded, &report));
-    EXPECT_GT(corrections(report), 0u);
+    EXPECT_GT(corrections(report) + report.decisions, 0u);
+    if (configNamed(name).reconstruction == kPaper) EXPECT_GT(corrections(report), 0u);
     EXPECT_EQ(report.candidate_triangles, 35u);
     EXPECT_TRUE(sameMesh(configNamed(name), mesh, decoded));
   }

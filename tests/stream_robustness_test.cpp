@@ -17,6 +17,9 @@ namespace {
 
 using wfc::Error;
 
+// Format version 2: 44 fixed bytes, six 12-byte stream entries, a checksum.
+constexpr size_t kHeaderBytes = 120;
+
 std::vector<uint8_t> encodeOrDie(const wfc::Mesh& mesh, const wfc::EncodeOptions& options = {}) {
   std::vector<uint8_t> stream;
   wfc::Status st = wfc::encode(mesh, options, stream);
@@ -51,8 +54,8 @@ void expectValidMesh(const wfc::Mesh& m) {
 // under test is the one that fires, not the checksum.
 std::vector<uint8_t> withHeaderByte(std::vector<uint8_t> s, size_t offset, uint8_t value) {
   s[offset] = value;
-  uint32_t crc = wfc::crc32(s.data(), 104);
-  for (int i = 0; i < 4; ++i) s[104 + i] = uint8_t(crc >> (8 * i));
+  uint32_t crc = wfc::crc32(s.data(), kHeaderBytes - 4);
+  for (int i = 0; i < 4; ++i) s[kHeaderBytes - 4 + i] = uint8_t(crc >> (8 * i));
   return s;
 }
 
@@ -62,9 +65,7 @@ TEST(StreamRobustness, everyPrefixIsRejectedAsTruncated) {
     for (size_t n = 0; n < s.size(); ++n) {
       wfc::Mesh out;
       Error e = decodeCopy(s.data(), n, out);
-      // Shorter than the magic number: not recognisably a wfc stream.
-      if (n < 4) EXPECT_EQ(e, Error::kBadMagic) << "prefix " << n;
-      else EXPECT_EQ(e, Error::kTruncated) << "prefix " << n;
+      EXPECT_EQ(e, Error::kTruncated) << "prefix " << n;
       EXPECT_EQ(out.vertexCount(), 0u);
     }
     wfc::Mesh out;
@@ -106,7 +107,7 @@ TEST(StreamRobustness, decodeRejectsBadMagic) {
 }
 
 TEST(StreamRobustness, decodeRejectsUnknownVersion) {
-  std::vector<uint8_t> s = withHeaderByte(encodeOrDie(awkwardMesh()), 4, 2);
+  std::vector<uint8_t> s = withHeaderByte(encodeOrDie(awkwardMesh()), 4, 3);
   wfc::Mesh out;
   EXPECT_EQ(decodeCopy(s.data(), s.size(), out), Error::kUnsupportedVersion);
 }

@@ -28,10 +28,10 @@ const char* kUsage =
     "\n"
     "commands:\n"
     "  encode -i IN -o OUT.wfc [-q BITS] [--level N] [--keep-order] [--lossless]\n"
-    "         [--grid X,Y,Z,STEP] [--reconstruct=paper] [--format EXT] [--quiet]\n"
+    "         [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper] [--format EXT] [--quiet]\n"
     "  decode -i IN.wfc -o OUT [--format EXT]\n"
     "  info   -i IN.wfc [--json]\n"
-    "  check  -i IN [--reconstruct=paper] [--format EXT] [--json]\n"
+    "  check  -i IN [-q BITS | --lossless] [--reconstruct=propagate|paper] [--format EXT] [--json]\n"
     "  demo   [-q BITS] [--level N]     encode and decode the built-in default mesh\n"
     "  compare -i ORIGINAL -d DECODED [-q BITS | --lossless | --grid X,Y,Z,STEP] [--keep-order]\n"
     "\n"
@@ -50,7 +50,8 @@ const std::map<std::string, std::string> kCommandHelp = {
      "                      that chunks of one model share a grid\n"
      "  --level N           compression effort 0..10 (default 7), like Draco's -cl\n"
      "  --keep-order        keep vertex order, face order and first corners\n"
-     "  --reconstruct=M     face reconstruction: paper (default)\n"
+     "  --reconstruct=M     face reconstruction: propagate (default) or paper (Skala's\n"
+     "                      stages 1-4, as in the seed paper)\n"
      "  --format EXT        input format when reading stdin: ply, obj, off, stl\n"
      "  --quiet             print nothing on success\n"
      "The summary goes to stderr, so that -o - can be piped.\n"},
@@ -65,11 +66,13 @@ const std::map<std::string, std::string> kCommandHelp = {
      "vertex per stream, and the number of correction triangles (JSON key\n"
      "\"corrections\"). Reads the header only.\n"},
     {"check",
-     "usage: wfc check -i IN [--reconstruct=paper] [--format EXT] [--json]\n"
+     "usage: wfc check -i IN [-q BITS | --lossless] [--reconstruct=propagate|paper] [--format EXT] [--json]\n"
      "Does this mesh's wire-frame determine its faces? Runs the decoder's\n"
      "reconstruction on the mesh's edge graph and reports candidates (3-cycles),\n"
      "the triangles each stage accepted, and the corrections an encoder needs\n"
-     "(JSON key \"corrections\"). Exit code 0 whether or not corrections are needed.\n"},
+     "(JSON key \"corrections\") and the decision bits the default reconstruction\n"
+     "asks for. -q/--lossless as for encode (the default reconstruction's counts\n"
+     "depend on the vertex order, hence on the grid). Exit code 0 either way.\n"},
     {"compare",
      "usage: wfc compare -i ORIGINAL -d DECODED [-q BITS | --lossless | --grid X,Y,Z,STEP] [--keep-order]\n"
      "Is DECODED (a mesh file written by wfc decode) exactly ORIGINAL as encoded with\n"
@@ -153,16 +156,16 @@ bool parseInt(const std::string& s, int lo, int hi, int& out) {
 }
 
 bool parseReconstruction(const std::string& s, Reconstruction& r) {
-  if (s == "paper") {
-    r = Reconstruction::kPaper;
-    return true;
-  }
-  return false;
+  if (s == "paper") r = Reconstruction::kPaper;
+  else if (s == "propagate") r = Reconstruction::kPropagate;
+  else return false;
+  return true;
 }
 
 const char* reconstructionName(Reconstruction r) {
   switch (r) {
     case Reconstruction::kPaper: return "paper";
+    case Reconstruction::kPropagate: return "propagate";
   }
   return "unknown";
 }
@@ -236,7 +239,7 @@ bool parseEncodeOptions(const Args& args, EncodeOptions& options, std::string& w
     return false;
   }
   if (args.has("--reconstruct") && !parseReconstruction(args.get("--reconstruct"), options.reconstruction)) {
-    why = "--reconstruct takes: paper";
+    why = "--reconstruct takes: propagate, paper";
     return false;
   }
   options.keep_order = args.flag("--keep-order");
@@ -348,48 +351,59 @@ int runInfo(int argc, char** argv) {
 }
 
 int runCheck(int argc, char** argv) {
-  Args args = parseArgs(argc, argv, 2, {"-i", "--reconstruct", "--format"}, {"--json"});
+  Args args = parseArgs(argc, argv, 2, {"-i", "-q", "--grid", "--reconstruct", "--format"}, {"--json", "--lossless"});
   if (!args.error.empty()) return usageError("check", args.error);
   if (!args.has("-i")) return usageError("check", "check needs -i");
-  Reconstruction method = Reconstruction::kPaper;
-  if (args.has("--reconstruct") && !parseReconstruction(args.get("--reconstruct"), method))
-    return usageError("check", "--reconstruct takes: paper");
+  EncodeOptions options;
+  std::string why;
+  if (!parseEncodeOptions(args, options, why)) return usageError("check", why);
+  const Reconstruction method = options.reconstruction;
   Mesh mesh;
   Status st = loadMesh(args.get("-i"), args, mesh);
   if (!st.ok()) return fail(st);
   EncodeReport r;
-  st = analyze(mesh, method, r);
+  st = analyze(mesh, options, r);
   if (!st.ok()) return fail(st);
   uint64_t corrections = r.removed + r.added_from_candidates + r.added_explicit;
+  // Determined: the edge graph alone (no decision bit, no correction) gives the faces.
+  bool determined = corrections == 0 && r.decisions == 0;
   if (args.flag("--json")) {
     std::printf("{\"file\": \"%s\", \"reconstruction\": \"%s\", \"vertices\": %zu, \"triangles\": %zu, "
                 "\"candidates\": %llu, \"accepted_stage1\": %llu, \"accepted_stage2\": %llu, \"accepted_stage3\": %llu, "
                 "\"rejected_stage4\": %llu, \"left_undecided\": %llu, \"open_border_vertices\": %llu, "
+                "\"decisions\": %llu, \"false_accepted\": %llu, \"faces_missed\": %llu, "
                 "\"removed\": %llu, \"added\": %llu, \"explicit\": %llu, \"corrections\": %llu, "
                 "\"winding_exceptions\": %llu, \"determined\": %s, \"seconds\": %.6f}\n",
                 args.get("-i").c_str(), reconstructionName(method), mesh.vertexCount(), mesh.triangleCount(),
                 (unsigned long long)r.candidate_triangles, (unsigned long long)r.accepted_per_stage[0],
                 (unsigned long long)r.accepted_per_stage[1], (unsigned long long)r.accepted_per_stage[2],
                 (unsigned long long)r.accepted_per_stage[3], (unsigned long long)r.left_undecided,
-                (unsigned long long)r.open_border_vertices, (unsigned long long)r.removed,
-                (unsigned long long)r.added_from_candidates, (unsigned long long)r.added_explicit,
-                (unsigned long long)corrections, (unsigned long long)r.winding_exceptions,
-                corrections == 0 ? "true" : "false", r.reconstruction_seconds);
+                (unsigned long long)r.open_border_vertices, (unsigned long long)r.decisions,
+                (unsigned long long)r.false_accepted, (unsigned long long)r.faces_missed,
+                (unsigned long long)r.removed, (unsigned long long)r.added_from_candidates,
+                (unsigned long long)r.added_explicit, (unsigned long long)corrections,
+                (unsigned long long)r.winding_exceptions, determined ? "true" : "false", r.reconstruction_seconds);
     return 0;
   }
   std::printf("%s: %zu vertices, %zu triangles; reconstruction: %s\n", args.get("-i").c_str(), mesh.vertexCount(),
               mesh.triangleCount(), reconstructionName(method));
-  std::printf("candidates (3-cycles): %llu; accepted by stage 1/2/3: %llu/%llu/%llu; rejected by stage 4: %llu; "
-              "undecided: %llu\n",
-              (unsigned long long)r.candidate_triangles, (unsigned long long)r.accepted_per_stage[0],
-              (unsigned long long)r.accepted_per_stage[1], (unsigned long long)r.accepted_per_stage[2],
-              (unsigned long long)r.accepted_per_stage[3], (unsigned long long)r.left_undecided);
+  if (method == Reconstruction::kPaper)
+    std::printf("candidates (3-cycles): %llu; accepted by stage 1/2/3: %llu/%llu/%llu; rejected by stage 4: %llu; "
+                "undecided: %llu\n",
+                (unsigned long long)r.candidate_triangles, (unsigned long long)r.accepted_per_stage[0],
+                (unsigned long long)r.accepted_per_stage[1], (unsigned long long)r.accepted_per_stage[2],
+                (unsigned long long)r.accepted_per_stage[3], (unsigned long long)r.left_undecided);
+  else
+    std::printf("candidates (3-cycles): %llu; decision bits: %llu\n", (unsigned long long)r.candidate_triangles,
+                (unsigned long long)r.decisions);
+  std::printf("false triangles accepted: %llu; faces missed: %llu\n", (unsigned long long)r.false_accepted,
+              (unsigned long long)r.faces_missed);
   std::printf("corrections: %llu (remove %llu, add %llu, explicit %llu); winding exceptions: %llu\n",
               (unsigned long long)corrections, (unsigned long long)r.removed,
               (unsigned long long)r.added_from_candidates, (unsigned long long)r.added_explicit,
               (unsigned long long)r.winding_exceptions);
-  std::printf(corrections == 0 ? "the wire-frame determines the faces\n"
-                               : "the wire-frame does not determine the faces under this reconstruction\n");
+  std::printf(determined ? "the wire-frame determines the faces\n"
+                         : "the wire-frame does not determine the faces under this reconstruction\n");
   return 0;
 }
 

@@ -2,6 +2,7 @@
 
 #include <zstd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -24,10 +25,10 @@ void writeHeaderFields(const Header& h, std::vector<uint8_t>& out) {
   w.u32(h.correction_count);
   for (float o : h.grid_origin) w.f32(o);
   w.f64(h.grid_step);
-  for (int s = 0; s < kStreamCount; ++s) {
+  for (int s = 0; s < streamCountOf(h.version); ++s) {
     w.u32(h.stored_size[s]);
     w.u32(h.raw_size[s]);
-    w.u32(h.crc[s]);
+    w.u32(h.crc32[s]);
   }
   w.u32(crc32(out.data(), out.size()));
 }
@@ -53,7 +54,7 @@ Status writeContainer(Header header, const RawStreams& streams, int zstd_level, 
       return Status::failure(Error::kUnrepresentable, std::string(streamName(s)) + " stream exceeds 4 GiB");
     header.stored_size[s] = uint32_t(stored[s].size());
     header.raw_size[s] = uint32_t(raw.size());
-    header.crc[s] = crc32(stored[s].data(), stored[s].size());
+    header.crc32[s] = crc32(stored[s].data(), stored[s].size());
   }
   out.clear();
   writeHeaderFields(header, out);
@@ -63,22 +64,25 @@ Status writeContainer(Header header, const RawStreams& streams, int zstd_level, 
 
 Status readHeader(const uint8_t* data, size_t size, Header& h) {
   h = Header{};
-  if (size < 4 || std::memcmp(data, kMagic, 4) != 0)
-    return Status::failure(Error::kBadMagic, size < 4 ? "header: shorter than the magic number"
-                                                      : "header: not a wfc stream (magic number differs)");
+  // A prefix of the magic number is a truncated stream, anything else is not ours.
+  if (std::memcmp(data, kMagic, std::min<size_t>(size, 4)) != 0)
+    return Status::failure(Error::kBadMagic, "header: not a wfc stream (magic number differs)");
+  if (size < 5) return Status::failure(Error::kTruncated, "header: stream ends inside the magic number or version");
   ByteReader r(data, size, "header");
   r.u32();  // magic, checked above
   h.version = r.u8();
-  if (r.ok() && h.version != kFormatVersion)
+  if (h.version < 1 || h.version > kFormatVersion)
     return Status::failure(Error::kUnsupportedVersion,
-                           "header: format version " + std::to_string(h.version) + ", this decoder reads version " +
+                           "header: format version " + std::to_string(h.version) + ", this decoder reads versions 1 to " +
                                std::to_string(kFormatVersion));
-  if (size < kHeaderBytes)
-    return Status::failure(Error::kTruncated, "header: " + std::to_string(size) + " bytes, a header takes " +
-                                                  std::to_string(kHeaderBytes));
+  const size_t header_bytes = headerBytesOf(h.version);
+  if (size < header_bytes)
+    return Status::failure(Error::kTruncated, "header: " + std::to_string(size) + " bytes, a version " +
+                                                  std::to_string(h.version) + " header takes " +
+                                                  std::to_string(header_bytes));
   // Checksum before the fields: a damaged header should say so, not report
   // whatever its damaged fields happen to mean.
-  uint32_t expected = crc32(data, kHeaderBytes - 4);
+  uint32_t expected = crc32(data, header_bytes - 4);
   h.flags = r.u8();
   h.quantization_bits = r.u8();
   h.reconstruction = r.u8();
@@ -88,10 +92,10 @@ Status readHeader(const uint8_t* data, size_t size, Header& h) {
   h.correction_count = r.u32();
   for (float& o : h.grid_origin) o = r.f32();
   h.grid_step = r.f64();
-  for (int s = 0; s < kStreamCount; ++s) {
+  for (int s = 0; s < streamCountOf(h.version); ++s) {
     h.stored_size[s] = r.u32();
     h.raw_size[s] = r.u32();
-    h.crc[s] = r.u32();
+    h.crc32[s] = r.u32();
   }
   uint32_t stored_crc = r.u32();
   if (!r.ok()) return r.status();
@@ -103,8 +107,12 @@ Status readHeader(const uint8_t* data, size_t size, Header& h) {
                       : (h.quantization_bits < 1 || h.quantization_bits > 30))
     return Status::failure(Error::kCorruptStream, "header: quantization_bits " + std::to_string(h.quantization_bits) +
                                                       " does not fit the position flags");
-  if (h.reconstruction != uint8_t(Reconstruction::kPaper))
-    return Status::failure(Error::kCorruptStream, "header: unknown reconstruction " + std::to_string(h.reconstruction));
+  // Version 1 knew only the paper's reconstruction.
+  const uint8_t known_reconstructions = h.version == 1 ? 1 : 2;
+  if (h.reconstruction >= known_reconstructions)
+    return Status::failure(Error::kUnsupportedVersion, "header: reconstruction method " +
+                                                           std::to_string(h.reconstruction) +
+                                                           " is unknown to this decoder");
   if (float_positions) {
     if (h.grid_step != 0 || h.grid_origin[0] != 0 || h.grid_origin[1] != 0 || h.grid_origin[2] != 0)
       return Status::failure(Error::kCorruptStream, "header: a float-position stream has a grid");
@@ -116,7 +124,9 @@ Status readHeader(const uint8_t* data, size_t size, Header& h) {
   }
   if (!(h.flags & kFlagKeepOrder) && h.stored_size[kOrderStream] != 0)
     return Status::failure(Error::kCorruptStream, "header: order stream without KEEP_ORDER");
-  uint64_t total = kHeaderBytes;
+  if (h.reconstruction != uint8_t(Reconstruction::kPropagate) && h.stored_size[kDecisionStream] != 0)
+    return Status::failure(Error::kCorruptStream, "header: decision stream for a reconstruction that takes none");
+  uint64_t total = header_bytes;
   for (int s = 0; s < kStreamCount; ++s) {
     if ((h.raw_size[s] == 0) != (h.stored_size[s] == 0))
       return Status::failure(Error::kCorruptStream, std::string("header: ") + streamName(s) +
@@ -153,13 +163,16 @@ Status readContainer(const uint8_t* data, size_t size, const DecodeLimits& limit
     return Status::failure(Error::kLimitExceeded, "header: " + std::to_string(raw_total) +
                                                       " decompressed stream bytes, limit " +
                                                       std::to_string(limits.max_stream_bytes));
-  const uint8_t* p = data + kHeaderBytes;
+  const uint8_t* p = data + headerBytesOf(h.version);
   for (int s = 0; s < kStreamCount; ++s) {
     const uint32_t n = h.stored_size[s];
-    if (crc32(p, n) != h.crc[s])
+    if (crc32(p, n) != h.crc32[s])
       return Status::failure(Error::kChecksumMismatch, std::string(streamName(s)) + " stream: checksum mismatch");
     streams[s].clear();
     if (n != 0) {
+      // Only a current zstd frame: libzstd would also take legacy formats.
+      if (n < 4 || (uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24) != kZstdFrameMagic)
+        return Status::failure(Error::kDecompressionFailed, std::string(streamName(s)) + " stream: not a zstd frame");
       unsigned long long content = ZSTD_getFrameContentSize(p, n);
       if (content != h.raw_size[s])
         return Status::failure(Error::kDecompressionFailed,
@@ -192,8 +205,8 @@ StreamInfo streamInfoOf(const Header& h) {
   info.correction_count = h.correction_count;
   for (int d = 0; d < 3; ++d) info.grid_origin[d] = h.grid_origin[d];
   info.grid_step = h.grid_step;
-  info.header_bytes = kHeaderBytes;
-  info.total_bytes = kHeaderBytes;
+  info.header_bytes = headerBytesOf(h.version);
+  info.total_bytes = info.header_bytes;
   for (int s = 0; s < kStreamCount; ++s) {
     info.stored_bytes[s] = h.stored_size[s];
     info.raw_bytes[s] = h.raw_size[s];

@@ -11,9 +11,22 @@
 namespace wfc {
 
 constexpr uint8_t kMagic[4] = {'W', 'F', 'C', 0x1A};
-constexpr uint8_t kFormatVersion = 1;
+// Version 2 added the decision stream and reconstruction 1 (propagate);
+// version 1 streams (five streams, paper reconstruction only) still decode.
+constexpr uint8_t kFormatVersion = 2;
 constexpr int kStreamCount = StreamInfo::kStreamCount;
-enum StreamId { kVertexStream = 0, kEdgeStream = 1, kCorrectionStream = 2, kWindingStream = 3, kOrderStream = 4 };
+enum StreamId {
+  kVertexStream = 0,
+  kEdgeStream = 1,
+  kCorrectionStream = 2,
+  kWindingStream = 3,
+  kOrderStream = 4,
+  kDecisionStream = 5
+};
+// Streams in the table of each format version.
+inline int streamCountOf(uint8_t version) { return version == 1 ? 5 : 6; }
+// Header bytes: 44 fixed, 12 per stream table entry, 4 of checksum.
+inline size_t headerBytesOf(uint8_t version) { return 44 + 12 * size_t(streamCountOf(version)) + 4; }
 
 // Header flags (format-spec 3.2).
 constexpr uint8_t kFlagKeepOrder = 1 << 0;
@@ -21,8 +34,8 @@ constexpr uint8_t kFlagFloatPositions = 1 << 1;
 constexpr uint8_t kFlagExplicitGrid = 1 << 2;
 constexpr uint8_t kReservedFlags = 0xF8;
 
-constexpr size_t kHeaderBytes = 108;
 // A zstd frame inflates at most 2^15 times (RLE blocks: 4 bytes per 128 KiB).
+constexpr uint32_t kZstdFrameMagic = 0xFD2FB528u;
 constexpr uint64_t kMaxExpansion = uint64_t(1) << 15;
 
 struct Header {
@@ -38,7 +51,7 @@ struct Header {
   double grid_step = 0;
   uint32_t stored_size[kStreamCount] = {};
   uint32_t raw_size[kStreamCount] = {};
-  uint32_t crc[kStreamCount] = {};
+  uint32_t crc32[kStreamCount] = {};
 };
 
 using RawStreams = std::array<std::vector<uint8_t>, kStreamCount>;

@@ -4,6 +4,7 @@
 
 #include "container.h"
 #include "corrections.h"
+#include "decision_codec.h"
 #include "edge_codec.h"
 #include "face_model.h"
 #include "order_codec.h"
@@ -43,8 +44,18 @@ Status decodeCanonical(const Header& h, const RawStreams& raw, const DecodeLimit
   st = readEdges(es.data(), es.size(), h.vertex_count, h.edge_count, model.edges);
   if (!st.ok()) return st;
   uint64_t max_candidates = limits.max_candidates ? limits.max_candidates : defaultCandidateLimit(h.edge_count);
-  st = reconstructModel(h.vertex_count, Reconstruction(h.reconstruction), max_candidates, model);
+  st = listCandidates(h.vertex_count, max_candidates, model);
   if (!st.ok()) return st;
+  std::vector<uint8_t> decision_bits;
+  const std::vector<uint8_t>& ds = raw[kDecisionStream];
+  st = readDecisions(ds.data(), ds.size(), model.candidates.size(), decision_bits);
+  if (!st.ok()) return st;
+  ReplayedDecisions decisions(decision_bits);
+  reconstructModel(Reconstruction(h.reconstruction), decisions, model);
+  if (decisions.ranShort())
+    return Status::failure(Error::kCorruptStream, "decision stream: the reconstruction asks for more decisions");
+  if (!decisions.usedAll())
+    return Status::failure(Error::kCorruptStream, "decision stream: decisions left unused");
 
   Corrections corrections;
   const std::vector<uint8_t>& cs = raw[kCorrectionStream];

@@ -7,6 +7,7 @@
 #include "canonical_order.h"
 #include "container.h"
 #include "corrections.h"
+#include "decision_codec.h"
 #include "edge_codec.h"
 #include "face_model.h"
 #include "order_codec.h"
@@ -55,6 +56,8 @@ struct Prepared {
   std::vector<uint8_t> orientation;
   std::vector<uint32_t> exceptions;
   std::vector<uint32_t> candidate_of_face;  // per input face; UINT32_MAX for explicit faces
+  std::vector<uint8_t> decisions;            // answers given to the reconstruction
+  uint64_t faces_missed = 0;
 };
 
 bool hasRepeatedVertex(const CornerTriple& t) { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; }
@@ -115,9 +118,9 @@ Status prepare(const Mesh& mesh, const EncodeOptions& options, Prepared& p) {
   p.model.edges.erase(std::unique(p.model.edges.begin(), p.model.edges.end()), p.model.edges.end());
   if (p.model.edges.size() > UINT32_MAX) return Status::failure(Error::kUnrepresentable, "more than 2^32 - 1 edges");
 
-  // The decoder's reconstruction, under the decoder's default limit, so that
-  // every stream we write decodes with default DecodeLimits.
-  st = reconstructModel(n, options.reconstruction, defaultCandidateLimit(p.model.edges.size()), p.model);
+  // The decoder's candidate listing, under the decoder's default limit, so
+  // that every stream we write decodes with default DecodeLimits.
+  st = listCandidates(n, defaultCandidateLimit(p.model.edges.size()), p.model);
   if (!st.ok()) return Status::failure(Error::kUnrepresentable, st.message);
   const std::vector<Candidate>& cands = p.model.candidates;
 
@@ -141,7 +144,13 @@ Status prepare(const Mesh& mesh, const EncodeOptions& options, Prepared& p) {
     ++want[c];
     want_flipped[c] += face_orientation[k];
   }
+  // The decoder's reconstruction; where it asks, the answer comes from the
+  // input and is recorded for the decision stream.
+  RecordingDecisions decisions(want);
+  reconstructModel(options.reconstruction, decisions, p.model);
+  p.decisions = decisions.bits();
   p.corrections = computeCorrections(p.model.accepted, want, std::move(explicit_faces));
+  for (size_t c = 0; c < cands.size(); ++c) p.faces_missed += want[c] > 0 && !p.model.accepted[c];
   p.instances = faceInstances(p.model.accepted, p.corrections);
 
   // Instances of one candidate are interchangeable: orientation 0 ones first.
@@ -160,6 +169,9 @@ void fillReport(const Prepared& p, EncodeReport& report) {
   report.candidate_triangles = p.model.candidates.size();
   for (int s = 0; s < 3; ++s) report.accepted_per_stage[s] = p.model.stats.accepted_per_stage[s];
   report.accepted_per_stage[3] = p.model.stats.rejected_stage4;
+  report.decisions = p.decisions.size();
+  report.false_accepted = p.corrections.removed.size();
+  report.faces_missed = p.faces_missed;
   report.removed = p.corrections.removed.size();
   report.added_from_candidates = p.corrections.added.size();
   report.added_explicit = p.corrections.explicit_faces.size();
@@ -210,11 +222,8 @@ std::vector<uint64_t> faceCodes(const Prepared& p) {
 
 }  // namespace
 
-Status analyze(const Mesh& mesh, Reconstruction reconstruction, EncodeReport& report) {
+Status analyze(const Mesh& mesh, const EncodeOptions& options, EncodeReport& report) {
   report = EncodeReport{};
-  EncodeOptions options;
-  options.lossless_positions = true;  // topology only: no grid can fail
-  options.reconstruction = reconstruction;
   Prepared p;
   Status st = prepare(mesh, options, p);
   if (!st.ok()) return st;
@@ -249,6 +258,7 @@ Status encode(const Mesh& mesh, const EncodeOptions& options, std::vector<uint8_
   writeCorrections(p.corrections, raw[kCorrectionStream]);
   writeWinding(p.exceptions, raw[kWindingStream]);
   if (options.keep_order) writeOrder(p.vertex_of_canonical, faceCodes(p), raw[kOrderStream]);
+  writeDecisions(p.decisions, raw[kDecisionStream]);
 
   st = writeContainer(h, raw, zstdLevelOf(options.level), out);
   if (!st.ok()) {

@@ -6,14 +6,24 @@ namespace wfc {
 
 uint64_t defaultCandidateLimit(uint64_t edge_count) { return 4 * edge_count + 1024; }
 
-Status reconstructModel(uint32_t vertex_count, Reconstruction method, uint64_t max_candidates, FaceModel& model) {
+namespace {
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
+Status listCandidates(uint32_t vertex_count, uint64_t max_candidates, FaceModel& model) {
   auto start = std::chrono::steady_clock::now();
   model.graph = buildEdgeGraph(vertex_count, model.edges);
   Status st = enumerateTriangles(model.graph, max_candidates, model.candidates);
-  if (!st.ok()) return st;
-  reconstructFaces(method, model.candidates, model.graph.edge_count, model.accepted, model.stats);
-  model.reconstruction_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return Status::success();
+  model.reconstruction_seconds = secondsSince(start);
+  return st;
+}
+
+void reconstructModel(Reconstruction method, DecisionSource& decisions, FaceModel& model) {
+  auto start = std::chrono::steady_clock::now();
+  reconstructFaces(method, model.graph, model.candidates, decisions, model.accepted, model.stats);
+  model.reconstruction_seconds += secondsSince(start);
 }
 
 std::vector<CornerTriple> canonicalFaces(const std::vector<Candidate>& candidates,

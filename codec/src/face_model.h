@@ -23,14 +23,17 @@ struct FaceModel {
   std::vector<Candidate> candidates;
   std::vector<uint8_t> accepted;
   ReconstructionStats stats;
-  double reconstruction_seconds = 0;
+  double reconstruction_seconds = 0;  // listing + reconstruction
 };
 
 // The decoder's default candidate limit for an edge count (DecodeLimits).
 uint64_t defaultCandidateLimit(uint64_t edge_count);
 
-// Lists the 3-cycles of model.edges and runs the reconstruction.
-Status reconstructModel(uint32_t vertex_count, Reconstruction method, uint64_t max_candidates, FaceModel& model);
+// Builds the graph of model.edges and lists its 3-cycles.
+Status listCandidates(uint32_t vertex_count, uint64_t max_candidates, FaceModel& model);
+
+// Runs the reconstruction on the listed candidates (fills accepted, stats).
+void reconstructModel(Reconstruction method, DecisionSource& decisions, FaceModel& model);
 
 // The decoded faces, canonical order (format-spec 5.2): the face instances
 // with their orientation, then the explicit faces.

@@ -4,17 +4,19 @@
 // meshes silently: the PLY reader loops forever on a header without
 // end_header, misaligns on list properties it skips, does not read tristrips
 // and cannot parse CR-only headers; the OFF reader trusts its counts and
-// ignores comments; the OBJ reader removes repeated corners from every face
-// (remove_duplicated_vertices), which turns "f 1 2 1" into nothing, and skips
-// "v" lines it cannot parse, which shifts every later index; the STL reader
-// welds with an epsilon (+0 and -0 become one vertex) and drops facets whose
-// welded corners coincide. So each format is first read by a strict parser of
-// our own that checks every count against the bytes before allocating and
-// keeps every face. Where OpenMesh reads the file exactly (the predicates
-// named ...OpenMeshReadsExactly), it then reads a normalized copy through our
-// BaseImporter over plain arrays, and its result must equal ours bit for bit;
-// a difference is reported instead of silently changing data. STL is read by
-// our parser only, since OpenMesh's importer never sees the raw corners.
+// cannot read comments or face colors after plain "OFF"; the OBJ reader
+// removes repeated corners from every face (remove_duplicated_vertices), which
+// turns "f 1 2 1" into nothing, and skips "v" lines it cannot parse, which
+// shifts every later index; the STL reader welds with an epsilon (+0 and -0
+// become one vertex) and drops facets whose welded corners coincide.
+//
+// So each format is first read by a strict parser of our own that checks
+// every count against the bytes before allocating and keeps every face. Where
+// OpenMesh reads the file exactly (plyOpenMeshReadsExactly, and the conditions
+// in readOff and readObj), it then reads a normalized copy through our
+// BaseImporter over plain arrays, and its result must equal ours bit for bit:
+// a difference is an error, never a silent change. STL is read by our parser
+// only: OpenMesh's importer never sees the raw corners.
 //
 // Writing goes through OpenMesh's writers with an exporter over the arrays:
 // binary PLY and STL store float32 as is, OBJ and OFF are written with
@@ -202,12 +204,11 @@ class MeshBuilder {
     mesh_.triangles.reserve(size_t(triangles) * 3);
   }
 
-  // Returns false for a NaN or infinite coordinate.
-  bool addVertex(float x, float y, float z) {
+  // Non-finite coordinates are kept here and reported by finish().
+  void addVertex(float x, float y, float z) {
     mesh_.positions.push_back(x);
     mesh_.positions.push_back(y);
     mesh_.positions.push_back(z);
-    return std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
   }
 
   void setVertex(size_t index, float x, float y, float z) {
@@ -219,45 +220,24 @@ class MeshBuilder {
   size_t vertexCount() const { return mesh_.vertexCount(); }
   uint64_t polygonCount() const { return polygon_count_; }
 
-  // Corners are 0-based; location names the polygon for messages. Returns
-  // false (and keeps the first problem) for fewer than three corners or a
-  // negative index.
-  bool addPolygon(const int64_t* corners, size_t count, const std::string& location) {
+  // Corners are 0-based; "unit number" (e.g. "face 12", "line 40") names the
+  // polygon in messages. Returns false, keeping the first problem, for fewer
+  // than three corners or an index that is negative or above 2^32 - 1.
+  bool addPolygon(const int64_t* corners, size_t count, const char* unit, uint64_t number) {
     ++polygon_count_;
     if (count < 3) {
-      keepProblem(location + ": polygon with " + std::to_string(count) + " corners (needs at least 3)");
+      keepProblem(std::string(unit) + " " + std::to_string(number) + ": polygon with " + std::to_string(count) +
+                  " corners (needs at least 3)");
       return false;
     }
     for (size_t i = 0; i < count; ++i) {
       if (corners[i] < 0 || corners[i] > int64_t(std::numeric_limits<uint32_t>::max())) {
-        keepProblem(location + ": vertex index " + std::to_string(corners[i]) + " out of range");
+        keepProblem(std::string(unit) + " " + std::to_string(number) + ": vertex index " +
+                    std::to_string(corners[i]) + " out of range");
         return false;
       }
       if (corners[i] > max_index_) {
         max_index_ = corners[i];
-        max_index_location_ = location;
-      }
-    }
-    for (size_t i = 1; i + 1 < count; ++i) {
-      mesh_.triangles.push_back(uint32_t(corners[0]));
-      mesh_.triangles.push_back(uint32_t(corners[i]));
-      mesh_.triangles.push_back(uint32_t(corners[i + 1]));
-    }
-    return true;
-  }
-
-  // Lazily built locations are costly; callers that have a cheap number use this.
-  bool addPolygon(const int64_t* corners, size_t count, const char* unit, uint64_t number) {
-    bool fine = count >= 3;
-    for (size_t i = 0; fine && i < count; ++i) {
-      fine = corners[i] >= 0 && corners[i] <= int64_t(std::numeric_limits<uint32_t>::max());
-    }
-    if (!fine) return addPolygon(corners, count, std::string(unit) + " " + std::to_string(number));
-    ++polygon_count_;
-    for (size_t i = 0; i < count; ++i) {
-      if (corners[i] > max_index_) {
-        max_index_ = corners[i];
-        max_index_location_.clear();
         max_index_unit_ = unit;
         max_index_number_ = number;
       }
@@ -277,10 +257,7 @@ class MeshBuilder {
   Status finish(const std::string& name, Mesh& out) {
     if (!problem_.empty()) return invalidMesh(name, problem_);
     if (max_index_ >= 0 && uint64_t(max_index_) >= mesh_.vertexCount()) {
-      std::string location = max_index_location_.empty()
-                                 ? std::string(max_index_unit_) + " " + std::to_string(max_index_number_)
-                                 : max_index_location_;
-      return invalidMesh(name, location + ": vertex index " + std::to_string(max_index_) +
+      return invalidMesh(name, std::string(max_index_unit_) + " " + std::to_string(max_index_number_) + ": vertex index " + std::to_string(max_index_) +
                                    " out of range (" + std::to_string(mesh_.vertexCount()) + " vertices)");
     }
     for (size_t i = 0; i < mesh_.positions.size(); ++i) {
@@ -303,7 +280,6 @@ class MeshBuilder {
   Mesh mesh_;
   uint64_t polygon_count_ = 0;
   int64_t max_index_ = -1;
-  std::string max_index_location_;
   const char* max_index_unit_ = "face";
   uint64_t max_index_number_ = 0;
   std::string problem_;
@@ -586,6 +562,21 @@ const char* plyTypeName(PlyType type) {
 
 bool plyTypeIsFloat(PlyType type) { return type == PlyType::kFloat32 || type == PlyType::kFloat64; }
 
+// Whether an ASCII integer fits its declared type (OpenMesh's operator>>
+// fails on values that do not fit an int).
+bool fitsPlyType(int64_t value, PlyType type) {
+  switch (type) {
+    case PlyType::kInt8: return value >= -128 && value <= 127;
+    case PlyType::kUint8: return value >= 0 && value <= 255;
+    case PlyType::kInt16: return value >= -32768 && value <= 32767;
+    case PlyType::kUint16: return value >= 0 && value <= 65535;
+    case PlyType::kInt32: return value >= INT32_MIN && value <= INT32_MAX;
+    case PlyType::kUint32: return value >= 0 && value <= int64_t(UINT32_MAX);
+    case PlyType::kFloat32: case PlyType::kFloat64: return true;
+  }
+  return false;
+}
+
 std::vector<std::string> splitWords(std::string_view line) {
   std::vector<std::string> words;
   size_t i = 0;
@@ -759,7 +750,9 @@ class PlyValueReader {
         value = int64_t(f);
         return true;
       }
-      if (!parseInteger(token, value)) return fail("expected an integer, found " + quoted(token));
+      if (!parseInteger(token, value) || !fitsPlyType(value, type)) {
+        return fail(std::string("expected an integer of type ") + plyTypeName(type) + ", found " + quoted(token));
+      }
       return true;
     }
     unsigned char raw[8] = {};
@@ -822,10 +815,23 @@ class PlyValueReader {
     return true;
   }
 
+  // Skips a value we do not keep, checking that it is a number of its type:
+  // OpenMesh reads some of them (colors, normals) as numbers.
   bool skip(PlyType type) {
     if (format_ == PlyFormat::kAscii) {
       std::string_view token;
       if (!text_.next(token, false)) return fail("the data ends early");
+      if (plyTypeIsFloat(type)) {
+        float value;
+        NumberParse parsed = parseFloat(token, value);
+        if (parsed == NumberParse::kNotANumber) return fail("expected a number, found " + quoted(token));
+        if (parsed == NumberParse::kNonFinite) saw_non_finite_ = true;  // OpenMesh's operator>> fails on it
+        return true;
+      }
+      int64_t value;
+      if (!parseInteger(token, value) || !fitsPlyType(value, type)) {
+        return fail(std::string("expected an integer of type ") + plyTypeName(type) + ", found " + quoted(token));
+      }
       return true;
     }
     size_t size = plyTypeSize(type);
@@ -845,6 +851,7 @@ class PlyValueReader {
     return "PLY data byte " + std::to_string(p_ - begin_);
   }
   const std::string& problem() const { return problem_; }
+  bool sawNonFiniteSkippedValue() const { return saw_non_finite_; }
 
  private:
   bool take(size_t size, unsigned char* raw) {
@@ -868,6 +875,7 @@ class PlyValueReader {
   const unsigned char* end_;
   TextCursor text_;
   std::string problem_;
+  bool saw_non_finite_ = false;
 };
 
 // Our PLY body reader: every element in order, vertices from x/y/z, faces from
@@ -880,7 +888,7 @@ class PlyValueReader {
 // the strip's winding. Triangles with a repeated corner (strip joins) are kept
 // like any other face.
 Status readPlyBody(const std::string& bytes, const PlyHeader& header, const PlyLayout& layout,
-                   const std::string& name, Mesh& out) {
+                   const std::string& name, Mesh& out, bool& non_finite_skipped) {
   PlyValueReader reader(bytes, header);
   MeshBuilder builder;
   const PlyElement& vertices = header.elements[size_t(layout.vertex_element)];
@@ -941,6 +949,7 @@ Status readPlyBody(const std::string& bytes, const PlyHeader& header, const PlyL
   if (reader.hasTrailingData()) {
     return malformed(name, reader.where() + ": data after the last element the header declares");
   }
+  non_finite_skipped = reader.sawNonFiniteSkippedValue();
   return builder.finish(name, out);
 }
 
@@ -1013,9 +1022,10 @@ Status readPly(const std::string& bytes, const std::string& name, Mesh& out) {
   status = plyLayout(header, name, bytes.size() - header.body_offset, layout);
   if (!status.ok()) return status;
   Mesh mesh;
-  status = readPlyBody(bytes, header, layout, name, mesh);
+  bool non_finite_skipped = false;
+  status = readPlyBody(bytes, header, layout, name, mesh, non_finite_skipped);
   if (!status.ok()) return status;
-  if (plyOpenMeshReadsExactly(header, layout)) {
+  if (!non_finite_skipped && plyOpenMeshReadsExactly(header, layout)) {
     status = crossCheckWithOpenMesh(plyForOpenMesh(bytes, header, layout), MeshFileFormat::kPly, name, mesh);
     if (!status.ok()) return status;
   }
@@ -1148,7 +1158,7 @@ Status readObjText(const std::string& bytes, const std::string& name, Mesh& out,
   const char* end = p + bytes.size();
   uint64_t line_number = 0;
   std::string logical;
-  std::vector<int64_t> corners;
+  std::vector<int64_t> corners, sorted;
   repeated_corner = false;
   for_openmesh.clear();
   while (p < end) {
@@ -1177,18 +1187,18 @@ Status readObjText(const std::string& bytes, const std::string& name, Mesh& out,
     TextCursor words(logical.data(), logical.data() + logical.size());
     std::string_view keyword;
     if (!words.next(keyword, false)) continue;
-    std::string where = "line " + std::to_string(first_line);
+    auto where = [first_line] { return "line " + std::to_string(first_line); };
     if (keyword == "v") {
       float xyz[3];
       for (int axis = 0; axis < 3; ++axis) {
         std::string_view token;
-        if (!words.next(token, false)) return malformed(name, where + ": vertex with fewer than 3 coordinates");
+        if (!words.next(token, false)) return malformed(name, where() + ": vertex with fewer than 3 coordinates");
         NumberParse parsed = parseFloat(token, xyz[axis]);
         if (parsed == NumberParse::kNonFinite) {
-          return invalidMesh(name, where + ": vertex " + std::to_string(builder.vertexCount()) +
+          return invalidMesh(name, where() + ": vertex " + std::to_string(builder.vertexCount()) +
                                        " has a non-finite coordinate " + quoted(token));
         }
-        if (parsed != NumberParse::kOk) return malformed(name, where + ": expected a coordinate, found " + quoted(token));
+        if (parsed != NumberParse::kOk) return malformed(name, where() + ": expected a coordinate, found " + quoted(token));
       }
       builder.addVertex(xyz[0], xyz[1], xyz[2]);
     } else if (keyword == "f") {
@@ -1197,17 +1207,17 @@ Status readObjText(const std::string& bytes, const std::string& name, Mesh& out,
       while (words.next(token, false)) {
         std::string_view index = token.substr(0, token.find('/'));
         int64_t value = 0;
-        if (!parseInteger(index, value)) return malformed(name, where + ": bad face corner " + quoted(token));
-        if (value == 0) return invalidMesh(name, where + ": face vertex index 0 (OBJ indices start at 1)");
+        if (!parseInteger(index, value)) return malformed(name, where() + ": bad face corner " + quoted(token));
+        if (value == 0) return invalidMesh(name, where() + ": face vertex index 0 (OBJ indices start at 1)");
         // Negative indices count back from the vertices read so far.
         value = value < 0 ? int64_t(builder.vertexCount()) + value : value - 1;
-        if (value < 0) return invalidMesh(name, where + ": relative face index " + std::string(index) + " before the first vertex");
+        if (value < 0) return invalidMesh(name, where() + ": relative face index " + std::string(index) + " before the first vertex");
         corners.push_back(value);
       }
-      for (size_t i = 0; i < corners.size() && !repeated_corner; ++i) {
-        for (size_t j = i + 1; j < corners.size(); ++j) {
-          if (corners[i] == corners[j]) repeated_corner = true;
-        }
+      if (!repeated_corner) {
+        sorted.assign(corners.begin(), corners.end());
+        std::sort(sorted.begin(), sorted.end());
+        repeated_corner = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
       }
       if (!builder.addPolygon(corners.data(), corners.size(), "line", first_line)) {
         return invalidMesh(name, builder.problem());
@@ -1215,7 +1225,16 @@ Status readObjText(const std::string& bytes, const std::string& name, Mesh& out,
     } else {
       continue;
     }
-    for_openmesh += logical;
+    // Re-spaced: OpenMesh trims only " \t\r\n" and skips a line that then
+    // starts with other white space.
+    TextCursor again(logical.data(), logical.data() + logical.size());
+    std::string_view token;
+    const char* separator = "";
+    while (again.next(token, false)) {
+      for_openmesh += separator;
+      for_openmesh += token;
+      separator = " ";
+    }
     for_openmesh += '\n';
   }
   return builder.finish(name, out);

@@ -35,8 +35,10 @@ Status chooseGrid(const Mesh& mesh, const EncodeOptions& options, Grid& grid) {
       if (v < lo[d]) lo[d] = v;
       if (v > hi[d]) hi[d] = v;
     }
-  // Extent in double: the decoded maximum origin + (2^bits - 1) * step then
-  // rounds back to the same float, so decode -> encode finds the same grid.
+  // Extent in double: on the axis of the largest extent the decoded maximum,
+  // origin + (2^bits - 1) * step, then rounds back to the input's float, so
+  // decode -> encode usually finds the same grid. Not always: another axis's
+  // decoded maximum can round up past it (format-spec 4.6).
   double extent = 0;
   for (int d = 0; d < 3; ++d) {
     // + 0.0f turns a -0.0 minimum into +0.0: cell 0 decodes to +0.0, and the
@@ -57,6 +59,11 @@ Status quantizePositions(const std::vector<float>& positions, const Grid& grid, 
       return Status::failure(Error::kUnrepresentable,
                              "vertex " + std::to_string(i / 3) + " lies outside the explicit grid's int32 range");
     cells[i] = int32_t(c);
+    // An explicit grid can put a cell where no float lives; the decoder
+    // would refuse such a stream, so the encoder refuses the mesh.
+    if (!std::isfinite(dequantize(grid.origin[i % 3], grid.step, cells[i])))
+      return Status::failure(Error::kUnrepresentable,
+                             "vertex " + std::to_string(i / 3) + " decodes outside the float range on this grid");
   }
   return Status::success();
 }

@@ -2,12 +2,15 @@
 
 namespace wfc {
 
-void reconstructFaces(Reconstruction method, const std::vector<Candidate>& candidates, uint32_t edge_count,
-                      std::vector<uint8_t>& accepted, ReconstructionStats& stats) {
+void reconstructFaces(Reconstruction method, const EdgeGraph& graph, const std::vector<Candidate>& candidates,
+                      DecisionSource& decisions, std::vector<uint8_t>& accepted, ReconstructionStats& stats) {
   stats = ReconstructionStats{};
   switch (method) {
     case Reconstruction::kPaper:
-      reconstructPaper(candidates, edge_count, accepted, stats);
+      reconstructPaper(candidates, graph.edge_count, accepted, stats);
+      return;
+    case Reconstruction::kPropagate:
+      reconstructPropagate(graph, candidates, decisions, accepted, stats);
       return;
   }
 }

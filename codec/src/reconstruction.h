@@ -6,25 +6,46 @@
 #include <cstdint>
 #include <vector>
 
+#include "edge_graph.h"
 #include "triangle_enumeration.h"
 #include "wfc/wfc.h"
 
 namespace wfc {
 
 struct ReconstructionStats {
+  // Paper (format-spec 6.3).
   uint64_t accepted_per_stage[3] = {0, 0, 0};  // paper stages 1, 2, 3
   uint64_t rejected_stage4 = 0;                // paper stage 4 (all edges shared three times)
   uint64_t rejected_saturated = 0;             // an edge already had two accepted faces
-  uint64_t left_undecided = 0;                 // edges in four or more candidates: rejected
+  uint64_t left_undecided = 0;                 // pending after stage 4 (no stage matched): rejected
   uint64_t open_border_vertices = 0;           // border check: vertices with an odd border degree
+  // Propagation (format-spec 6.4).
+  uint64_t accepted_edge_rule = 0;     // an edge with at most two live candidates
+  uint64_t rejected_closed_edge = 0;   // an edge that already has two faces
+  uint64_t rejected_early_link = 0;    // would close a vertex's link before it covers every neighbour
+  uint64_t accepted_link_closure = 0;  // closes a link that covers every neighbour
+  uint64_t decisions = 0;              // candidates decided by the decision stream
+};
+
+// Answers "is this candidate a face?" when the propagation is stuck. The
+// encoder answers from the input and records the answers; the decoder reads
+// them back from the decision stream.
+class DecisionSource {
+ public:
+  virtual ~DecisionSource() = default;
+  virtual bool isFace(uint32_t candidate) = 0;
 };
 
 // accepted[i] = 1 when candidates[i] is reconstructed as a face.
-void reconstructFaces(Reconstruction method, const std::vector<Candidate>& candidates, uint32_t edge_count,
-                      std::vector<uint8_t>& accepted, ReconstructionStats& stats);
+void reconstructFaces(Reconstruction method, const EdgeGraph& graph, const std::vector<Candidate>& candidates,
+                      DecisionSource& decisions, std::vector<uint8_t>& accepted, ReconstructionStats& stats);
 
 // Seed paper section 5, stages 1 to 4 and the border check.
 void reconstructPaper(const std::vector<Candidate>& candidates, uint32_t edge_count, std::vector<uint8_t>& accepted,
                       ReconstructionStats& stats);
+
+// Constraint propagation with decisions (reconstruction_propagate.cpp).
+void reconstructPropagate(const EdgeGraph& graph, const std::vector<Candidate>& candidates, DecisionSource& decisions,
+                          std::vector<uint8_t>& accepted, ReconstructionStats& stats);
 
 }  // namespace wfc

@@ -62,7 +62,8 @@ struct Status {
 
 // Which face reconstruction the decoder runs (format-spec section 6).
 enum class Reconstruction : uint8_t {
-  kPaper = 0,  // Skala's staged algorithm (seed section 5), stages 1 to 4
+  kPaper = 0,      // Skala's staged algorithm (seed section 5), stages 1 to 4
+  kPropagate = 1,  // constraint propagation with decision bits (the default)
 };
 
 struct EncodeOptions {
@@ -80,7 +81,7 @@ struct EncodeOptions {
   int level = 7;
   // Preserve vertex order, face order and the first corner of each face.
   bool keep_order = false;
-  Reconstruction reconstruction = Reconstruction::kPaper;
+  Reconstruction reconstruction = Reconstruction::kPropagate;
 };
 
 // Caller limits checked before any allocation the stream asks for.
@@ -98,23 +99,23 @@ struct DecodeLimits {
 
 // What a stream's header says, without decoding its streams.
 struct StreamInfo {
-  static constexpr int kStreamCount = 5;
+  static constexpr int kStreamCount = 6;
   uint32_t format_version = 0;
   bool keep_order = false;
   bool lossless_positions = false;
   int quantization_bits = 0;
-  Reconstruction reconstruction = Reconstruction::kPaper;
+  Reconstruction reconstruction = Reconstruction::kPropagate;
   uint64_t vertex_count = 0;
   uint64_t triangle_count = 0;
   uint64_t edge_count = 0;
   uint64_t correction_count = 0;  // triangles removed + triangles added
   float grid_origin[3] = {0, 0, 0};
   double grid_step = 0;
-  // Per stream (order: vertex, edge, correction, winding, order): bytes as
-  // stored in the file (zstd frames) and after decompression.
-  const char* stream_names[kStreamCount] = {"vertex", "edge", "correction", "winding", "order"};
-  uint64_t stored_bytes[kStreamCount] = {0, 0, 0, 0, 0};
-  uint64_t raw_bytes[kStreamCount] = {0, 0, 0, 0, 0};
+  // Per stream (order: vertex, edge, correction, winding, order, decision):
+  // bytes as stored in the file (zstd frames) and after decompression.
+  const char* stream_names[kStreamCount] = {"vertex", "edge", "correction", "winding", "order", "decision"};
+  uint64_t stored_bytes[kStreamCount] = {0, 0, 0, 0, 0, 0};
+  uint64_t raw_bytes[kStreamCount] = {0, 0, 0, 0, 0, 0};
   uint64_t header_bytes = 0;
   uint64_t total_bytes = 0;
 };
@@ -124,6 +125,9 @@ struct EncodeReport {
   StreamInfo info;
   uint64_t candidate_triangles = 0;   // 3-cycles of the edge graph
   uint64_t accepted_per_stage[4] = {0, 0, 0, 0};  // paper stages 1..3 accept; [3] = stage 4 rejects
+  uint64_t decisions = 0;             // propagate: candidates settled by a decision bit
+  uint64_t false_accepted = 0;        // reconstructed triangles that are not faces (= removed)
+  uint64_t faces_missed = 0;          // distinct faces the reconstruction missed
   uint64_t removed = 0;               // reconstructed triangles that are not faces
   uint64_t added_from_candidates = 0; // faces the reconstruction missed (3-cycles)
   uint64_t added_explicit = 0;        // faces with a repeated vertex, sent as triples
@@ -144,8 +148,10 @@ Status decode(const uint8_t* data, size_t size, const DecodeLimits& limits, Mesh
 // Read and check only the header (and its checksum).
 Status readInfo(const uint8_t* data, size_t size, StreamInfo& info);
 
-// Face statistics of a mesh's wire-frame under a reconstruction, without
-// writing a stream: how many corrections the encoder would need.
-Status analyze(const Mesh& mesh, Reconstruction reconstruction, EncodeReport& report);
+// What encode() with these options would need (candidates, decisions,
+// corrections, winding exceptions), without writing a stream. The counts of
+// the propagating reconstruction depend on the canonical vertex order, hence
+// on the options' grid; the paper's do not.
+Status analyze(const Mesh& mesh, const EncodeOptions& options, EncodeReport& report);
 
 }  // namespace wfc
