@@ -42,9 +42,12 @@ def measure(wfc, path, method, tmp):
         "stage1": check["accepted_stage1"], "stage2": check["accepted_stage2"],
         "stage3": check["accepted_stage3"], "stage4_rejected": check["rejected_stage4"],
         "false_accepted": check["false_accepted"], "faces_missed": check["faces_missed"],
+        "duplicate_copies": check["duplicate_copies"],
+        "reconstruction_errors": check["false_accepted"] + check["faces_missed"],
         "removed": check["removed"], "added": check["added"], "explicit": check["explicit"],
         "corrections": check["corrections"], "decisions": check["decisions"],
-        "correction_bytes": s["correction"]["bytes"], "decision_bytes": s["decision"]["bytes"],
+        "listed_edges": check["listed_edges"],
+        "correction_bytes": s["correction"]["bytes"], "hint_bytes": s["hint"]["bytes"],
         "total_bytes": info["total_bytes"], "seconds": check["seconds"],
     }
 
@@ -83,7 +86,8 @@ def main():
 
     ok = [r for r in rows if "paper_corrections" in r and "propagate_corrections" in r]
     tot = {m: {k: sum(r[m + "_" + k] for r in ok) for k in
-               ("corrections", "decisions", "correction_bytes", "decision_bytes", "false_accepted", "faces_missed",
+               ("corrections", "decisions", "listed_edges", "correction_bytes", "hint_bytes", "false_accepted", "faces_missed",
+                "duplicate_copies", "reconstruction_errors", "explicit",
                 "faces", "candidates", "seconds")} for m in METHODS}
     lines = ["# Face reconstruction report", "",
              f"Corpus: `{args.corpus}` ({len(files)} meshes, {len(ok)} measured), q = 14, "
@@ -91,18 +95,22 @@ def main():
              "*Corrections* are triangles the encoder must send because the reconstruction got them wrong "
              "(removed false triangles, added missed faces, faces with a repeated vertex, extra copies of "
              "duplicate faces). *Decisions* are the propagating reconstruction's one-bit answers where the "
-             "edge graph left it stuck. Bytes are the zstd-compressed correction and decision streams. "
+             "edge graph left it stuck. Bytes are the zstd-compressed correction and hint streams (the hint stream carries the listed edge face counts and the decision bits). "
              "Time is 3-cycle listing plus reconstruction, one run, as measured by `wfc check`.", "",
              "## Totals", "",
              "| | paper | propagate | ratio |", "| --- | ---: | ---: | ---: |"]
-    for k, label in (("corrections", "corrections (triangles)"), ("false_accepted", "false triangles accepted"),
-                     ("faces_missed", "faces missed"), ("decisions", "decision bits"),
-                     ("correction_bytes", "correction stream bytes"), ("decision_bytes", "decision stream bytes")):
+    for k, label in (("corrections", "corrections (triangles)"),
+                     ("reconstruction_errors", "reconstruction errors: false triangles accepted + faces missed"),
+                     ("false_accepted", "false triangles accepted"), ("faces_missed", "faces missed"),
+                     ("duplicate_copies", "extra copies of duplicate faces (in corrections, any method)"),
+                     ("explicit", "faces with a repeated vertex (in corrections, any method)"), ("decisions", "decision bits"),
+                     ("listed_edges", "edges with listed face counts"),
+                     ("correction_bytes", "correction stream bytes"), ("hint_bytes", "hint stream bytes")):
         a, b = tot["paper"][k], tot["propagate"][k]
         ratio = f"{a / b:.1f}x fewer" if b else ("-" if a == 0 else "all removed")
         lines.append(f"| {label} | {a} | {b} | {ratio} |")
-    pb = tot["paper"]["correction_bytes"] + tot["paper"]["decision_bytes"]
-    qb = tot["propagate"]["correction_bytes"] + tot["propagate"]["decision_bytes"]
+    pb = tot["paper"]["correction_bytes"] + tot["paper"]["hint_bytes"]
+    qb = tot["propagate"]["correction_bytes"] + tot["propagate"]["hint_bytes"]
     lines.append(f"| corrections + decisions, bytes | {pb} | {qb} | {pb / qb:.1f}x |" if qb else
                  f"| corrections + decisions, bytes | {pb} | {qb} | - |")
     for m in METHODS:
@@ -124,7 +132,7 @@ def main():
             f"| {r['file']} | {p('faces')} | {p('candidates')} | {p('stage1')}/{p('stage2')}/{p('stage3')}, "
             f"{p('stage4_rejected')} | {p('false_accepted')} / {p('faces_missed')} | {p('corrections')} "
             f"({p('correction_bytes')}) | {q('false_accepted')} / {q('faces_missed')} | {q('corrections')} "
-            f"({q('correction_bytes')}) | {q('decisions')} ({q('decision_bytes')}) | "
+            f"({q('correction_bytes')}) | {q('decisions')} ({q('hint_bytes')}) | "
             f"{1e3 * p('seconds'):.2f} / {1e3 * q('seconds'):.2f} |")
     with open(args.out, "w") as f:
         f.write("\n".join(l for l in lines if l is not None) + "\n")

@@ -12,7 +12,7 @@ add_library(wfc_codec STATIC
   src/reconstruction.cpp
   src/reconstruction_paper.cpp
   src/reconstruction_propagate.cpp
-  src/decision_codec.cpp
+  src/hint_codec.cpp
   src/face_model.cpp
   src/corrections.cpp
   src/winding.cpp

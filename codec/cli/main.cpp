@@ -371,7 +371,8 @@ int runCheck(int argc, char** argv) {
     std::printf("{\"file\": \"%s\", \"reconstruction\": \"%s\", \"vertices\": %zu, \"triangles\": %zu, "
                 "\"candidates\": %llu, \"accepted_stage1\": %llu, \"accepted_stage2\": %llu, \"accepted_stage3\": %llu, "
                 "\"rejected_stage4\": %llu, \"left_undecided\": %llu, \"open_border_vertices\": %llu, "
-                "\"decisions\": %llu, \"false_accepted\": %llu, \"faces_missed\": %llu, "
+                "\"decisions\": %llu, \"listed_edges\": %llu, \"false_accepted\": %llu, \"faces_missed\": %llu, "
+                "\"duplicate_copies\": %llu, "
                 "\"removed\": %llu, \"added\": %llu, \"explicit\": %llu, \"corrections\": %llu, "
                 "\"winding_exceptions\": %llu, \"determined\": %s, \"seconds\": %.6f}\n",
                 args.get("-i").c_str(), reconstructionName(method), mesh.vertexCount(), mesh.triangleCount(),
@@ -379,7 +380,9 @@ int runCheck(int argc, char** argv) {
                 (unsigned long long)r.accepted_per_stage[1], (unsigned long long)r.accepted_per_stage[2],
                 (unsigned long long)r.accepted_per_stage[3], (unsigned long long)r.left_undecided,
                 (unsigned long long)r.open_border_vertices, (unsigned long long)r.decisions,
+                (unsigned long long)r.listed_edges,
                 (unsigned long long)r.false_accepted, (unsigned long long)r.faces_missed,
+                (unsigned long long)r.duplicate_copies,
                 (unsigned long long)r.removed, (unsigned long long)r.added_from_candidates,
                 (unsigned long long)r.added_explicit, (unsigned long long)corrections,
                 (unsigned long long)r.winding_exceptions, determined ? "true" : "false", r.reconstruction_seconds);
@@ -394,10 +397,12 @@ int runCheck(int argc, char** argv) {
                 (unsigned long long)r.accepted_per_stage[1], (unsigned long long)r.accepted_per_stage[2],
                 (unsigned long long)r.accepted_per_stage[3], (unsigned long long)r.left_undecided);
   else
-    std::printf("candidates (3-cycles): %llu; decision bits: %llu\n", (unsigned long long)r.candidate_triangles,
-                (unsigned long long)r.decisions);
-  std::printf("false triangles accepted: %llu; faces missed: %llu\n", (unsigned long long)r.false_accepted,
-              (unsigned long long)r.faces_missed);
+    std::printf("candidates (3-cycles): %llu; decision bits: %llu; edges with listed face counts: %llu\n",
+                (unsigned long long)r.candidate_triangles, (unsigned long long)r.decisions,
+                (unsigned long long)r.listed_edges);
+  std::printf("false triangles accepted: %llu; faces missed: %llu; extra copies of duplicate faces: %llu\n",
+              (unsigned long long)r.false_accepted, (unsigned long long)r.faces_missed,
+              (unsigned long long)r.duplicate_copies);
   std::printf("corrections: %llu (remove %llu, add %llu, explicit %llu); winding exceptions: %llu\n",
               (unsigned long long)corrections, (unsigned long long)r.removed,
               (unsigned long long)r.added_from_candidates, (unsigned long long)r.added_explicit,

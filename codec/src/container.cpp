@@ -124,8 +124,8 @@ Status readHeader(const uint8_t* data, size_t size, Header& h) {
   }
   if (!(h.flags & kFlagKeepOrder) && h.stored_size[kOrderStream] != 0)
     return Status::failure(Error::kCorruptStream, "header: order stream without KEEP_ORDER");
-  if (h.reconstruction != uint8_t(Reconstruction::kPropagate) && h.stored_size[kDecisionStream] != 0)
-    return Status::failure(Error::kCorruptStream, "header: decision stream for a reconstruction that takes none");
+  if (h.reconstruction != uint8_t(Reconstruction::kPropagate) && h.stored_size[kHintStream] != 0)
+    return Status::failure(Error::kCorruptStream, "header: hint stream for a reconstruction that takes none");
   uint64_t total = header_bytes;
   for (int s = 0; s < kStreamCount; ++s) {
     if ((h.raw_size[s] == 0) != (h.stored_size[s] == 0))
@@ -190,6 +190,13 @@ Status readContainer(const uint8_t* data, size_t size, const DecodeLimits& limit
     p += n;
   }
   return Status::success();
+}
+
+uint64_t compressedSize(const std::vector<uint8_t>& raw, int zstd_level) {
+  if (raw.empty()) return 0;
+  std::vector<uint8_t> out(ZSTD_compressBound(raw.size()));
+  size_t n = ZSTD_compress(out.data(), out.size(), raw.data(), raw.size(), zstd_level);
+  return ZSTD_isError(n) ? UINT64_MAX / 4 : n;
 }
 
 StreamInfo streamInfoOf(const Header& h) {

@@ -11,7 +11,7 @@
 namespace wfc {
 
 constexpr uint8_t kMagic[4] = {'W', 'F', 'C', 0x1A};
-// Version 2 added the decision stream and reconstruction 1 (propagate);
+// Version 2 added the hint stream and reconstruction 1 (propagate);
 // version 1 streams (five streams, paper reconstruction only) still decode.
 constexpr uint8_t kFormatVersion = 2;
 constexpr int kStreamCount = StreamInfo::kStreamCount;
@@ -21,7 +21,7 @@ enum StreamId {
   kCorrectionStream = 2,
   kWindingStream = 3,
   kOrderStream = 4,
-  kDecisionStream = 5
+  kHintStream = 5
 };
 // Streams in the table of each format version.
 inline int streamCountOf(uint8_t version) { return version == 1 ? 5 : 6; }
@@ -68,5 +68,9 @@ Status readContainer(const uint8_t* data, size_t size, const DecodeLimits& limit
                      RawStreams& streams);
 
 StreamInfo streamInfoOf(const Header& header);
+
+// Bytes a raw stream takes as stored (0 for an empty one): what the encoder
+// weighs when it chooses between equivalent ways to say something.
+uint64_t compressedSize(const std::vector<uint8_t>& raw, int zstd_level);
 
 }  // namespace wfc

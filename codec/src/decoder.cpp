@@ -4,7 +4,7 @@
 
 #include "container.h"
 #include "corrections.h"
-#include "decision_codec.h"
+#include "hint_codec.h"
 #include "edge_codec.h"
 #include "face_model.h"
 #include "order_codec.h"
@@ -46,16 +46,16 @@ Status decodeCanonical(const Header& h, const RawStreams& raw, const DecodeLimit
   uint64_t max_candidates = limits.max_candidates ? limits.max_candidates : defaultCandidateLimit(h.edge_count);
   st = listCandidates(h.vertex_count, max_candidates, model);
   if (!st.ok()) return st;
-  std::vector<uint8_t> decision_bits;
-  const std::vector<uint8_t>& ds = raw[kDecisionStream];
-  st = readDecisions(ds.data(), ds.size(), model.candidates.size(), decision_bits);
+  Hints hints;
+  const std::vector<uint8_t>& hs = raw[kHintStream];
+  st = readHints(hs.data(), hs.size(), h.edge_count, model.candidates.size(), hints);
   if (!st.ok()) return st;
-  ReplayedDecisions decisions(decision_bits);
-  reconstructModel(Reconstruction(h.reconstruction), decisions, model);
+  ReplayedDecisions decisions(hints.decisions);
+  reconstructModel(Reconstruction(h.reconstruction), edgeFaceNeeds(h.edge_count, hints.edge_face_counts), decisions,
+                   model);
   if (decisions.ranShort())
-    return Status::failure(Error::kCorruptStream, "decision stream: the reconstruction asks for more decisions");
-  if (!decisions.usedAll())
-    return Status::failure(Error::kCorruptStream, "decision stream: decisions left unused");
+    return Status::failure(Error::kCorruptStream, "hint stream: the reconstruction asks for more decisions");
+  if (!decisions.usedAll()) return Status::failure(Error::kCorruptStream, "hint stream: decisions left unused");
 
   Corrections corrections;
   const std::vector<uint8_t>& cs = raw[kCorrectionStream];

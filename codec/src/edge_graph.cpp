@@ -1,38 +1,36 @@
 #include "edge_graph.h"
 
-#include <algorithm>
+#include <cstddef>
 
 namespace wfc {
-
-uint32_t EdgeGraph::edgeId(uint32_t a, uint32_t b) const {
-  auto first = neighbors.begin() + offsets[a], last = neighbors.begin() + offsets[a + 1];
-  auto it = std::lower_bound(first, last, b);
-  if (it == last || *it != b) return kNoEdge;
-  return edge_ids[size_t(it - neighbors.begin())];
-}
 
 EdgeGraph buildEdgeGraph(uint32_t vertex_count, const std::vector<std::pair<uint32_t, uint32_t>>& edges) {
   EdgeGraph g;
   g.vertex_count = vertex_count;
   g.edge_count = uint32_t(edges.size());
-  g.offsets.assign(size_t(vertex_count) + 1, 0);
+  g.degree.assign(vertex_count, 0);
   for (const auto& e : edges) {
-    ++g.offsets[e.first + 1];
-    ++g.offsets[e.second + 1];
+    ++g.degree[e.first];
+    ++g.degree[e.second];
   }
-  for (uint32_t v = 0; v < vertex_count; ++v) g.offsets[v + 1] += g.offsets[v];
-  g.neighbors.resize(2 * edges.size());
-  g.edge_ids.resize(2 * edges.size());
-  std::vector<uint32_t> fill(g.offsets.begin(), g.offsets.end() - 1);
-  // Edges arrive sorted by (a, b): a vertex's lower neighbours are all placed
+  auto ranksBelow = [&](uint32_t a, uint32_t b) {
+    return g.degree[a] < g.degree[b] || (g.degree[a] == g.degree[b] && a < b);
+  };
+  g.out_offsets.assign(size_t(vertex_count) + 1, 0);
+  for (const auto& e : edges) ++g.out_offsets[(ranksBelow(e.first, e.second) ? e.first : e.second) + 1];
+  for (uint32_t v = 0; v < vertex_count; ++v) g.out_offsets[v + 1] += g.out_offsets[v];
+  g.out_vertex.resize(edges.size());
+  g.out_edge.resize(edges.size());
+  std::vector<uint32_t> fill(g.out_offsets.begin(), g.out_offsets.end() - 1);
+  // Edges arrive sorted by (a, b): an owner receives its lower neighbours
   // (as second endpoints of earlier edges) before its higher ones, so every
-  // row comes out ascending without a sort.
+  // out-list comes out ascending without a sort.
   for (uint32_t id = 0; id < g.edge_count; ++id) {
     uint32_t a = edges[id].first, b = edges[id].second;
-    g.neighbors[fill[a]] = b;
-    g.edge_ids[fill[a]++] = id;
-    g.neighbors[fill[b]] = a;
-    g.edge_ids[fill[b]++] = id;
+    bool a_owns = ranksBelow(a, b);
+    uint32_t owner = a_owns ? a : b;
+    g.out_vertex[fill[owner]] = a_owns ? b : a;
+    g.out_edge[fill[owner]++] = id;
   }
   return g;
 }

@@ -1,6 +1,9 @@
-// The undirected edge graph in compressed sparse rows (format-spec section 6.1).
-// Edge ids number the edges (a, b), a < b, in lexicographic order: the order
-// in which the edge stream lists them.
+// The undirected edge graph (format-spec section 6.1). Edge ids number the
+// edges (a, b), a < b, in lexicographic order: the order in which the edge
+// stream lists them. Each edge is stored once, at its lower-ranked endpoint,
+// where rank orders vertices by (degree, index): every vertex then keeps
+// O(sqrt E) out-neighbours, which bounds 3-cycle listing (6.2) by
+// O(E * arboricity) whatever the vertex order.
 #pragma once
 
 #include <cstdint>
@@ -10,17 +13,12 @@
 namespace wfc {
 
 struct EdgeGraph {
-  static constexpr uint32_t kNoEdge = UINT32_MAX;
-
   uint32_t vertex_count = 0;
   uint32_t edge_count = 0;
-  std::vector<uint32_t> offsets;    // vertex_count + 1 entries into neighbors
-  std::vector<uint32_t> neighbors;  // ascending per vertex, both directions
-  std::vector<uint32_t> edge_ids;   // parallel to neighbors
-
-  uint32_t degree(uint32_t v) const { return offsets[v + 1] - offsets[v]; }
-  // Edge id of {a, b}, or kNoEdge.
-  uint32_t edgeId(uint32_t a, uint32_t b) const;
+  std::vector<uint32_t> degree;       // per vertex
+  std::vector<uint32_t> out_offsets;  // vertex_count + 1 entries into out_vertex / out_edge
+  std::vector<uint32_t> out_vertex;   // out-neighbours, ascending per vertex
+  std::vector<uint32_t> out_edge;     // their edge ids
 };
 
 // Edges given as (a, b) with a < b, sorted and unique.

@@ -2,12 +2,13 @@
 // edge set -> reconstruction (the decoder's own) -> corrections, winding,
 // order -> container.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "canonical_order.h"
 #include "container.h"
 #include "corrections.h"
-#include "decision_codec.h"
+#include "hint_codec.h"
 #include "edge_codec.h"
 #include "face_model.h"
 #include "order_codec.h"
@@ -56,9 +57,70 @@ struct Prepared {
   std::vector<uint8_t> orientation;
   std::vector<uint32_t> exceptions;
   std::vector<uint32_t> candidate_of_face;  // per input face; UINT32_MAX for explicit faces
-  std::vector<uint8_t> decisions;            // answers given to the reconstruction
+  Hints hints;                               // what the hint stream tells the reconstruction
   uint64_t faces_missed = 0;
+  uint64_t duplicate_copies = 0;
+  double reconstruction_seconds = 0;        // the chosen variant's reconstruction
 };
+
+// The edges whose distinct face count differs from 2, and the subset with
+// three or more (non-manifold).
+void edgesOffTwo(const FaceModel& model, const std::vector<uint32_t>& want, std::vector<EdgeFaceCount>& all,
+                 std::vector<EdgeFaceCount>& non_manifold) {
+  std::vector<uint32_t> faces(model.graph.edge_count, 0);
+  for (size_t c = 0; c < model.candidates.size(); ++c)
+    if (want[c] > 0)
+      for (uint32_t e : model.candidates[c].e) ++faces[e];
+  for (uint32_t e = 0; e < model.graph.edge_count; ++e) {
+    if (faces[e] != 2) all.push_back({e, faces[e]});
+    if (faces[e] > 2) non_manifold.push_back({e, faces[e]});
+  }
+}
+
+// Runs the decoder's reconstruction, answering its questions from the input,
+// under each hint set worth trying (none; the non-manifold edges' face counts;
+// every edge's count that is not 2), and keeps the one whose corrections and
+// hints compress smallest: side information only where it pays for itself.
+void chooseHints(const EncodeOptions& options, const std::vector<uint32_t>& want,
+                 const std::vector<CornerTriple>& explicit_faces, Prepared& p) {
+  std::vector<std::vector<EdgeFaceCount>> hint_sets(1);
+  const int zstd_level = zstdLevelOf(options.level);
+  uint64_t best_cost = UINT64_MAX;
+  for (size_t variant = 0; variant < hint_sets.size(); ++variant) {
+    RecordingDecisions decisions(want);
+    Hints hints;
+    hints.edge_face_counts = hint_sets[variant];
+    std::vector<uint8_t> accepted;
+    ReconstructionStats stats;
+    auto start = std::chrono::steady_clock::now();
+    reconstructFaces(options.reconstruction, p.model.graph, p.model.candidates,
+                     edgeFaceNeeds(p.model.graph.edge_count, hints.edge_face_counts), decisions, accepted, stats);
+    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    hints.decisions = decisions.bits();
+    Corrections corrections = computeCorrections(accepted, want, explicit_faces);
+    std::vector<uint8_t> raw;
+    writeCorrections(corrections, raw);
+    uint64_t cost = compressedSize(raw, zstd_level);
+    writeHints(hints, raw);
+    cost += compressedSize(raw, zstd_level);
+    if (cost < best_cost) {
+      best_cost = cost;
+      p.model.accepted = std::move(accepted);
+      p.model.stats = stats;
+      p.corrections = std::move(corrections);
+      p.hints = std::move(hints);
+      p.reconstruction_seconds = seconds;
+    }
+    // Hints only serve the propagating reconstruction, and only where the
+    // priors cost corrections.
+    if (variant == 0 && options.reconstruction == Reconstruction::kPropagate && p.corrections.count() > 0) {
+      std::vector<EdgeFaceCount> all, non_manifold;
+      edgesOffTwo(p.model, want, all, non_manifold);
+      if (!non_manifold.empty()) hint_sets.push_back(non_manifold);
+      if (all.size() != non_manifold.size()) hint_sets.push_back(all);
+    }
+  }
+}
 
 bool hasRepeatedVertex(const CornerTriple& t) { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; }
 
@@ -126,6 +188,12 @@ Status prepare(const Mesh& mesh, const EncodeOptions& options, Prepared& p) {
 
   // Match each proper face to its candidate; count faces per candidate and
   // per orientation (0 when the corners are an even permutation of v0<v1<v2).
+  // Candidates come in listing order; look faces up through a sorted index.
+  std::vector<uint32_t> by_vertices(cands.size());
+  for (uint32_t c = 0; c < uint32_t(cands.size()); ++c) by_vertices[c] = c;
+  std::sort(by_vertices.begin(), by_vertices.end(), [&](uint32_t a, uint32_t b) {
+    return std::lexicographical_compare(cands[a].v, cands[a].v + 3, cands[b].v, cands[b].v + 3);
+  });
   std::vector<uint32_t> want(cands.size(), 0), want_flipped(cands.size(), 0);
   p.candidate_of_face.assign(f, UINT32_MAX);
   std::vector<uint8_t> face_orientation(f, 0);
@@ -134,23 +202,21 @@ Status prepare(const Mesh& mesh, const EncodeOptions& options, Prepared& p) {
     if (hasRepeatedVertex(t)) continue;
     CornerTriple s = t;
     std::sort(s.begin(), s.end());
-    auto it = std::lower_bound(cands.begin(), cands.end(), s, [](const Candidate& c, const CornerTriple& key) {
-      return std::lexicographical_compare(c.v, c.v + 3, key.begin(), key.end());
+    auto it = std::lower_bound(by_vertices.begin(), by_vertices.end(), s, [&](uint32_t c, const CornerTriple& key) {
+      return std::lexicographical_compare(cands[c].v, cands[c].v + 3, key.begin(), key.end());
     });
-    uint32_t c = uint32_t(it - cands.begin());  // every proper face is a 3-cycle of its own edges
+    uint32_t c = *it;  // every proper face is a 3-cycle of its own edges
     p.candidate_of_face[k] = c;
     int inversions = (t[0] > t[1]) + (t[0] > t[2]) + (t[1] > t[2]);
     face_orientation[k] = uint8_t(inversions & 1);
     ++want[c];
     want_flipped[c] += face_orientation[k];
   }
-  // The decoder's reconstruction; where it asks, the answer comes from the
-  // input and is recorded for the decision stream.
-  RecordingDecisions decisions(want);
-  reconstructModel(options.reconstruction, decisions, p.model);
-  p.decisions = decisions.bits();
-  p.corrections = computeCorrections(p.model.accepted, want, std::move(explicit_faces));
-  for (size_t c = 0; c < cands.size(); ++c) p.faces_missed += want[c] > 0 && !p.model.accepted[c];
+  chooseHints(options, want, explicit_faces, p);
+  for (size_t c = 0; c < cands.size(); ++c) {
+    p.faces_missed += want[c] > 0 && !p.model.accepted[c];
+    p.duplicate_copies += want[c] > 1 ? want[c] - 1 : 0;
+  }
   p.instances = faceInstances(p.model.accepted, p.corrections);
 
   // Instances of one candidate are interchangeable: orientation 0 ones first.
@@ -169,16 +235,18 @@ void fillReport(const Prepared& p, EncodeReport& report) {
   report.candidate_triangles = p.model.candidates.size();
   for (int s = 0; s < 3; ++s) report.accepted_per_stage[s] = p.model.stats.accepted_per_stage[s];
   report.accepted_per_stage[3] = p.model.stats.rejected_stage4;
-  report.decisions = p.decisions.size();
+  report.decisions = p.hints.decisions.size();
+  report.listed_edges = p.hints.edge_face_counts.size();
   report.false_accepted = p.corrections.removed.size();
   report.faces_missed = p.faces_missed;
+  report.duplicate_copies = p.duplicate_copies;
   report.removed = p.corrections.removed.size();
   report.added_from_candidates = p.corrections.added.size();
   report.added_explicit = p.corrections.explicit_faces.size();
   report.winding_exceptions = p.exceptions.size();
   report.left_undecided = p.model.stats.left_undecided;
   report.open_border_vertices = p.model.stats.open_border_vertices;
-  report.reconstruction_seconds = p.model.reconstruction_seconds;
+  report.reconstruction_seconds = p.model.reconstruction_seconds + p.reconstruction_seconds;
 }
 
 // Order stream entries: input face k -> 3 * canonical face + rotation.
@@ -258,7 +326,7 @@ Status encode(const Mesh& mesh, const EncodeOptions& options, std::vector<uint8_
   writeCorrections(p.corrections, raw[kCorrectionStream]);
   writeWinding(p.exceptions, raw[kWindingStream]);
   if (options.keep_order) writeOrder(p.vertex_of_canonical, faceCodes(p), raw[kOrderStream]);
-  writeDecisions(p.decisions, raw[kDecisionStream]);
+  writeHints(p.hints, raw[kHintStream]);
 
   st = writeContainer(h, raw, zstdLevelOf(options.level), out);
   if (!st.ok()) {

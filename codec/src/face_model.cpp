@@ -20,9 +20,10 @@ Status listCandidates(uint32_t vertex_count, uint64_t max_candidates, FaceModel&
   return st;
 }
 
-void reconstructModel(Reconstruction method, DecisionSource& decisions, FaceModel& model) {
+void reconstructModel(Reconstruction method, const std::vector<uint32_t>& edge_faces, DecisionSource& decisions,
+                      FaceModel& model) {
   auto start = std::chrono::steady_clock::now();
-  reconstructFaces(method, model.graph, model.candidates, decisions, model.accepted, model.stats);
+  reconstructFaces(method, model.graph, model.candidates, edge_faces, decisions, model.accepted, model.stats);
   model.reconstruction_seconds += secondsSince(start);
 }
 

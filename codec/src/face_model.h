@@ -33,7 +33,8 @@ uint64_t defaultCandidateLimit(uint64_t edge_count);
 Status listCandidates(uint32_t vertex_count, uint64_t max_candidates, FaceModel& model);
 
 // Runs the reconstruction on the listed candidates (fills accepted, stats).
-void reconstructModel(Reconstruction method, DecisionSource& decisions, FaceModel& model);
+void reconstructModel(Reconstruction method, const std::vector<uint32_t>& edge_faces, DecisionSource& decisions,
+                      FaceModel& model);
 
 // The decoded faces, canonical order (format-spec 5.2): the face instances
 // with their orientation, then the explicit faces.

@@ -3,14 +3,15 @@
 namespace wfc {
 
 void reconstructFaces(Reconstruction method, const EdgeGraph& graph, const std::vector<Candidate>& candidates,
-                      DecisionSource& decisions, std::vector<uint8_t>& accepted, ReconstructionStats& stats) {
+                      const std::vector<uint32_t>& edge_faces, DecisionSource& decisions,
+                      std::vector<uint8_t>& accepted, ReconstructionStats& stats) {
   stats = ReconstructionStats{};
   switch (method) {
     case Reconstruction::kPaper:
       reconstructPaper(candidates, graph.edge_count, accepted, stats);
       return;
     case Reconstruction::kPropagate:
-      reconstructPropagate(graph, candidates, decisions, accepted, stats);
+      reconstructPropagate(graph, candidates, edge_faces, decisions, accepted, stats);
       return;
   }
 }

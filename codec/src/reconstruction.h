@@ -24,12 +24,12 @@ struct ReconstructionStats {
   uint64_t rejected_closed_edge = 0;   // an edge that already has two faces
   uint64_t rejected_early_link = 0;    // would close a vertex's link before it covers every neighbour
   uint64_t accepted_link_closure = 0;  // closes a link that covers every neighbour
-  uint64_t decisions = 0;              // candidates decided by the decision stream
+  uint64_t decisions = 0;              // candidates decided by a decision bit
 };
 
 // Answers "is this candidate a face?" when the propagation is stuck. The
 // encoder answers from the input and records the answers; the decoder reads
-// them back from the decision stream.
+// them back from the hint stream.
 class DecisionSource {
  public:
   virtual ~DecisionSource() = default;
@@ -37,15 +37,19 @@ class DecisionSource {
 };
 
 // accepted[i] = 1 when candidates[i] is reconstructed as a face.
+// edge_faces[e]: faces the propagation assumes on edge e (hint stream;
+// 2 unless the encoder listed e); the paper's stages ignore it.
 void reconstructFaces(Reconstruction method, const EdgeGraph& graph, const std::vector<Candidate>& candidates,
-                      DecisionSource& decisions, std::vector<uint8_t>& accepted, ReconstructionStats& stats);
+                      const std::vector<uint32_t>& edge_faces, DecisionSource& decisions,
+                      std::vector<uint8_t>& accepted, ReconstructionStats& stats);
 
 // Seed paper section 5, stages 1 to 4 and the border check.
 void reconstructPaper(const std::vector<Candidate>& candidates, uint32_t edge_count, std::vector<uint8_t>& accepted,
                       ReconstructionStats& stats);
 
 // Constraint propagation with decisions (reconstruction_propagate.cpp).
-void reconstructPropagate(const EdgeGraph& graph, const std::vector<Candidate>& candidates, DecisionSource& decisions,
+void reconstructPropagate(const EdgeGraph& graph, const std::vector<Candidate>& candidates,
+                          const std::vector<uint32_t>& edge_faces, DecisionSource& decisions,
                           std::vector<uint8_t>& accepted, ReconstructionStats& stats);
 
 }  // namespace wfc

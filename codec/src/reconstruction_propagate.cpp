@@ -1,11 +1,11 @@
 // The default reconstruction: constraint propagation (format-spec 6.4).
 //
-// Two facts and two priors drive it:
-//   - every edge lies in at least one face, and every face is a candidate, so
-//     an edge with a single live candidate has that face (certain);
-//   - in a closed manifold every edge lies in exactly two faces: an edge with
-//     two accepted faces rejects its other candidates, and an edge with at
-//     most two live candidates accepts them (prior);
+// need[e] is the number of faces edge e is taken to have: 2, the closed
+// manifold prior, unless the encoder listed e's true count in the hint
+// stream. Two facts and one prior drive it:
+//   - every face is a candidate, so an edge whose live candidates number at
+//     most need[e] keeps them all; an edge with need[e] accepted faces
+//     rejects its other candidates;
 //   - the faces around a manifold vertex form one cycle through all its
 //     neighbours (its link): a candidate that would close the accepted link
 //     early is rejected, one that closes a link covering every neighbour is
@@ -13,9 +13,14 @@
 //     once its three faces are in, the false triangle on its neighbours
 //     would close their links early.
 // When nothing follows any more, the lowest pending candidate is decided by
-// one bit from the decision stream (the encoder knows the truth), and the
-// propagation goes on. Where a prior is wrong (border edges beside a
-// triangular hole, non-manifold edges) the encoder's corrections repair it.
+// one bit from the hint stream (the encoder knows the truth), and the
+// propagation goes on. Where a prior is wrong (an unlisted border edge beside
+// a triangular hole, an unlisted non-manifold edge or vertex) the encoder's
+// corrections repair it.
+//
+// Speed: phase 1 settles, in two passes over the candidates, everything on
+// an edge with at most need[e] candidates (nearly the whole of a real mesh);
+// only the rest enters the queue, with indexes built for it alone.
 #include <algorithm>
 
 #include "reconstruction.h"
@@ -29,45 +34,34 @@ enum : uint8_t { kPending = 0, kAccepted = 1, kRejected = 2 };
 // meshes rarely exceed a dozen neighbours, and the bound keeps work per
 // vertex small and the scratch arrays on the stack.
 constexpr uint32_t kMaxLinkDegree = 64;
+constexpr uint32_t kNone = UINT32_MAX;
 
 class Propagation {
  public:
-  Propagation(const EdgeGraph& g, const std::vector<Candidate>& cands, ReconstructionStats& stats)
-      : g_(g), cands_(cands), stats_(stats) {
-    const uint32_t e_count = g.edge_count, v_count = g.vertex_count;
-    const size_t c_count = cands.size();
-    buildIndex(e_count, [](const Candidate& c, int k) { return c.e[k]; }, edge_offsets_, edge_cands_);
-    buildIndex(v_count, [](const Candidate& c, int k) { return c.v[k]; }, vertex_offsets_, vertex_cands_);
-    state_.assign(c_count, kPending);
-    alive_.resize(e_count);
-    for (uint32_t e = 0; e < e_count; ++e) alive_[e] = edge_offsets_[e + 1] - edge_offsets_[e];
-    faces_.assign(e_count, 0);
-    pending_at_vertex_.resize(v_count);
-    for (uint32_t v = 0; v < v_count; ++v) pending_at_vertex_[v] = vertex_offsets_[v + 1] - vertex_offsets_[v];
-    queued_.assign(size_t(e_count) + v_count, 0);
-    queue_.reserve(size_t(e_count) + v_count);
-  }
+  Propagation(const EdgeGraph& g, const std::vector<Candidate>& cands, const std::vector<uint32_t>& need,
+              ReconstructionStats& stats)
+      : g_(g), cands_(cands), need_(need), stats_(stats) {}
 
   void run(DecisionSource& decisions) {
-    for (uint32_t e = 0; e < g_.edge_count; ++e) push(e);
-    size_t next_pending = 0;
+    settleEasyCandidates();
+    if (pending_.empty()) return;
+    buildQueueIndexes();
+    for (uint32_t e : hard_edges_) push(e);
+    for (uint32_t v : hard_vertices_) push(g_.edge_count + v);
+    size_t next = 0;  // into pending_, ascending candidate ids
     for (;;) {
       while (head_ < queue_.size()) {
         uint32_t item = queue_[head_++];
-        queued_[item] = 0;
+        queued_[slotOf(item)] = 0;
         if (item < g_.edge_count) edgeRule(item);
         else vertexRule(item - g_.edge_count);
-        // Reclaim the consumed prefix so the queue stays O(E + V).
-        if (head_ > 4096 && head_ * 2 > queue_.size()) {
-          queue_.erase(queue_.begin(), queue_.begin() + long(head_));
-          head_ = 0;
-        }
       }
-      while (next_pending < cands_.size() && state_[next_pending] != kPending) ++next_pending;
-      if (next_pending == cands_.size()) break;
+      while (next < pending_.size() && state_[pending_[next]] != kPending) ++next;
+      if (next == pending_.size()) break;
       ++stats_.decisions;
-      if (decisions.isFace(uint32_t(next_pending))) accept(uint32_t(next_pending));
-      else reject(uint32_t(next_pending));
+      uint32_t t = pending_[next];
+      if (decisions.isFace(t)) accept(t);
+      else reject(t);
     }
   }
 
@@ -77,29 +71,99 @@ class Propagation {
   }
 
  private:
-  template <class Key>
-  void buildIndex(uint32_t n, Key key, std::vector<uint32_t>& offsets, std::vector<uint32_t>& list) {
-    offsets.assign(size_t(n) + 1, 0);
+  // Phase 1 (6.4.1): share[e] = candidates on e. A candidate with an edge
+  // where share <= need is accepted; the others (every edge over its need)
+  // stay pending for phase 2.
+  void settleEasyCandidates() {
+    const size_t n = cands_.size();
+    alive_.assign(g_.edge_count, 0);
     for (const Candidate& c : cands_)
-      for (int k = 0; k < 3; ++k) ++offsets[key(c, k) + 1];
-    for (uint32_t i = 0; i < n; ++i) offsets[i + 1] += offsets[i];
-    list.resize(3 * cands_.size());
-    std::vector<uint32_t> fill(offsets.begin(), offsets.end() - 1);
+      for (uint32_t e : c.e) ++alive_[e];
+    state_.assign(n, kPending);
+    faces_.assign(g_.edge_count, 0);
+    for (uint32_t t = 0; t < uint32_t(n); ++t) {
+      const Candidate& c = cands_[t];
+      if (alive_[c.e[0]] <= need_[c.e[0]] || alive_[c.e[1]] <= need_[c.e[1]] || alive_[c.e[2]] <= need_[c.e[2]]) {
+        state_[t] = kAccepted;
+        for (uint32_t e : c.e) ++faces_[e];
+      } else {
+        pending_.push_back(t);
+      }
+    }
+    stats_.accepted_edge_rule += n - pending_.size();
+  }
+
+  // Phase 2 indexes, for the pending candidates only: their edges (each with
+  // its pending candidates) and their vertices (each with every candidate on
+  // it, accepted ones too, for the link rule).
+  void buildQueueIndexes() {
+    std::vector<uint32_t> edge_slot(g_.edge_count, kNone), vertex_slot(g_.vertex_count, kNone);
+    for (uint32_t t : pending_)
+      for (int k = 0; k < 3; ++k) {
+        if (edge_slot[cands_[t].e[k]] == kNone) {
+          edge_slot[cands_[t].e[k]] = uint32_t(hard_edges_.size());
+          hard_edges_.push_back(cands_[t].e[k]);
+        }
+        if (vertex_slot[cands_[t].v[k]] == kNone) {
+          vertex_slot[cands_[t].v[k]] = uint32_t(hard_vertices_.size());
+          hard_vertices_.push_back(cands_[t].v[k]);
+        }
+      }
+    // Process in id order (normative), and renumber the slots to match.
+    std::sort(hard_edges_.begin(), hard_edges_.end());
+    std::sort(hard_vertices_.begin(), hard_vertices_.end());
+    for (uint32_t i = 0; i < hard_edges_.size(); ++i) edge_slot[hard_edges_[i]] = i;
+    for (uint32_t i = 0; i < hard_vertices_.size(); ++i) vertex_slot[hard_vertices_[i]] = i;
+    edge_slot_ = std::move(edge_slot);
+    vertex_slot_ = std::move(vertex_slot);
+
+    edge_offsets_.assign(hard_edges_.size() + 1, 0);
+    for (uint32_t t : pending_)
+      for (uint32_t e : cands_[t].e) ++edge_offsets_[edge_slot_[e] + 1];
+    for (size_t i = 0; i < hard_edges_.size(); ++i) edge_offsets_[i + 1] += edge_offsets_[i];
+    edge_cands_.resize(edge_offsets_.back());
+    std::vector<uint32_t> fill(edge_offsets_.begin(), edge_offsets_.end() - 1);
+    for (uint32_t t : pending_)
+      for (uint32_t e : cands_[t].e) edge_cands_[fill[edge_slot_[e]]++] = t;
+
+    vertex_offsets_.assign(hard_vertices_.size() + 1, 0);
+    for (const Candidate& c : cands_)
+      for (uint32_t v : c.v)
+        if (vertex_slot_[v] != kNone) ++vertex_offsets_[vertex_slot_[v] + 1];
+    for (size_t i = 0; i < hard_vertices_.size(); ++i) vertex_offsets_[i + 1] += vertex_offsets_[i];
+    vertex_cands_.resize(vertex_offsets_.back());
+    fill.assign(vertex_offsets_.begin(), vertex_offsets_.end() - 1);
     for (uint32_t t = 0; t < uint32_t(cands_.size()); ++t)
-      for (int k = 0; k < 3; ++k) list[fill[key(cands_[t], k)]++] = t;
+      for (uint32_t v : cands_[t].v)
+        if (vertex_slot_[v] != kNone) vertex_cands_[fill[vertex_slot_[v]]++] = t;
+    pending_at_vertex_.assign(hard_vertices_.size(), 0);
+    for (uint32_t t : pending_)
+      for (uint32_t v : cands_[t].v) ++pending_at_vertex_[vertex_slot_[v]];
+    queued_.assign(hard_edges_.size() + hard_vertices_.size(), 0);
+  }
+
+  // Queue items: edge ids, and edge_count + vertex ids.
+  uint32_t slotOf(uint32_t item) const {
+    return item < g_.edge_count ? edge_slot_[item] : uint32_t(hard_edges_.size()) + vertex_slot_[item - g_.edge_count];
   }
 
   void push(uint32_t item) {
-    if (queued_[item]) return;
-    queued_[item] = 1;
+    uint32_t slot = slotOf(item);
+    if (queued_[slot]) return;
+    queued_[slot] = 1;
     queue_.push_back(item);
+    // Reclaim the consumed prefix so the queue stays as small as its items.
+    if (head_ > 4096 && head_ * 2 > queue_.size()) {
+      queue_.erase(queue_.begin(), queue_.begin() + long(head_));
+      head_ = 0;
+    }
   }
 
   void touch(uint32_t t) {
     const Candidate& c = cands_[t];
     for (uint32_t e : c.e) push(e);
     for (uint32_t v : c.v) {
-      --pending_at_vertex_[v];
+      --pending_at_vertex_[vertex_slot_[v]];
       push(g_.edge_count + v);
     }
   }
@@ -116,10 +180,14 @@ class Propagation {
     touch(t);
   }
 
+  // 6.4.2: an edge with need faces rejects the rest; one whose live
+  // candidates number at most its need keeps them all.
   void edgeRule(uint32_t e) {
-    if (faces_[e] < 2 && alive_[e] > 2) return;
-    const bool closed = faces_[e] >= 2;
-    for (uint32_t k = edge_offsets_[e]; k < edge_offsets_[e + 1]; ++k) {
+    const uint32_t need = need_[e];
+    if (faces_[e] < need && alive_[e] > need) return;
+    const bool closed = faces_[e] >= need;
+    const uint32_t slot = edge_slot_[e];
+    for (uint32_t k = edge_offsets_[slot]; k < edge_offsets_[slot + 1]; ++k) {
       uint32_t t = edge_cands_[k];
       if (state_[t] != kPending) continue;
       if (closed) {
@@ -132,60 +200,63 @@ class Propagation {
     }
   }
 
-  // Position of neighbour x in v's sorted adjacency row.
-  uint32_t slotOf(uint32_t row_begin, uint32_t row_end, uint32_t x) const {
-    auto first = g_.neighbors.begin() + row_begin, last = g_.neighbors.begin() + row_end;
-    return uint32_t(std::lower_bound(first, last, x) - first);
-  }
-
+  // 6.4.3: the link rule at vertex v.
   void vertexRule(uint32_t v) {
-    if (pending_at_vertex_[v] == 0) return;
-    const uint32_t begin = g_.offsets[v], end = g_.offsets[v + 1], d = end - begin;
+    const uint32_t slot = vertex_slot_[v];
+    if (pending_at_vertex_[slot] == 0) return;
+    const uint32_t d = g_.degree[v];
     if (d > kMaxLinkDegree) return;
-    uint8_t link_degree[kMaxLinkDegree];
-    uint32_t partner[kMaxLinkDegree][2];
-    for (uint32_t i = 0; i < d; ++i) {
-      uint32_t f = faces_[g_.edge_ids[begin + i]];
-      if (f > 2) return;  // a non-manifold edge at v: its link is no cycle
-      link_degree[i] = 0;
+    // v's neighbours as they appear in its candidates, each with its link
+    // degree (accepted faces on edge v-x) and link partners.
+    uint32_t neighbour[kMaxLinkDegree], link_degree[kMaxLinkDegree], partner[kMaxLinkDegree][2];
+    uint32_t seen = 0;
+    auto local = [&](uint32_t x) {
+      for (uint32_t i = 0; i < seen; ++i)
+        if (neighbour[i] == x) return i;
+      neighbour[seen] = x;
+      link_degree[seen] = 0;
+      return seen++;
+    };
+    const uint32_t begin = vertex_offsets_[slot], end = vertex_offsets_[slot + 1];
+    for (uint32_t k = begin; k < end; ++k) {
+      const Candidate& c = cands_[vertex_cands_[k]];
+      uint32_t x, y, e_vx, e_vy;
+      otherTwo(c, v, x, y, e_vx, e_vy);
+      // A border or non-manifold edge at v: its link is no single cycle.
+      if (need_[e_vx] != 2 || need_[e_vy] != 2 || faces_[e_vx] > 2 || faces_[e_vy] > 2) return;
+      uint32_t sx = local(x), sy = local(y);
+      if (state_[vertex_cands_[k]] == kAccepted) {
+        partner[sx][link_degree[sx]++] = sy;
+        partner[sy][link_degree[sy]++] = sx;
+      }
     }
-    // Link edges x-y of the accepted faces (v, x, y).
-    for (uint32_t k = vertex_offsets_[v]; k < vertex_offsets_[v + 1]; ++k) {
-      uint32_t t = vertex_cands_[k];
-      if (state_[t] != kAccepted) continue;
-      uint32_t x, y;
-      otherTwo(cands_[t], v, x, y);
-      uint32_t sx = slotOf(begin, end, x), sy = slotOf(begin, end, y);
-      partner[sx][link_degree[sx]++] = sy;
-      partner[sy][link_degree[sy]++] = sx;
-    }
-    // Label the link's paths (and cycles) and count their vertices.
+    // Label the link's paths and count their vertices; a closed cycle means
+    // the accepted link is complete or v is no manifold vertex: leave it.
     uint32_t path_of[kMaxLinkDegree], path_size[kMaxLinkDegree];
     uint32_t paths = 0;
-    for (uint32_t i = 0; i < d; ++i) path_of[i] = UINT32_MAX;
-    auto walk = [&](uint32_t start) {
-      uint32_t id = paths++, size = 0, previous = UINT32_MAX, at = start;
-      while (at != UINT32_MAX && path_of[at] == UINT32_MAX) {
+    for (uint32_t i = 0; i < seen; ++i) path_of[i] = kNone;
+    for (uint32_t i = 0; i < seen; ++i) {
+      if (link_degree[i] == 2 || path_of[i] != kNone) continue;
+      uint32_t id = paths++, size = 0, previous = kNone, at = i;
+      while (at != kNone) {
         path_of[at] = id;
         ++size;
-        uint32_t next = UINT32_MAX;
+        uint32_t next = kNone;
         for (uint32_t j = 0; j < link_degree[at]; ++j)
-          if (partner[at][j] != previous && path_of[partner[at][j]] == UINT32_MAX) next = partner[at][j];
+          if (partner[at][j] != previous && path_of[partner[at][j]] == kNone) next = partner[at][j];
         previous = at;
         at = next;
       }
       path_size[id] = size;
-    };
-    for (uint32_t i = 0; i < d; ++i)
-      if (link_degree[i] < 2 && path_of[i] == UINT32_MAX) walk(i);
-    for (uint32_t i = 0; i < d; ++i)
-      if (path_of[i] == UINT32_MAX) return;  // the accepted link holds a cycle: leave v to the edge rule
-    for (uint32_t k = vertex_offsets_[v]; k < vertex_offsets_[v + 1]; ++k) {
+    }
+    for (uint32_t i = 0; i < seen; ++i)
+      if (path_of[i] == kNone) return;
+    for (uint32_t k = begin; k < end; ++k) {
       uint32_t t = vertex_cands_[k];
       if (state_[t] != kPending) continue;
-      uint32_t x, y;
-      otherTwo(cands_[t], v, x, y);
-      uint32_t sx = slotOf(begin, end, x), sy = slotOf(begin, end, y);
+      uint32_t x, y, e_vx, e_vy;
+      otherTwo(cands_[t], v, x, y, e_vx, e_vy);
+      uint32_t sx = local(x), sy = local(y);
       if (link_degree[sx] != 1 || link_degree[sy] != 1 || path_of[sx] != path_of[sy]) continue;
       // t would close the path x ... y into a cycle around v.
       if (path_size[path_of[sx]] < d) {
@@ -198,18 +269,22 @@ class Propagation {
     }
   }
 
-  static void otherTwo(const Candidate& c, uint32_t v, uint32_t& x, uint32_t& y) {
-    if (c.v[0] == v) x = c.v[1], y = c.v[2];
-    else if (c.v[1] == v) x = c.v[0], y = c.v[2];
-    else x = c.v[0], y = c.v[1];
+  static void otherTwo(const Candidate& c, uint32_t v, uint32_t& x, uint32_t& y, uint32_t& e_vx, uint32_t& e_vy) {
+    // e[0] = {v0,v1}, e[1] = {v1,v2}, e[2] = {v0,v2}.
+    if (c.v[0] == v) x = c.v[1], y = c.v[2], e_vx = c.e[0], e_vy = c.e[2];
+    else if (c.v[1] == v) x = c.v[0], y = c.v[2], e_vx = c.e[0], e_vy = c.e[1];
+    else x = c.v[0], y = c.v[1], e_vx = c.e[2], e_vy = c.e[1];
   }
 
   const EdgeGraph& g_;
   const std::vector<Candidate>& cands_;
+  const std::vector<uint32_t>& need_;
   ReconstructionStats& stats_;
-  std::vector<uint32_t> edge_offsets_, edge_cands_, vertex_offsets_, vertex_cands_;
   std::vector<uint8_t> state_;
-  std::vector<uint32_t> alive_, faces_, pending_at_vertex_;
+  std::vector<uint32_t> alive_, faces_;
+  std::vector<uint32_t> pending_;  // phase-2 candidates, ascending
+  std::vector<uint32_t> hard_edges_, hard_vertices_, edge_slot_, vertex_slot_;
+  std::vector<uint32_t> edge_offsets_, edge_cands_, vertex_offsets_, vertex_cands_, pending_at_vertex_;
   std::vector<uint8_t> queued_;
   std::vector<uint32_t> queue_;
   size_t head_ = 0;
@@ -217,9 +292,10 @@ class Propagation {
 
 }  // namespace
 
-void reconstructPropagate(const EdgeGraph& graph, const std::vector<Candidate>& candidates, DecisionSource& decisions,
+void reconstructPropagate(const EdgeGraph& graph, const std::vector<Candidate>& candidates,
+                          const std::vector<uint32_t>& edge_faces, DecisionSource& decisions,
                           std::vector<uint8_t>& accepted, ReconstructionStats& stats) {
-  Propagation p(graph, candidates, stats);
+  Propagation p(graph, candidates, edge_faces, stats);
   p.run(decisions);
   p.result(accepted);
 }

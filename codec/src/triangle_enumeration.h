@@ -15,8 +15,11 @@ struct Candidate {
   uint32_t e[3];
 };
 
-// All 3-cycles, sorted lexicographically by (v0, v1, v2). Degree-ordered
-// listing: O(E * arboricity). Stops with kLimitExceeded past max_candidates.
+// All 3-cycles, in listing order (format-spec 6.2): for each vertex u in
+// index order, for each out-neighbour v of u, for each out-neighbour w of v
+// that is also an out-neighbour of u, the cycle (u, v, w). That order is the
+// candidates' canonical order; no sort. Stops with kLimitExceeded past
+// max_candidates.
 Status enumerateTriangles(const EdgeGraph& graph, uint64_t max_candidates, std::vector<Candidate>& out);
 
 }  // namespace wfc

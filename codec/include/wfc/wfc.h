@@ -111,9 +111,9 @@ struct StreamInfo {
   uint64_t correction_count = 0;  // triangles removed + triangles added
   float grid_origin[3] = {0, 0, 0};
   double grid_step = 0;
-  // Per stream (order: vertex, edge, correction, winding, order, decision):
+  // Per stream (order: vertex, edge, correction, winding, order, hint):
   // bytes as stored in the file (zstd frames) and after decompression.
-  const char* stream_names[kStreamCount] = {"vertex", "edge", "correction", "winding", "order", "decision"};
+  const char* stream_names[kStreamCount] = {"vertex", "edge", "correction", "winding", "order", "hint"};
   uint64_t stored_bytes[kStreamCount] = {0, 0, 0, 0, 0, 0};
   uint64_t raw_bytes[kStreamCount] = {0, 0, 0, 0, 0, 0};
   uint64_t header_bytes = 0;
@@ -126,8 +126,11 @@ struct EncodeReport {
   uint64_t candidate_triangles = 0;   // 3-cycles of the edge graph
   uint64_t accepted_per_stage[4] = {0, 0, 0, 0};  // paper stages 1..3 accept; [3] = stage 4 rejects
   uint64_t decisions = 0;             // propagate: candidates settled by a decision bit
+  uint64_t listed_edges = 0;          // propagate: edges whose face count the hint stream lists
   uint64_t false_accepted = 0;        // reconstructed triangles that are not faces (= removed)
   uint64_t faces_missed = 0;          // distinct faces the reconstruction missed
+  uint64_t duplicate_copies = 0;      // added copies of faces that occur more than once (no
+                                      // reconstruction can see them: a 3-cycle is one candidate)
   uint64_t removed = 0;               // reconstructed triangles that are not faces
   uint64_t added_from_candidates = 0; // faces the reconstruction missed (3-cycles)
   uint64_t added_explicit = 0;        // faces with a repeated vertex, sent as triples
