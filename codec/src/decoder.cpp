@@ -1,5 +1,6 @@
 // wfc::decode and wfc::readInfo: container -> vertices and edges -> the
 // reconstruction -> corrections -> winding -> (order) -> mesh.
+#include <algorithm>
 #include <cmath>
 
 #include "container.h"
@@ -46,6 +47,11 @@ Status decodeCanonical(const Header& h, const RawStreams& raw, const DecodeLimit
   uint64_t max_candidates = limits.max_candidates ? limits.max_candidates : defaultCandidateLimit(h.edge_count);
   st = listCandidates(h.vertex_count, max_candidates, model);
   if (!st.ok()) return st;
+  // Version 1 numbered candidates in lexicographic order of their vertices.
+  if (h.version == 1)
+    std::sort(model.candidates.begin(), model.candidates.end(), [](const Candidate& a, const Candidate& b) {
+      return std::lexicographical_compare(a.v, a.v + 3, b.v, b.v + 3);
+    });
   Hints hints;
   const std::vector<uint8_t>& hs = raw[kHintStream];
   st = readHints(hs.data(), hs.size(), h.edge_count, model.candidates.size(), hints);

@@ -7,6 +7,7 @@
 namespace wfc {
 
 std::vector<uint32_t> edgeFaceNeeds(uint32_t edge_count, const std::vector<EdgeFaceCount>& listed) {
+  if (listed.empty()) return {};
   std::vector<uint32_t> need(edge_count, 2);
   for (const EdgeFaceCount& c : listed) need[c.edge] = c.faces;
   return need;

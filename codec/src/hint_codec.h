@@ -72,7 +72,8 @@ struct Hints {
   std::vector<uint8_t> decisions;               // one per asked candidate, 0 or 1
 };
 
-// Per-edge face counts the reconstruction assumes: 2 unless listed.
+// Per-edge face counts the reconstruction assumes: 2 unless listed. Empty
+// when nothing is listed (every count is 2).
 std::vector<uint32_t> edgeFaceNeeds(uint32_t edge_count, const std::vector<EdgeFaceCount>& listed);
 
 void writeHints(const Hints& hints, std::vector<uint8_t>& out);

@@ -38,7 +38,7 @@ class DecisionSource {
 
 // accepted[i] = 1 when candidates[i] is reconstructed as a face.
 // edge_faces[e]: faces the propagation assumes on edge e (hint stream;
-// 2 unless the encoder listed e); the paper's stages ignore it.
+// 2 unless the encoder listed e; empty: all 2); the paper's stages ignore it.
 void reconstructFaces(Reconstruction method, const EdgeGraph& graph, const std::vector<Candidate>& candidates,
                       const std::vector<uint32_t>& edge_faces, DecisionSource& decisions,
                       std::vector<uint8_t>& accepted, ReconstructionStats& stats);

@@ -2,7 +2,7 @@
 //
 // need[e] is the number of faces edge e is taken to have: 2, the closed
 // manifold prior, unless the encoder listed e's true count in the hint
-// stream. Two facts and one prior drive it:
+// stream (edge_faces empty: no edge listed). Two facts and one prior drive it:
 //   - every face is a candidate, so an edge whose live candidates number at
 //     most need[e] keeps them all; an edge with need[e] accepted faces
 //     rejects its other candidates;
@@ -81,17 +81,27 @@ class Propagation {
       for (uint32_t e : c.e) ++alive_[e];
     state_.assign(n, kPending);
     faces_.assign(g_.edge_count, 0);
+    // Without listed edges every need is 2: the common case, kept free of
+    // the need_ lookups.
+    if (need_.empty()) settle(n, [](uint32_t) { return 2u; });
+    else settle(n, [this](uint32_t e) { return need_[e]; });
+    stats_.accepted_edge_rule += n - pending_.size();
+  }
+
+  template <class Need>
+  void settle(size_t n, Need need) {
     for (uint32_t t = 0; t < uint32_t(n); ++t) {
       const Candidate& c = cands_[t];
-      if (alive_[c.e[0]] <= need_[c.e[0]] || alive_[c.e[1]] <= need_[c.e[1]] || alive_[c.e[2]] <= need_[c.e[2]]) {
+      if (alive_[c.e[0]] <= need(c.e[0]) || alive_[c.e[1]] <= need(c.e[1]) || alive_[c.e[2]] <= need(c.e[2])) {
         state_[t] = kAccepted;
         for (uint32_t e : c.e) ++faces_[e];
       } else {
         pending_.push_back(t);
       }
     }
-    stats_.accepted_edge_rule += n - pending_.size();
   }
+
+  uint32_t needOf(uint32_t e) const { return need_.empty() ? 2 : need_[e]; }
 
   // Phase 2 indexes, for the pending candidates only: their edges (each with
   // its pending candidates) and their vertices (each with every candidate on
@@ -183,7 +193,7 @@ class Propagation {
   // 6.4.2: an edge with need faces rejects the rest; one whose live
   // candidates number at most its need keeps them all.
   void edgeRule(uint32_t e) {
-    const uint32_t need = need_[e];
+    const uint32_t need = needOf(e);
     if (faces_[e] < need && alive_[e] > need) return;
     const bool closed = faces_[e] >= need;
     const uint32_t slot = edge_slot_[e];
@@ -223,7 +233,7 @@ class Propagation {
       uint32_t x, y, e_vx, e_vy;
       otherTwo(c, v, x, y, e_vx, e_vy);
       // A border or non-manifold edge at v: its link is no single cycle.
-      if (need_[e_vx] != 2 || need_[e_vy] != 2 || faces_[e_vx] > 2 || faces_[e_vy] > 2) return;
+      if (needOf(e_vx) != 2 || needOf(e_vy) != 2 || faces_[e_vx] > 2 || faces_[e_vy] > 2) return;
       uint32_t sx = local(x), sy = local(y);
       if (state_[vertex_cands_[k]] == kAccepted) {
         partner[sx][link_degree[sx]++] = sy;
