@@ -4,6 +4,7 @@ add_executable(wfc_tests
   roundtrip_test.cpp
   mesh_io_test.cpp
   stream_robustness_test.cpp
+  reconstruction_test.cpp
 )
 # codec/src too: the robustness tests forge headers and need the library's
 # own crc32 to do it (white-box, on purpose).
