@@ -16,6 +16,7 @@ add_library(wfc_codec STATIC
   src/face_model.cpp
   src/corrections.cpp
   src/winding.cpp
+  src/winding_v1.cpp
   src/vertex_codec.cpp
   src/edge_codec.cpp
   src/order_codec.cpp

@@ -12,6 +12,7 @@
 #include "quantization.h"
 #include "vertex_codec.h"
 #include "winding.h"
+#include "winding_v1.h"
 #include "wfc/wfc.h"
 
 namespace wfc {
@@ -77,11 +78,20 @@ Status decodeCanonical(const Header& h, const RawStreams& raw, const DecodeLimit
                            "decoded " + std::to_string(instances.size() + corrections.explicit_faces.size()) +
                                " triangles, header says " + std::to_string(h.triangle_count));
 
-  std::vector<uint32_t> exceptions;
   const std::vector<uint8_t>& ws = raw[kWindingStream];
-  st = readWinding(ws.data(), ws.size(), instances.size(), exceptions);
-  if (!st.ok()) return st;
-  std::vector<uint8_t> orientation = applyWindingExceptions(model.candidates, instances, h.edge_count, exceptions);
+  std::vector<uint8_t> orientation;
+  if (h.version == 1) {
+    std::vector<uint32_t> exceptions;
+    st = readWindingV1(ws.data(), ws.size(), instances.size(), exceptions);
+    if (!st.ok()) return st;
+    orientation = applyWindingV1(model.candidates, instances, h.edge_count, exceptions);
+  } else {
+    WindingHints winding;
+    st = readWinding(ws.data(), ws.size(), h.edge_count, instances.size(), winding);
+    if (!st.ok()) return st;
+    st = applyWinding(model.candidates, instances, h.edge_count, winding, orientation);
+    if (!st.ok()) return st;
+  }
 
   std::vector<CornerTriple> faces = canonicalFaces(model.candidates, instances, orientation, corrections);
   mesh.triangles.resize(3 * faces.size());

@@ -55,7 +55,7 @@ struct Prepared {
   Corrections corrections;
   std::vector<uint32_t> instances;
   std::vector<uint8_t> orientation;
-  std::vector<uint32_t> exceptions;
+  WindingHints winding;
   std::vector<uint32_t> candidate_of_face;  // per input face; UINT32_MAX for explicit faces
   Hints hints;                               // what the hint stream tells the reconstruction
   uint64_t faces_missed = 0;
@@ -227,7 +227,7 @@ Status prepare(const Mesh& mesh, const EncodeOptions& options, Prepared& p) {
     for (size_t j = i; j < end; ++j) p.orientation[j] = uint8_t(j >= end - want_flipped[c]);
     i = end;
   }
-  p.exceptions = windingExceptions(cands, p.instances, p.model.graph.edge_count, p.orientation);
+  p.winding = windingHints(cands, p.instances, p.model.graph.edge_count, p.orientation);
   return Status::success();
 }
 
@@ -243,7 +243,7 @@ void fillReport(const Prepared& p, EncodeReport& report) {
   report.removed = p.corrections.removed.size();
   report.added_from_candidates = p.corrections.added.size();
   report.added_explicit = p.corrections.explicit_faces.size();
-  report.winding_exceptions = p.exceptions.size();
+  report.winding_exceptions = p.winding.count();
   report.left_undecided = p.model.stats.left_undecided;
   report.open_border_vertices = p.model.stats.open_border_vertices;
   report.reconstruction_seconds = p.model.reconstruction_seconds + p.reconstruction_seconds;
@@ -324,7 +324,7 @@ Status encode(const Mesh& mesh, const EncodeOptions& options, std::vector<uint8_
   else writeQuantizedVertices(p.cells, raw[kVertexStream]);
   writeEdges(h.vertex_count, p.model.edges, raw[kEdgeStream]);
   writeCorrections(p.corrections, raw[kCorrectionStream]);
-  writeWinding(p.exceptions, raw[kWindingStream]);
+  writeWinding(p.winding, raw[kWindingStream]);
   if (options.keep_order) writeOrder(p.vertex_of_canonical, faceCodes(p), raw[kOrderStream]);
   writeHints(p.hints, raw[kHintStream]);
 

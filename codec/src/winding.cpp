@@ -7,105 +7,191 @@
 namespace wfc {
 namespace {
 
-// Does face orientation o run edge slot k (e[0]={v0,v1}, e[1]={v1,v2},
-// e[2]={v0,v2}) from its lower to its higher vertex? Orientation 0 runs
-// v0->v1, v1->v2, v2->v0.
-inline bool runsUp(int slot, uint8_t o) { return (slot != 2) != (o != 0); }
+constexpr uint32_t kNone = UINT32_MAX, kMany = UINT32_MAX - 1;
 
-// Breadth-first propagation over manifold edges (format-spec 8.1);
-// decide(rank, face, predicted) returns the face's actual orientation.
-template <class Decide>
-std::vector<uint8_t> propagate(const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
-                               uint32_t edge_count, Decide decide) {
-  const uint32_t n = uint32_t(instances.size());
-  constexpr uint32_t kNone = UINT32_MAX;
-  std::vector<uint32_t> faces_on_edge(edge_count, 0), first(edge_count, kNone), second(edge_count, kNone);
-  for (uint32_t f = 0; f < n; ++f)
-    for (uint32_t e : candidates[instances[f]].e) {
-      uint32_t k = faces_on_edge[e]++;
-      if (k == 0) first[e] = f;
-      else if (k == 1) second[e] = f;
-    }
-  std::vector<uint8_t> orientation(n, 0), visited(n, 0);
-  std::vector<uint32_t> queue(n);
-  uint32_t rank = 0, head = 0, tail = 0;
-  for (uint32_t root = 0; root < n; ++root) {
-    if (visited[root]) continue;
-    visited[root] = 1;
-    orientation[root] = decide(rank++, root, uint8_t(0));
-    queue[tail++] = root;
-    while (head < tail) {
-      uint32_t f = queue[head++];
-      const Candidate& c = candidates[instances[f]];
-      for (int k = 0; k < 3; ++k) {
-        uint32_t e = c.e[k];
-        if (faces_on_edge[e] != 2) continue;
-        uint32_t g = first[e] == f ? second[e] : first[e];
-        if (visited[g]) continue;
-        visited[g] = 1;
-        const Candidate& d = candidates[instances[g]];
-        int slot = d.e[0] == e ? 0 : d.e[1] == e ? 1 : 2;
-        // g runs the shared edge against f: runsUp(slot, o_g) != runsUp(k, o_f).
-        uint8_t predicted = uint8_t(runsUp(slot, 0) == runsUp(k, orientation[f]));
-        orientation[g] = decide(rank++, g, predicted);
-        queue[tail++] = g;
-      }
+// The first two faces on an edge as corners 3 * face + slot (the edge's slot
+// in that face's candidate); second is kMany once a third face arrives.
+struct EdgeFaces {
+  uint32_t first = kNone, second = kNone;
+};
+
+std::vector<EdgeFaces> facesOnEdges(const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
+                                    uint32_t edge_count) {
+  std::vector<EdgeFaces> on_edge(edge_count);
+  for (uint32_t f = 0; f < uint32_t(instances.size()); ++f) {
+    const Candidate& c = candidates[instances[f]];
+    for (uint32_t k = 0; k < 3; ++k) {
+      EdgeFaces& ef = on_edge[c.e[k]];
+      if (ef.first == kNone) ef.first = 3 * f + k;
+      else if (ef.second == kNone) ef.second = 3 * f + k;
+      else ef.second = kMany;
     }
   }
-  return orientation;
+  return on_edge;
+}
+
+inline bool isManifold(const EdgeFaces& ef) { return ef.second < kMany; }
+
+// o_f ^ o_g when faces f, g run their shared edge (slots k, j) in opposite
+// directions. Orientation o runs slot k upward (lower to higher vertex) iff
+// (k != 2) != o, so opposite directions need o_f ^ o_g = 1 ^ (k != 2) ^ (j != 2).
+inline uint8_t oppositeRelation(uint32_t corner_f, uint32_t corner_g) {
+  return uint8_t(1 ^ (corner_f % 3 != 2) ^ (corner_g % 3 != 2));
+}
+
+// Union-find over faces; parity[f] is o_f ^ o_parent(f). The smaller face
+// index becomes the root, so a component's root is its first face.
+class OrientationForest {
+ public:
+  explicit OrientationForest(uint32_t n) : parent_(n), parity_(n, 0) {
+    for (uint32_t f = 0; f < n; ++f) parent_[f] = f;
+  }
+
+  // Root of f, and o_f ^ o_root in parity.
+  uint32_t find(uint32_t f, uint8_t& parity) {
+    uint32_t root = f;
+    uint8_t p = 0;
+    while (parent_[root] != root) {
+      p ^= parity_[root];
+      root = parent_[root];
+    }
+    parity = p;
+    // Path compression: point every face on the path at the root.
+    while (parent_[f] != root) {
+      uint32_t next = parent_[f];
+      uint8_t rest = p ^ parity_[f];
+      parent_[f] = root;
+      parity_[f] = p;
+      p = rest;
+      f = next;
+    }
+    return root;
+  }
+
+  // Joins f and g with o_f ^ o_g = relation. False when they are already
+  // joined with the other relation (the edge would contradict).
+  bool join(uint32_t f, uint32_t g, uint8_t relation) {
+    uint8_t pf, pg;
+    uint32_t rf = find(f, pf), rg = find(g, pg);
+    if (rf == rg) return (pf ^ pg) == relation;
+    if (rf > rg) std::swap(rf, rg);
+    parent_[rg] = rf;
+    parity_[rg] = uint8_t(pf ^ pg ^ relation);
+    return true;
+  }
+
+ private:
+  std::vector<uint32_t> parent_;
+  std::vector<uint8_t> parity_;
+};
+
+// Component rank of every root (components in order of their first face).
+std::vector<uint32_t> componentRanks(OrientationForest& forest, uint32_t n, uint32_t& components) {
+  std::vector<uint32_t> rank(n, kNone);
+  components = 0;
+  for (uint32_t f = 0; f < n; ++f) {
+    uint8_t parity;
+    if (forest.find(f, parity) == f) rank[f] = components++;
+  }
+  return rank;
 }
 
 }  // namespace
 
-std::vector<uint32_t> windingExceptions(const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
-                                        uint32_t edge_count, const std::vector<uint8_t>& orientation) {
-  std::vector<uint32_t> exceptions;
-  propagate(candidates, instances, edge_count, [&](uint32_t rank, uint32_t face, uint8_t predicted) {
-    if (orientation[face] != predicted) exceptions.push_back(rank);
-    return orientation[face];
-  });
-  return exceptions;
+WindingHints windingHints(const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
+                          uint32_t edge_count, const std::vector<uint8_t>& orientation) {
+  WindingHints hints;
+  const uint32_t n = uint32_t(instances.size());
+  std::vector<EdgeFaces> on_edge = facesOnEdges(candidates, instances, edge_count);
+  OrientationForest forest(n);
+  for (uint32_t e = 0; e < edge_count; ++e) {
+    const EdgeFaces& ef = on_edge[e];
+    if (!isManifold(ef)) continue;
+    const uint32_t f = ef.first / 3, g = ef.second / 3;
+    // Joined only where the actual orientations agree with the prediction;
+    // such joins never contradict each other.
+    if ((orientation[f] ^ orientation[g]) != oppositeRelation(ef.first, ef.second)) hints.twisted_edges.push_back(e);
+    else forest.join(f, g, oppositeRelation(ef.first, ef.second));
+  }
+  uint32_t components;
+  std::vector<uint32_t> rank = componentRanks(forest, n, components);
+  for (uint32_t f = 0; f < n; ++f)
+    if (rank[f] != kNone && orientation[f]) hints.flipped_components.push_back(rank[f]);
+  return hints;
 }
 
-std::vector<uint8_t> applyWindingExceptions(const std::vector<Candidate>& candidates,
-                                            const std::vector<uint32_t>& instances, uint32_t edge_count,
-                                            const std::vector<uint32_t>& exceptions) {
-  size_t next = 0;
-  return propagate(candidates, instances, edge_count, [&](uint32_t rank, uint32_t, uint8_t predicted) {
-    if (next < exceptions.size() && exceptions[next] == rank) {
-      ++next;
-      return uint8_t(predicted ^ 1);
+Status applyWinding(const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
+                    uint32_t edge_count, const WindingHints& hints, std::vector<uint8_t>& orientation) {
+  const uint32_t n = uint32_t(instances.size());
+  std::vector<EdgeFaces> on_edge = facesOnEdges(candidates, instances, edge_count);
+  OrientationForest forest(n);
+  size_t next_twisted = 0;
+  for (uint32_t e = 0; e < edge_count; ++e) {
+    const EdgeFaces& ef = on_edge[e];
+    const bool twisted = next_twisted < hints.twisted_edges.size() && hints.twisted_edges[next_twisted] == e;
+    if (twisted) ++next_twisted;
+    if (!isManifold(ef)) {
+      if (twisted)
+        return Status::failure(Error::kCorruptStream,
+                               "winding stream: twisted edge " + std::to_string(e) + " is not a manifold edge");
+      continue;
     }
-    return predicted;
-  });
+    if (twisted) continue;
+    // The encoder only joins consistent edges, so a contradiction is damage.
+    if (!forest.join(ef.first / 3, ef.second / 3, oppositeRelation(ef.first, ef.second)))
+      return Status::failure(Error::kCorruptStream,
+                             "winding stream: edge " + std::to_string(e) + " contradicts the orientations joined so far");
+  }
+  uint32_t components;
+  std::vector<uint32_t> rank = componentRanks(forest, n, components);
+  if (!hints.flipped_components.empty() && hints.flipped_components.back() >= components)
+    return Status::failure(Error::kCorruptStream, "winding stream: flipped component beyond the " +
+                                                      std::to_string(components) + " components");
+  // Root orientations, then every face from its root.
+  orientation.assign(n, 0);
+  std::vector<uint8_t> root_bit(components, 0);
+  for (uint32_t c : hints.flipped_components) root_bit[c] = 1;
+  for (uint32_t f = 0; f < n; ++f) {
+    uint8_t parity;
+    uint32_t root = forest.find(f, parity);
+    orientation[f] = uint8_t(root_bit[rank[root]] ^ parity);
+  }
+  return Status::success();
 }
 
-void writeWinding(const std::vector<uint32_t>& exceptions, std::vector<uint8_t>& out) {
+void writeWinding(const WindingHints& hints, std::vector<uint8_t>& out) {
   out.clear();
-  if (exceptions.empty()) return;  // an empty stream means no exception (8.2)
+  if (hints.count() == 0) return;  // an empty stream: no twisted edge, no flipped component (8.2)
   ByteWriter w(out);
-  w.varint(exceptions.size());
-  for (size_t k = 0; k < exceptions.size(); ++k) w.varint(k == 0 ? exceptions[0] : exceptions[k] - exceptions[k - 1] - 1);
+  for (const std::vector<uint32_t>* list : {&hints.twisted_edges, &hints.flipped_components}) {
+    w.varint(list->size());
+    for (size_t k = 0; k < list->size(); ++k) w.varint(k == 0 ? (*list)[0] : (*list)[k] - (*list)[k - 1] - 1);
+  }
 }
 
-Status readWinding(const uint8_t* data, size_t size, uint64_t face_count, std::vector<uint32_t>& exceptions) {
-  exceptions.clear();
+Status readWinding(const uint8_t* data, size_t size, uint32_t edge_count, uint64_t face_count, WindingHints& hints) {
+  hints = WindingHints{};
   if (size == 0) return Status::success();
   ByteReader r(data, size, "winding stream");
-  uint64_t n = r.varintAtMost(std::min<uint64_t>(face_count, r.remaining()), "exception count");
-  if (r.ok() && n == 0) r.fail(Error::kCorruptStream, "a winding stream with no exception must be empty");
-  exceptions.resize(r.ok() ? n : 0);
-  uint64_t next_min = 0;
-  for (uint64_t k = 0; k < n && r.ok(); ++k) {
-    uint64_t rank = next_min + r.varint();
-    if (r.ok() && (rank < next_min || rank >= face_count))
-      r.fail(Error::kCorruptStream, "winding exception rank out of range");
-    exceptions[k] = uint32_t(rank);
-    next_min = rank + 1;
+  std::vector<uint32_t>* lists[2] = {&hints.twisted_edges, &hints.flipped_components};
+  const uint64_t bounds[2] = {edge_count, face_count};
+  const char* names[2] = {"twisted edge", "flipped component"};
+  for (int l = 0; l < 2 && r.ok(); ++l) {
+    // A byte at least per entry bounds the allocation.
+    uint64_t n = r.varintAtMost(std::min<uint64_t>(bounds[l], r.remaining()), names[l]);
+    lists[l]->resize(r.ok() ? n : 0);
+    uint64_t next_min = 0;
+    for (uint64_t k = 0; k < n && r.ok(); ++k) {
+      uint64_t value = next_min + r.varintAtMost(bounds[l], names[l]);
+      if (r.ok() && value >= bounds[l]) r.fail(Error::kCorruptStream, std::string(names[l]) + " out of range");
+      (*lists[l])[k] = uint32_t(value);
+      next_min = value + 1;
+    }
   }
+  if (r.ok() && hints.count() == 0) r.fail(Error::kCorruptStream, "a winding stream with no entry must be empty");
   r.expectEnd();
   if (!r.ok()) {
-    exceptions.clear();
+    hints = WindingHints{};
     return r.status();
   }
   return Status::success();

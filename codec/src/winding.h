@@ -1,9 +1,11 @@
-// Face orientation (format-spec section 8). Orientation is propagated from
-// face to face across manifold edges (edges of exactly two faces): the
-// neighbour is predicted to run the shared edge the other way. The winding
-// stream lists the faces, in propagation order, whose orientation differs
-// from the prediction; for a consistently oriented mesh that is at most the
-// first face of each component.
+// Face orientation (format-spec section 8). Two faces on a manifold edge
+// (an edge of exactly two faces) are predicted to run it in opposite
+// directions. The decoder joins faces across every manifold edge (in edge
+// id order, with a union-find that carries the relative orientation) except
+// the "twisted" edges the stream lists, where the two faces run the edge the
+// same way; each resulting component then takes one orientation bit for its
+// first face, listed when it is 1. A consistently oriented mesh costs at
+// most one listed component per connected piece, and a linear pass.
 #pragma once
 
 #include <cstdint>
@@ -14,17 +16,24 @@
 
 namespace wfc {
 
+struct WindingHints {
+  std::vector<uint32_t> twisted_edges;        // ascending manifold edge ids
+  std::vector<uint32_t> flipped_components;   // ascending component ranks (components by first face)
+  uint64_t count() const { return twisted_edges.size() + flipped_components.size(); }
+};
+
 // orientation[i] of face instance i (candidate c = candidates[instances[i]]):
 // 0 = (c.v0, c.v1, c.v2), 1 = (c.v0, c.v2, c.v1).
-std::vector<uint32_t> windingExceptions(const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
-                                        uint32_t edge_count, const std::vector<uint8_t>& orientation);
+WindingHints windingHints(const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
+                          uint32_t edge_count, const std::vector<uint8_t>& orientation);
 
-std::vector<uint8_t> applyWindingExceptions(const std::vector<Candidate>& candidates,
-                                            const std::vector<uint32_t>& instances, uint32_t edge_count,
-                                            const std::vector<uint32_t>& exceptions);
+// kCorruptStream when a twisted edge is not a manifold edge or a flipped
+// component does not exist.
+Status applyWinding(const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
+                    uint32_t edge_count, const WindingHints& hints, std::vector<uint8_t>& orientation);
 
-void writeWinding(const std::vector<uint32_t>& exceptions, std::vector<uint8_t>& out);
-// Exceptions are strictly increasing propagation ranks below face_count.
-Status readWinding(const uint8_t* data, size_t size, uint64_t face_count, std::vector<uint32_t>& exceptions);
+void writeWinding(const WindingHints& hints, std::vector<uint8_t>& out);
+// Lists are strictly increasing, edges below edge_count, ranks below face_count.
+Status readWinding(const uint8_t* data, size_t size, uint32_t edge_count, uint64_t face_count, WindingHints& hints);
 
 }  // namespace wfc
