@@ -1,6 +1,7 @@
 // Face reconstruction: which candidate triangles (3-cycles) are faces
-// (format-spec section 6: 6.3 the paper's stages, 6.4 propagation). The encoder runs the same function as the
-// decoder, so the corrections it writes are exactly what the decoder needs.
+// (format-spec section 6: 6.3 the paper's stages, 6.4 propagation). The
+// encoder runs the same function as the decoder, so the corrections it
+// writes are exactly what the decoder needs.
 #pragma once
 
 #include <cstdint>

@@ -7,30 +7,7 @@
 namespace wfc {
 namespace {
 
-constexpr uint32_t kNone = UINT32_MAX, kMany = UINT32_MAX - 1;
-
-// The first two faces on an edge as corners 3 * face + slot (the edge's slot
-// in that face's candidate); second is kMany once a third face arrives.
-struct EdgeFaces {
-  uint32_t first = kNone, second = kNone;
-};
-
-std::vector<EdgeFaces> facesOnEdges(const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
-                                    uint32_t edge_count) {
-  std::vector<EdgeFaces> on_edge(edge_count);
-  for (uint32_t f = 0; f < uint32_t(instances.size()); ++f) {
-    const Candidate& c = candidates[instances[f]];
-    for (uint32_t k = 0; k < 3; ++k) {
-      EdgeFaces& ef = on_edge[c.e[k]];
-      if (ef.first == kNone) ef.first = 3 * f + k;
-      else if (ef.second == kNone) ef.second = 3 * f + k;
-      else ef.second = kMany;
-    }
-  }
-  return on_edge;
-}
-
-inline bool isManifold(const EdgeFaces& ef) { return ef.second < kMany; }
+constexpr uint32_t kNone = UINT32_MAX;  // no component rank
 
 // o_f ^ o_g when faces f, g run their shared edge (slots k, j) in opposite
 // directions. Orientation o runs slot k upward (lower to higher vertex) iff
@@ -98,6 +75,21 @@ std::vector<uint32_t> componentRanks(OrientationForest& forest, uint32_t n, uint
 
 }  // namespace
 
+std::vector<EdgeFaces> facesOnEdges(const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
+                                    uint32_t edge_count) {
+  std::vector<EdgeFaces> on_edge(edge_count);
+  for (uint32_t f = 0; f < uint32_t(instances.size()); ++f) {
+    const Candidate& c = candidates[instances[f]];
+    for (uint32_t k = 0; k < 3; ++k) {
+      EdgeFaces& ef = on_edge[c.e[k]];
+      if (ef.first == kNoFace) ef.first = 3 * f + k;
+      else if (ef.second == kNoFace) ef.second = 3 * f + k;
+      else ef.second = kManyFaces;
+    }
+  }
+  return on_edge;
+}
+
 WindingHints windingHints(const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
                           uint32_t edge_count, const std::vector<uint8_t>& orientation) {
   WindingHints hints;
@@ -106,7 +98,7 @@ WindingHints windingHints(const std::vector<Candidate>& candidates, const std::v
   OrientationForest forest(n);
   for (uint32_t e = 0; e < edge_count; ++e) {
     const EdgeFaces& ef = on_edge[e];
-    if (!isManifold(ef)) continue;
+    if (!ef.manifold()) continue;
     const uint32_t f = ef.first / 3, g = ef.second / 3;
     // Joined only where the actual orientations agree with the prediction;
     // such joins never contradict each other.
@@ -130,7 +122,7 @@ Status applyWinding(const std::vector<Candidate>& candidates, const std::vector<
     const EdgeFaces& ef = on_edge[e];
     const bool twisted = next_twisted < hints.twisted_edges.size() && hints.twisted_edges[next_twisted] == e;
     if (twisted) ++next_twisted;
-    if (!isManifold(ef)) {
+    if (!ef.manifold()) {
       if (twisted)
         return Status::failure(Error::kCorruptStream,
                                "winding stream: twisted edge " + std::to_string(e) + " is not a manifold edge");

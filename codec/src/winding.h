@@ -16,6 +16,18 @@
 
 namespace wfc {
 
+// The first two faces on each edge as corners 3 * face + slot (the edge's
+// slot in that face's candidate); second is kManyFaces once a third face
+// arrives, first and second are kNoFace while absent. Shared by both
+// winding versions.
+constexpr uint32_t kNoFace = UINT32_MAX, kManyFaces = UINT32_MAX - 1;
+struct EdgeFaces {
+  uint32_t first = kNoFace, second = kNoFace;
+  bool manifold() const { return second < kManyFaces; }
+};
+std::vector<EdgeFaces> facesOnEdges(const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
+                                    uint32_t edge_count);
+
 struct WindingHints {
   std::vector<uint32_t> twisted_edges;        // ascending manifold edge ids
   std::vector<uint32_t> flipped_components;   // ascending component ranks (components by first face)

@@ -1,5 +1,7 @@
 #include "winding_v1.h"
 
+#include "winding.h"
+
 #include <algorithm>
 
 #include "byte_io.h"
@@ -12,30 +14,14 @@ namespace {
 // v0->v1, v1->v2, v2->v0.
 inline bool runsUp(int slot, uint8_t o) { return (slot != 2) != (o != 0); }
 
-// Per edge, its first two faces as corners 3 * face + slot (the slot of the
-// edge in that face's candidate); kMany once a third face arrives.
-constexpr uint32_t kNone = UINT32_MAX, kMany = UINT32_MAX - 1;
-struct EdgeFaces {
-  uint32_t first = kNone, second = kNone;
-};
-
 // Breadth-first propagation over manifold edges (format-spec 8.3, version 1
 // streams); decide(rank, face, predicted) returns the face's orientation.
 template <class Decide>
 std::vector<uint8_t> propagate(const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
                                uint32_t edge_count, Decide decide) {
   const uint32_t n = uint32_t(instances.size());
-  std::vector<EdgeFaces> on_edge(edge_count);
-  for (uint32_t f = 0; f < n; ++f) {
-    const Candidate& c = candidates[instances[f]];
-    for (uint32_t k = 0; k < 3; ++k) {
-      EdgeFaces& ef = on_edge[c.e[k]];
-      if (ef.first == kNone) ef.first = 3 * f + k;
-      else if (ef.second == kNone) ef.second = 3 * f + k;
-      else ef.second = kMany;
-    }
-  }
-  // Each face's neighbour corner across each of its edges (kNone on border
+  std::vector<EdgeFaces> on_edge = facesOnEdges(candidates, instances, edge_count);
+  // Each face's neighbour corner across each of its edges (kNoFace on border
   // and non-manifold edges), in one pass in face order: the traversal below
   // then touches only this and the state bytes.
   std::vector<uint32_t> across(3 * size_t(n));
@@ -43,7 +29,7 @@ std::vector<uint8_t> propagate(const std::vector<Candidate>& candidates, const s
     const Candidate& c = candidates[instances[f]];
     for (uint32_t k = 0; k < 3; ++k) {
       const EdgeFaces& ef = on_edge[c.e[k]];
-      across[3 * size_t(f) + k] = ef.second >= kMany ? kNone : ef.first / 3 == f ? ef.second : ef.first;
+      across[3 * size_t(f) + k] = !ef.manifold() ? kNoFace : ef.first / 3 == f ? ef.second : ef.first;
     }
   }
   on_edge = std::vector<EdgeFaces>();
@@ -60,7 +46,7 @@ std::vector<uint8_t> propagate(const std::vector<Candidate>& candidates, const s
       const uint8_t o_f = state[f] & 1;
       for (int k = 0; k < 3; ++k) {
         const uint32_t other = across[3 * size_t(f) + k];
-        if (other == kNone) continue;  // border or non-manifold edge
+        if (other == kNoFace) continue;  // border or non-manifold edge
         const uint32_t g = other / 3;
         if (state[g]) continue;
         // g runs the shared edge against f: runsUp(slot, o_g) != runsUp(k, o_f).
