@@ -1,0 +1,56 @@
+# wfc_bench: wfc against Draco, meshoptimizer and a zstd baseline, in one
+# process, on the same meshes, at the same quantization (see README.md).
+find_package(draco CONFIG REQUIRED)
+# meshoptimizer is optional so that a machine without libmeshoptimizer-dev
+# still builds the benchmark (and its ctest); the meshopt peer is then absent
+# and RESULTS.md says so.
+find_package(meshoptimizer CONFIG QUIET)
+
+add_executable(wfc_bench
+  main.cpp
+  memory_tracker.cpp
+  cell_grid.cpp
+  mesh_comparison.cpp
+  quantized_arrays.cpp
+  generated_meshes.cpp
+  corpus.cpp
+  subdivision.cpp
+  runner.cpp
+  results.cpp
+  progress.cpp
+  report.cpp
+  peers/wfc_peer.cpp
+  peers/draco_peer.cpp
+  peers/naive_peer.cpp
+  peers/meshopt_peer.cpp
+)
+target_include_directories(wfc_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(wfc_bench PRIVATE -Wall -Wextra)
+# OpenMesh 9's PropertyT::push_back trips GCC 12's -Wmaybe-uninitialized when
+# inlined into LoopT; the warning is in OpenMesh's header, not in our code.
+set_source_files_properties(subdivision.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+target_link_libraries(wfc_bench PRIVATE wfc_codec draco::draco zstd::libzstd_shared OpenMeshCore OpenMeshTools)
+if(meshoptimizer_FOUND)
+  target_link_libraries(wfc_bench PRIVATE meshoptimizer::meshoptimizer)
+  target_compile_definitions(wfc_bench PRIVATE WFC_BENCH_HAVE_MESHOPT=1)
+else()
+  message(STATUS "wfc_bench: meshoptimizer not found (apt-get install libmeshoptimizer-dev); the meshopt peer is left out")
+endif()
+# The heap counter replaces malloc; AddressSanitizer replaces it too, so the
+# counter is compiled out under WFC_SANITIZE and memory columns read "n/a".
+if(WFC_SANITIZE)
+  target_compile_definitions(wfc_bench PRIVATE WFC_BENCH_NO_MEMORY_TRACKING=1)
+endif()
+
+# The top level enables testing only with WFC_BUILD_TESTS; enabling it here
+# too makes `ctest --test-dir <build>/bench` work when the tests are off.
+enable_testing()
+add_test(NAME bench_quick COMMAND wfc_bench --quick --out ${CMAKE_CURRENT_BINARY_DIR}/quick)
+
+# Reconstruction throughput against mesh size (RECONSTRUCTION.md). It times
+# the decoder's internal phases, so it sees codec/src.
+add_executable(wfc_reconstruction_speed reconstruction_speed.cpp subdivision.cpp)
+set_source_files_properties(subdivision.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+target_include_directories(wfc_reconstruction_speed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/codec/src)
+target_compile_options(wfc_reconstruction_speed PRIVATE -Wall -Wextra)
+target_link_libraries(wfc_reconstruction_speed PRIVATE wfc_codec OpenMeshCore OpenMeshTools)

@@ -1,0 +1,36 @@
+#include <algorithm>
+#include <filesystem>
+
+#include "bench_mesh.h"
+#include "wfc/mesh_io.h"
+
+namespace wfc_bench {
+
+void loadCorpus(const std::string& dir, const std::vector<std::string>& only, std::vector<BenchMesh>& meshes,
+                std::vector<LoadFailure>& failures) {
+  std::vector<std::filesystem::path> files;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    wfc::MeshFileFormat format;
+    if (entry.is_regular_file() && wfc::meshFileFormatFromPath(entry.path().string(), format))
+      files.push_back(entry.path());
+  }
+  if (ec) {
+    failures.push_back({dir, "cannot list the corpus directory: " + ec.message()});
+    return;
+  }
+  std::sort(files.begin(), files.end());
+  for (const auto& path : files) {
+    const std::string name = path.filename().string();
+    if (!only.empty() && std::find(only.begin(), only.end(), name) == only.end()) continue;
+    BenchMesh m{name, "corpus", "", {}};
+    const wfc::Status st = wfc::readMeshFile(path.string(), m.mesh);
+    if (!st.ok()) {
+      failures.push_back({name, std::string(wfc::errorName(st.code)) + ": " + st.message});
+      continue;
+    }
+    meshes.push_back(std::move(m));
+  }
+}
+
+}  // namespace wfc_bench

@@ -1,0 +1,134 @@
+// Draco 1.5.5 through its C++ library, as the `draco_encoder -cl N` tool sets
+// it up: SetSpeedOptions(10 - cl, 10 - cl) and position quantization at the
+// benchmark's bits (cl 0 is the sequential coder, higher levels edgebreaker).
+//
+// The draco::Mesh is built directly from our arrays, one point per input
+// vertex with identity mapping and one face per input face, so that nothing
+// is merged before Draco sees it (Draco's file loaders and
+// TriangleSoupMeshBuilder deduplicate equal positions and point ids, which
+// would hide part of what the codec changes). What the encoder itself
+// changes -- split non-manifold vertices, dropped degenerate faces, dropped
+// unreferenced vertices -- shows in the comparison of the decoded mesh.
+//
+// Sizes: total only; Draco has no honest public split of its stream into
+// connectivity and geometry.
+#include <draco/compression/decode.h>
+#include <draco/compression/encode.h>
+#include <draco/core/draco_version.h>
+#include <draco/mesh/mesh.h>
+
+#include <cstring>
+
+#include "codec.h"
+
+namespace wfc_bench {
+namespace {
+
+class DracoCodec : public Codec {
+ public:
+  explicit DracoCodec(int compression_level) : level_(compression_level) {
+    info_.family = "draco";
+    info_.level = compression_level;
+    info_.name = "draco-cl" + std::to_string(compression_level);
+    info_.description = "Draco EncodeMeshToBuffer with SetSpeedOptions(10 - cl, 10 - cl) (cl 0: the sequential "
+                        "coder, else edgebreaker) and POSITION quantization q, on a draco::Mesh built from the arrays "
+                        "(one point per vertex, no deduplication); decode is DecodeMeshFromBuffer";
+  }
+
+  const CodecInfo& info() const override { return info_; }
+  std::string libraryVersion() const override { return std::string("Draco ") + draco::kDracoVersion; }
+
+  wfc::Status setInput(const wfc::Mesh& mesh, int bits) override {
+    input_ = &mesh;
+    bits_ = bits;
+    const size_t n = mesh.vertexCount(), f = mesh.triangleCount();
+    auto dm = std::make_unique<draco::Mesh>();
+    dm->set_num_points(draco::PointIndex::ValueType(n));
+    draco::GeometryAttribute position;
+    position.Init(draco::GeometryAttribute::POSITION, nullptr, 3, draco::DT_FLOAT32, false, sizeof(float) * 3, 0);
+    const int id = dm->AddAttribute(position, /*identity_mapping=*/true, draco::AttributeValueIndex::ValueType(n));
+    if (id < 0) return wfc::Status::failure(wfc::Error::kInvalidArgument, "draco: AddAttribute failed");
+    if (n) dm->attribute(id)->buffer()->Write(0, mesh.positions.data(), mesh.positions.size() * sizeof(float));
+    dm->SetNumFaces(f);
+    for (size_t k = 0; k < f; ++k) {
+      const uint32_t* t = &mesh.triangles[3 * k];
+      dm->SetFace(draco::FaceIndex(uint32_t(k)), {draco::PointIndex(t[0]), draco::PointIndex(t[1]), draco::PointIndex(t[2])});
+    }
+    mesh_ = std::move(dm);
+    return wfc::Status::success();
+  }
+
+  wfc::Status encode(std::vector<uint8_t>& out) override {
+    draco::Encoder encoder;
+    encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, bits_);
+    encoder.SetSpeedOptions(10 - level_, 10 - level_);
+    draco::EncoderBuffer buffer;
+    const draco::Status st = encoder.EncodeMeshToBuffer(*mesh_, &buffer);
+    if (!st.ok()) return wfc::Status::failure(wfc::Error::kInvalidArgument, std::string("draco encode: ") + st.error_msg());
+    out.assign(buffer.data(), buffer.data() + buffer.size());
+    return wfc::Status::success();
+  }
+
+  EncodedSizes sizesOf(const std::vector<uint8_t>& bytes) const override {
+    EncodedSizes s;
+    s.total = bytes.size();
+    return s;
+  }
+
+  wfc::Status decode(const std::vector<uint8_t>& bytes) override {
+    draco::DecoderBuffer buffer;
+    buffer.Init(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    draco::Decoder decoder;
+    auto result = decoder.DecodeMeshFromBuffer(&buffer);
+    if (!result.ok())
+      return wfc::Status::failure(wfc::Error::kCorruptStream, std::string("draco decode: ") + result.status().error_msg());
+    decoded_ = std::move(result).value();
+    return wfc::Status::success();
+  }
+
+  Verification verify() const override {
+    Verification v;
+    const draco::PointAttribute* position = decoded_->GetNamedAttribute(draco::GeometryAttribute::POSITION);
+    if (!position && decoded_->num_points() > 0) {
+      v.message = "draco: decoded mesh has no position attribute";
+      return v;
+    }
+    // Positions through the point -> attribute value map: after an
+    // edgebreaker decode the points are renumbered and the map is not the
+    // identity.
+    wfc::Mesh out;
+    out.positions.resize(size_t(decoded_->num_points()) * 3);
+    for (draco::PointIndex i(0); i < decoded_->num_points(); ++i)
+      position->GetValue(position->mapped_index(i), &out.positions[3 * size_t(i.value())]);
+    out.triangles.resize(size_t(decoded_->num_faces()) * 3);
+    for (draco::FaceIndex k(0); k < decoded_->num_faces(); ++k)
+      for (int j = 0; j < 3; ++j) out.triangles[3 * size_t(k.value()) + j] = decoded_->face(k)[j].value();
+    const CellGrid grid = CellGrid::dracoGrid(*input_, bits_);
+    v.ok = true;
+    v.grid_step = grid.step();
+    v.changes = compareByCells(*input_, out, grid);
+    v.max_position_error = v.changes.max_position_error;
+    v.unchanged = v.changes.unchanged();
+    return v;
+  }
+
+  void releaseDecoded() override { decoded_.reset(); }
+  void releaseInput() override {
+    mesh_.reset();
+    input_ = nullptr;
+  }
+
+ private:
+  CodecInfo info_;
+  int level_;
+  int bits_ = 14;
+  const wfc::Mesh* input_ = nullptr;
+  std::unique_ptr<draco::Mesh> mesh_;
+  std::unique_ptr<draco::Mesh> decoded_;
+};
+
+}  // namespace
+
+std::unique_ptr<Codec> makeDracoCodec(int compression_level) { return std::make_unique<DracoCodec>(compression_level); }
+
+}  // namespace wfc_bench
