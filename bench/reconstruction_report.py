@@ -52,15 +52,30 @@ def measure(wfc, path, method, tmp):
     }
 
 
+def closed_genus0(corpus):
+    """Files the corpus MANIFEST lists as closed, edge-manifold, genus 0; None without a MANIFEST."""
+    path = os.path.join(corpus, "MANIFEST.tsv")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        rows = list(csv.DictReader(f, delimiter="\t"))
+    return {r["file"] for r in rows if r.get("genus_or_euler") == "g=0" and r.get("boundary_edges") == "0"
+            and r.get("nonmanifold_edges") == "0"}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--corpus", required=True)
     ap.add_argument("--wfc", default="build/codec/wfc")
     ap.add_argument("--out", default="bench/RECONSTRUCTION.md")
     ap.add_argument("--csv", default="bench/reconstruction.csv")
+    ap.add_argument("--speed", help="wfc_reconstruction_speed binary: adds the throughput table")
+    ap.add_argument("--speed-mesh", default="bunny_adaptive.off", help="corpus mesh to subdivide for --speed")
     args = ap.parse_args()
 
     files = sorted(f for f in os.listdir(args.corpus) if f.lower().endswith(MESH_EXTENSIONS))
+    if args.speed and not os.path.isabs(args.speed_mesh) and not os.path.exists(args.speed_mesh):
+        args.speed_mesh = os.path.join(args.corpus, args.speed_mesh)
     rows = []
     start = time.time()
     with tempfile.TemporaryDirectory() as tmp:
@@ -98,7 +113,7 @@ def main():
              "edge graph left it stuck. Bytes are the zstd-compressed correction and hint streams (the hint stream carries the listed edge face counts and the decision bits). "
              "Time is 3-cycle listing plus reconstruction, one run, as measured by `wfc check`.", "",
              "## Totals", "",
-             "| | paper | propagate | ratio |", "| --- | ---: | ---: | ---: |"]
+             "| | paper | propagate | paper / propagate |", "| --- | ---: | ---: | ---: |"]
     for k, label in (("corrections", "corrections (triangles)"),
                      ("reconstruction_errors", "reconstruction errors: false triangles accepted + faces missed"),
                      ("false_accepted", "false triangles accepted"), ("faces_missed", "faces missed"),
@@ -107,20 +122,36 @@ def main():
                      ("listed_edges", "edges with listed face counts"),
                      ("correction_bytes", "correction stream bytes"), ("hint_bytes", "hint stream bytes")):
         a, b = tot["paper"][k], tot["propagate"][k]
-        ratio = f"{a / b:.1f}x fewer" if b else ("-" if a == 0 else "all removed")
+        ratio = f"{a / b:.1f}" if b else ("-" if a == 0 else "inf")
         lines.append(f"| {label} | {a} | {b} | {ratio} |")
     pb = tot["paper"]["correction_bytes"] + tot["paper"]["hint_bytes"]
     qb = tot["propagate"]["correction_bytes"] + tot["propagate"]["hint_bytes"]
-    lines.append(f"| corrections + decisions, bytes | {pb} | {qb} | {pb / qb:.1f}x |" if qb else
-                 f"| corrections + decisions, bytes | {pb} | {qb} | - |")
-    for m in METHODS:
-        t = tot[m]["seconds"]
-        lines.append(f"| {m}: candidates per second over the corpus | {tot[m]['candidates'] / t / 1e6:.1f} M/s | | |"
-                     if t > 0 else "")
+    lines.append(f"| correction + hint streams, bytes | {pb} | {qb} | {pb / qb:.1f} |" if qb else
+                 f"| correction + hint streams, bytes | {pb} | {qb} | - |")
+    tp, tq = tot["paper"]["seconds"], tot["propagate"]["seconds"]
+    if tp > 0 and tq > 0:
+        lines.append(f"| candidates per second, whole corpus (listing + reconstruction) | "
+                     f"{tot['paper']['candidates'] / tp / 1e6:.1f} M/s | {tot['propagate']['candidates'] / tq / 1e6:.1f} M/s | |")
+    closed = closed_genus0(args.corpus)
+    if closed is not None:
+        need = [r["file"] for r in ok if r["file"] in closed and r["propagate_corrections"] > 0]
+        need_paper = [r["file"] for r in ok if r["file"] in closed and r["paper_corrections"] > 0]
+        lines += ["", f"Closed manifold genus-0 meshes of the corpus (MANIFEST: g=0, no border or non-manifold edge): "
+                  f"{len(closed)}. Needing corrections: paper {len(need_paper)}"
+                  + (f" ({', '.join(need_paper)})" if need_paper else "")
+                  + f", propagate {len(need)}" + (f" ({', '.join(need)})" if need else "") + "."]
+    if args.speed:
+        lines += ["", "## Throughput against size", "",
+                  "Loop-subdivided `" + args.speed_mesh + "` (OpenMesh), canonical vertex order as in a stream; "
+                  "graph = building the edge graph from the decoded edge list, listing = 3-cycles, then each "
+                  "reconstruction; median of 5 runs on one core; full decode = `wfc::decode` of the whole stream. "
+                  f"Command: `{args.speed} {args.speed_mesh}`.", ""]
+        lines += subprocess.run([args.speed, args.speed_mesh], check=True, capture_output=True,
+                                text=True).stdout.strip().split("\n")
     lines += ["", "## Per mesh", "",
               "| mesh | faces | candidates | paper: stage 1/2/3 accepted, 4 rejected | paper: false acc. / missed | "
               "paper: corrections (bytes) | propagate: false acc. / missed | propagate: corrections (bytes) | "
-              "propagate: decisions (bytes) | time paper / propagate (ms) |",
+              "propagate: decisions / listed edges (hint bytes) | time paper / propagate (ms) |",
               "| --- | ---: | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for r in rows:
         if r not in ok:
@@ -132,7 +163,7 @@ def main():
             f"| {r['file']} | {p('faces')} | {p('candidates')} | {p('stage1')}/{p('stage2')}/{p('stage3')}, "
             f"{p('stage4_rejected')} | {p('false_accepted')} / {p('faces_missed')} | {p('corrections')} "
             f"({p('correction_bytes')}) | {q('false_accepted')} / {q('faces_missed')} | {q('corrections')} "
-            f"({q('correction_bytes')}) | {q('decisions')} ({q('hint_bytes')}) | "
+            f"({q('correction_bytes')}) | {q('decisions')} / {q('listed_edges')} ({q('hint_bytes')}) | "
             f"{1e3 * p('seconds'):.2f} / {1e3 * q('seconds'):.2f} |")
     with open(args.out, "w") as f:
         f.write("\n".join(l for l in lines if l is not None) + "\n")

@@ -11,7 +11,7 @@ wfc=${2:-"$(dirname "$0")/../build/codec/wfc"}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 failures=0
-printf 'file\tmode\tresult\tvertices\ttriangles\tbytes\tcorrections\tbpv_vertex\tbpv_edge\tbpv_correction\tbpv_winding\tbpv_order\n'
+printf 'file\tmode\tresult\tvertices\ttriangles\tbytes\tcorrections\tbpv_vertex\tbpv_edge\tbpv_correction\tbpv_winding\tbpv_order\tbpv_hint\tbpv_total\n'
 for f in "$corpus"/*.{ply,obj,off,stl}; do
   [ -e "$f" ] || continue
   name=$(basename "$f")
@@ -41,7 +41,8 @@ name, mode, result, path = sys.argv[1:5]
 j = json.load(open(path))
 s = j["streams"]
 cols = [name, mode, result, j["vertices"], j["triangles"], j["total_bytes"], j["corrections"]]
-cols += ["%.3f" % s[k]["bits_per_vertex"] for k in ("vertex", "edge", "correction", "winding", "order")]
+cols += ["%.3f" % s[k]["bits_per_vertex"] for k in ("vertex", "edge", "correction", "winding", "order", "hint")]
+cols.append("%.3f" % j["bits_per_vertex"])
 print("\t".join(str(c) for c in cols))
 PY
     else
