@@ -91,6 +91,13 @@ int fail(const Status& st) {
   return exitCodeOf(st.code);
 }
 
+// Library errors about a stream or a mesh name the file they came from
+// (mesh-file and I/O errors already do).
+Status about(const std::string& path, Status st) {
+  if (!st.ok()) st.message = (path == "-" ? std::string("stdin") : path) + ": " + st.message;
+  return st;
+}
+
 int usageError(const std::string& command, const std::string& why) {
   std::fprintf(stderr, "wfc: error: %s\n", why.c_str());
   std::fprintf(stderr, "%s", command.empty() ? kUsage : kCommandHelp.at(command).c_str());
@@ -278,7 +285,7 @@ int runEncode(int argc, char** argv) {
   EncodeReport report;
   st = encode(mesh, options, stream, &report);
   double seconds = secondsSince(start);
-  if (!st.ok()) return fail(st);
+  if (!st.ok()) return fail(about(args.get("-i"), st));
   st = writeAtomically(args.get("-o"), std::string(stream.begin(), stream.end()));
   if (!st.ok()) return fail(st);
   if (!args.flag("--quiet")) {
@@ -313,10 +320,10 @@ int runDecode(int argc, char** argv) {
   if (!st.ok()) return fail(st);
   Mesh mesh;
   st = decode(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), DecodeLimits{}, mesh);
-  if (!st.ok()) return fail(st);
+  if (!st.ok()) return fail(about(args.get("-i"), st));
   std::string file;
   st = writeMesh(mesh, format, file);
-  if (!st.ok()) return fail(st);
+  if (!st.ok()) return fail(about(out_path, st));
   st = writeAtomically(out_path, file);
   if (!st.ok()) return fail(st);
   return 0;
@@ -331,7 +338,7 @@ int runInfo(int argc, char** argv) {
   if (!st.ok()) return fail(st);
   StreamInfo info;
   st = readInfo(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), info);
-  if (!st.ok()) return fail(st);
+  if (!st.ok()) return fail(about(args.get("-i"), st));
   if (args.flag("--json")) {
     std::printf("%s\n", infoJson(info).c_str());
     return 0;
@@ -363,7 +370,7 @@ int runCheck(int argc, char** argv) {
   if (!st.ok()) return fail(st);
   EncodeReport r;
   st = analyze(mesh, options, r);
-  if (!st.ok()) return fail(st);
+  if (!st.ok()) return fail(about(args.get("-i"), st));
   uint64_t corrections = r.removed + r.added_from_candidates + r.added_explicit;
   // Determined: the edge graph alone (no decision bit, no correction) gives the faces.
   bool determined = corrections == 0 && r.decisions == 0;

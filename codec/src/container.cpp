@@ -8,6 +8,7 @@
 
 #include "byte_io.h"
 #include "crc32.h"
+#include "face_model.h"
 
 namespace wfc {
 namespace {
@@ -34,6 +35,40 @@ void writeHeaderFields(const Header& h, std::vector<uint8_t>& out) {
 }
 
 const char* streamName(int s) { return StreamInfo{}.stream_names[s]; }
+
+// Every raw_size against what the header's counts let the stream hold, so
+// that no stream is inflated beyond what it can describe (a tetrahedron's
+// header cannot make the decoder allocate gigabytes: 2^15 x stored_size,
+// format-spec 3.3, bounds the frame, not the count). A varint takes at most
+// 10 bytes; L is the candidate limit. Bounds that involve L are the
+// caller's limit (limit_exceeded), the others hold for every stream that
+// decodes (corrupt_stream). Checked before any stream is read.
+Status checkRawSizes(const Header& h, const DecodeLimits& limits) {
+  const uint64_t V = h.vertex_count, T = h.triangle_count, E = h.edge_count;
+  // (L capped where it stops mattering, raw sizes being u32, so that sums cannot wrap.)
+  const uint64_t L = std::min<uint64_t>(limits.max_candidates ? limits.max_candidates : defaultCandidateLimit(E),
+                                        uint64_t(1) << 40);
+  // Removed <= candidates <= L, added <= T, explicit <= T (format-spec 7.1).
+  if (h.correction_count > L + 2 * T)
+    return Status::failure(Error::kLimitExceeded, "header: correction_count " + std::to_string(h.correction_count) +
+                                                      " is more than " + std::to_string(L) +
+                                                      " candidates and twice the triangles allow");
+  uint64_t most[kStreamCount];
+  most[kVertexStream] = (h.flags & kFlagFloatPositions) ? 12 * V : 30 * V;  // 3 f32 or 3 varints per vertex
+  most[kEdgeStream] = 10 * (V + E);                                          // a degree per vertex, a gap per edge
+  most[kCorrectionStream] = h.correction_count == 0 ? 0 : 30 + 30 * uint64_t(h.correction_count);  // 3 counts, <= 3 varints per entry
+  most[kWindingStream] = 20 + 10 * (E + T);  // version 1: one list of ranks; version 2: twisted edges, flipped components
+  most[kOrderStream] = 10 * (V + T);
+  most[kHintStream] = 20 + 20 * E + L / 8 + 1;  // two counts, two varints per listed edge, a bit per decision
+  for (int s = 0; s < kStreamCount; ++s)
+    if (h.raw_size[s] > most[s])
+      return Status::failure(s == kHintStream ? Error::kLimitExceeded : Error::kCorruptStream,
+                             std::string("header: ") + streamName(s) + " stream: raw size " +
+                                 std::to_string(h.raw_size[s]) + " is more than " + std::to_string(most[s]) +
+                                 (s == kHintStream ? " bytes, what the candidate limit allows"
+                                                   : " bytes, what the header's counts allow"));
+  return Status::success();
+}
 
 }  // namespace
 
@@ -65,7 +100,8 @@ Status writeContainer(Header header, const RawStreams& streams, int zstd_level, 
 Status readHeader(const uint8_t* data, size_t size, Header& h) {
   h = Header{};
   // A prefix of the magic number is a truncated stream, anything else is not ours.
-  if (std::memcmp(data, kMagic, std::min<size_t>(size, 4)) != 0)
+  // (size 0 may come with data == nullptr, which memcmp must not see.)
+  if (size != 0 && std::memcmp(data, kMagic, std::min<size_t>(size, 4)) != 0)
     return Status::failure(Error::kBadMagic, "header: not a wfc stream (magic number differs)");
   if (size < 5) return Status::failure(Error::kTruncated, "header: stream ends inside the magic number or version");
   ByteReader r(data, size, "header");
@@ -163,6 +199,8 @@ Status readContainer(const uint8_t* data, size_t size, const DecodeLimits& limit
     return Status::failure(Error::kLimitExceeded, "header: " + std::to_string(raw_total) +
                                                       " decompressed stream bytes, limit " +
                                                       std::to_string(limits.max_stream_bytes));
+  st = checkRawSizes(h, limits);
+  if (!st.ok()) return st;
   const uint8_t* p = data + headerBytesOf(h.version);
   for (int s = 0; s < kStreamCount; ++s) {
     const uint32_t n = h.stored_size[s];

@@ -13,6 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 2) return 0;
   const uint8_t mode = data[0];
   const uint32_t vertices = 1 + data[1] % 24;  // few vertices: many shared edges and 3-cycles
+  const uint32_t more = data[1] / 24;          // 0..10: reconstruction and grid
   data += 2;
   size -= 2;
   wfc::EncodeOptions options;
@@ -20,6 +21,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   options.lossless_positions = mode & 2;
   options.quantization_bits = 1 + (mode >> 3) % 30;
   options.level = (mode >> 2) & 1 ? 10 : 1;
+  if (more & 1) options.reconstruction = wfc::Reconstruction::kPaper;
+  if ((more & 2) && !options.lossless_positions) {
+    // An explicit grid on which the lattice below is exact.
+    options.explicit_grid = true;
+    for (float& o : options.grid_origin) o = -1;
+    options.grid_step = 0.5;
+  }
   wfc::Mesh mesh;
   // Positions on a small integer lattice so that equal positions and exact
   // duplicates occur, as in real files.

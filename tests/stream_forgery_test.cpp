@@ -1,0 +1,289 @@
+// Memory safety and strictness against damage that gets past the checksums.
+// stream_robustness_test.cpp flips bits of stored bytes, which the CRC-32
+// always catches; here the damage is done to the raw streams (decompressed,
+// damaged, recompressed, with the stream table and both kinds of CRC
+// recomputed: raw_container.h), so the stream parsers, the reconstruction
+// and the winding see it. Every damaged stream must give an error and an
+// empty mesh, or a valid mesh: the declared counts, indices in range,
+// finite coordinates. Every input is decoded from an exact-size heap copy;
+// run under -DWFC_SANITIZE=ON these are the ASan/UBSan memory-safety tests.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "crc32.h"
+#include "raw_container.h"
+#include "test_meshes.h"
+#include "wfc/wfc.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using wfc::Error;
+using wfc_test::RawContainer;
+const fs::path kGolden = WFC_GOLDEN_DIR;
+
+std::vector<uint8_t> readBytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::vector<fs::path> goldenStreams() {
+  std::vector<fs::path> files;
+  for (const char* v : {"v1", "v2"})
+    for (const auto& e : fs::directory_iterator(kGolden / "must-decode" / v))
+      if (e.path().extension() == ".wfc") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// A spread of small valid streams: both versions, every stream kind in use
+// (corrections, winding, order, hint decisions and listed edges), both
+// position kinds and both reconstructions.
+std::vector<std::pair<std::string, std::vector<uint8_t>>> sampleStreams() {
+  std::vector<std::pair<std::string, std::vector<uint8_t>>> out;
+  for (const char* name : {"v1/corrections-q14-keep-order", "v1/two-tetrahedra-lossless", "v2/corrections-q14-keep-order",
+                           "v2/corrections-lossless", "v2/csaszar-torus-q14", "v2/crafted-listed-edge-face-counts",
+                           "v2/two-tetrahedra-q14-paper", "v2/pages-on-a-strip-q3-explicit-grid",
+                           "v2/csaszar-torus-lossless-keep-order"})
+    out.emplace_back(name, readBytes(kGolden / "must-decode" / (std::string(name) + ".wfc")));
+  // Generated here too: a Moebius strip (twisted edges), faces with a repeated
+  // vertex, duplicate faces.
+  for (const char* name : {"mobius_strip", "repeated_vertex_faces", "duplicate_faces", "ring_triangular_profile"}) {
+    wfc::EncodeOptions options;
+    options.keep_order = true;
+    std::vector<uint8_t> s;
+    EXPECT_TRUE(wfc::encode(wfc_test::testMesh(name).mesh, options, s).ok());
+    out.emplace_back(name, s);
+  }
+  return out;
+}
+
+struct Outcome {
+  Error code = Error::kOk;
+  std::string message;
+};
+
+// Decode an exact-size copy and check the rules for either outcome.
+Outcome decodeAndCheck(const std::vector<uint8_t>& bytes, const std::string& what) {
+  std::unique_ptr<uint8_t[]> copy(new uint8_t[bytes.empty() ? 1 : bytes.size()]);
+  if (!bytes.empty()) std::memcpy(copy.get(), bytes.data(), bytes.size());
+  wfc::Mesh mesh;
+  wfc::Status st = wfc::decode(copy.get(), bytes.size(), wfc::DecodeLimits{}, mesh);
+  if (!st.ok()) {
+    EXPECT_TRUE(mesh.positions.empty() && mesh.triangles.empty()) << what << ": partial mesh after " << st.message;
+    EXPECT_FALSE(st.message.empty()) << what;
+    return {st.code, st.message};
+  }
+  wfc::StreamInfo info;
+  EXPECT_TRUE(wfc::readInfo(bytes.data(), bytes.size(), info).ok()) << what;
+  EXPECT_EQ(mesh.vertexCount(), info.vertex_count) << what;
+  EXPECT_EQ(mesh.triangleCount(), info.triangle_count) << what;
+  EXPECT_EQ(mesh.positions.size() % 3, 0u) << what;
+  EXPECT_EQ(mesh.triangles.size() % 3, 0u) << what;
+  for (uint32_t v : mesh.triangles)
+    if (v >= mesh.vertexCount()) {
+      ADD_FAILURE() << what << ": index " << v << " of " << mesh.vertexCount() << " vertices";
+      break;
+    }
+  for (float x : mesh.positions)
+    if (!std::isfinite(x)) {
+      ADD_FAILURE() << what << ": non-finite coordinate";
+      break;
+    }
+  return {};
+}
+
+RawContainer unpackOrFail(const std::vector<uint8_t>& s) {
+  RawContainer c;
+  EXPECT_TRUE(wfc_test::unpackStream(s.data(), s.size(), c));
+  return c;
+}
+
+std::vector<uint8_t> pack(const RawContainer& c) {
+  std::vector<uint8_t> s;
+  EXPECT_TRUE(wfc_test::packStream(c, s));
+  return s;
+}
+
+// Errors a forged container must never produce: the forging is right, so
+// the damage has to be found by the stream parsers (or be harmless).
+void expectPastTheContainer(const Outcome& o, const std::string& what) {
+  EXPECT_NE(o.code, Error::kChecksumMismatch) << what << ": " << o.message;
+  EXPECT_NE(o.code, Error::kDecompressionFailed) << what << ": " << o.message;
+}
+
+TEST(StreamForgery, packingAnUnpackedStreamDecodesToTheSameMesh) {
+  for (const auto& [name, stream] : sampleStreams()) {
+    std::vector<uint8_t> repacked = pack(unpackOrFail(stream));
+    wfc::Mesh a, b;
+    ASSERT_TRUE(wfc::decode(stream.data(), stream.size(), wfc::DecodeLimits{}, a).ok()) << name;
+    ASSERT_TRUE(wfc::decode(repacked.data(), repacked.size(), wfc::DecodeLimits{}, b).ok()) << name;
+    EXPECT_EQ(a.positions, b.positions) << name;
+    EXPECT_EQ(a.triangles, b.triangles) << name;
+  }
+}
+
+TEST(StreamForgery, everyPrefixOfEveryGoldenStreamIsTruncated) {
+  const std::vector<fs::path> files = goldenStreams();
+  ASSERT_GE(files.size(), 50u);
+  for (const fs::path& f : files) {
+    const std::vector<uint8_t> s = readBytes(f);
+    for (size_t n = 0; n < s.size(); ++n) {
+      Outcome o = decodeAndCheck(std::vector<uint8_t>(s.begin(), s.begin() + long(n)), f.filename().string());
+      ASSERT_EQ(o.code, Error::kTruncated) << f.filename() << " prefix " << n << ": " << o.message;
+    }
+  }
+}
+
+TEST(StreamForgery, everyBitFlipOfEveryRawStreamGivesAnErrorOrAValidMesh) {
+  std::map<Error, size_t> outcomes[wfc_test::kMaxStreams];
+  for (const auto& [name, stream] : sampleStreams()) {
+    const RawContainer base = unpackOrFail(stream);
+    for (int s = 0; s < base.streamCount(); ++s)
+      for (size_t bit = 0; bit < 8 * base.raw[s].size(); ++bit) {
+        RawContainer c = base;
+        c.raw[s][bit / 8] ^= uint8_t(1u << (bit % 8));
+        const std::string what = name + " stream " + std::to_string(s) + " bit " + std::to_string(bit);
+        Outcome o = decodeAndCheck(pack(c), what);
+        expectPastTheContainer(o, what);
+        ++outcomes[s][o.code];
+      }
+  }
+  // Vertex and hint bits are mostly data (another position, another
+  // decision), but the edge, correction, winding and order streams are
+  // strict: a flip there is almost always found.
+  for (int s = 1; s <= 4; ++s) {
+    size_t total = 0;
+    for (const auto& [code, n] : outcomes[s]) total += n;
+    EXPECT_GT(total, 0u);
+    EXPECT_LT(outcomes[s][Error::kOk], total / 6) << "stream " << s;
+  }
+}
+
+TEST(StreamForgery, everyBitFlipOfTheHeaderFieldsGivesAnErrorOrAValidMesh) {
+  for (const auto& [name, stream] : sampleStreams()) {
+    const RawContainer base = unpackOrFail(stream);
+    // Bytes 4 (version) to 43 (grid_step); the magic is rewritten by pack.
+    for (size_t bit = 8 * 4; bit < 8 * wfc_test::kFixedHeaderBytes; ++bit) {
+      RawContainer c = base;
+      c.fixed[bit / 8] ^= uint8_t(1u << (bit % 8));
+      if (c.version() != 1 && c.version() != 2) continue;  // no container to pack
+      const std::string what = name + " header bit " + std::to_string(bit);
+      expectPastTheContainer(decodeAndCheck(pack(c), what), what);
+    }
+  }
+}
+
+TEST(StreamForgery, everyRawStreamCutOrExtendedGivesAnErrorOrAValidMesh) {
+  for (const auto& [name, stream] : sampleStreams()) {
+    const RawContainer base = unpackOrFail(stream);
+    for (int s = 0; s < base.streamCount(); ++s) {
+      for (size_t n = 0; n < base.raw[s].size(); ++n) {
+        RawContainer c = base;
+        c.raw[s].resize(n);
+        const std::string what = name + " stream " + std::to_string(s) + " cut to " + std::to_string(n);
+        Outcome o = decodeAndCheck(pack(c), what);
+        expectPastTheContainer(o, what);
+        // Every byte of a stream is needed; only an empty winding stream
+        // (no twisted edge, no flipped component) is valid on its own.
+        if (n > 0) {
+          EXPECT_NE(o.code, Error::kOk) << what;
+        }
+      }
+      for (uint8_t extra : {0x00, 0x01, 0x7f, 0x80, 0xff}) {
+        RawContainer c = base;
+        c.raw[s].push_back(extra);
+        const std::string what = name + " stream " + std::to_string(s) + " + byte " + std::to_string(extra);
+        Outcome o = decodeAndCheck(pack(c), what);
+        expectPastTheContainer(o, what);
+        EXPECT_NE(o.code, Error::kOk) << what;  // no stream takes trailing bytes
+      }
+    }
+  }
+}
+
+TEST(StreamForgery, everyRawByteSetToAnExtremeGivesAnErrorOrAValidMesh) {
+  for (const auto& [name, stream] : sampleStreams()) {
+    const RawContainer base = unpackOrFail(stream);
+    for (int s = 0; s < base.streamCount(); ++s)
+      for (size_t i = 0; i < base.raw[s].size(); ++i)
+        for (uint8_t value : {0x00, 0x7f, 0x80, 0xff}) {
+          if (base.raw[s][i] == value) continue;
+          RawContainer c = base;
+          c.raw[s][i] = value;
+          const std::string what = name + " stream " + std::to_string(s) + " byte " + std::to_string(i) + " = " +
+                                   std::to_string(value);
+          expectPastTheContainer(decodeAndCheck(pack(c), what), what);
+        }
+  }
+}
+
+// The streams of one mesh spliced into the header of another: consistent
+// containers whose streams disagree with each other.
+TEST(StreamForgery, streamsSwappedBetweenMeshesGiveAnErrorOrAValidMesh) {
+  const auto samples = sampleStreams();
+  for (const auto& [a_name, a] : samples)
+    for (const auto& [b_name, b] : samples) {
+      if (a_name == b_name) continue;
+      const RawContainer ca = unpackOrFail(a), cb = unpackOrFail(b);
+      for (int s = 0; s < std::min(ca.streamCount(), cb.streamCount()); ++s) {
+        RawContainer c = ca;
+        c.raw[s] = cb.raw[s];
+        const std::string what = a_name + " with stream " + std::to_string(s) + " of " + b_name;
+        expectPastTheContainer(decodeAndCheck(pack(c), what), what);
+      }
+    }
+}
+
+// A header that describes a tetrahedron may not make the decoder inflate a
+// gigabyte: raw_size is checked against what the counts let each stream
+// hold before anything is allocated or decompressed. The frame here
+// declares 1 GiB but holds one block only, so a decoder that allocated and
+// decompressed first would report decompression_failed, after the gigabyte.
+TEST(StreamForgery, rawSizeBeyondTheHeaderCountsIsRejectedBeforeDecompressing) {
+  const std::vector<uint8_t> base = readBytes(kGolden / "must-decode" / "v2" / "tetrahedron-q14.wfc");
+  RawContainer c = unpackOrFail(base);
+  c.raw[3] = {0x00, 0x01, 0x00};  // a valid winding stream: no twisted edge, one flipped component
+  std::vector<uint8_t> s = pack(c);
+  // Stream 3 (winding) is the last non-empty stream before the empty order
+  // and hint streams: replace its frame.
+  const uint64_t gib = uint64_t(1) << 30;
+  std::vector<uint8_t> frame = {0x28, 0xb5, 0x2f, 0xfd, 0xe0};  // 8-byte content size, single segment
+  for (int i = 0; i < 8; ++i) frame.push_back(uint8_t(gib >> (8 * i)));
+  for (uint32_t k = 0; k < (1u << 13); ++k) {  // 2^13 RLE blocks of 128 bytes: 1 MiB, not 1 GiB
+    const uint32_t header = (k + 1 == (1u << 13) ? 1u : 0u) | (1u << 1) | (128u << 3);
+    frame.insert(frame.end(), {uint8_t(header), uint8_t(header >> 8), uint8_t(header >> 16), 0});
+  }
+  const size_t header_bytes = 120, entry = 44 + 12 * 3;
+  auto u32 = [&](size_t at) {
+    return uint32_t(s[at]) | uint32_t(s[at + 1]) << 8 | uint32_t(s[at + 2]) << 16 | uint32_t(s[at + 3]) << 24;
+  };
+  auto put = [&](size_t at, uint32_t v) {
+    for (int i = 0; i < 4; ++i) s[at + i] = uint8_t(v >> (8 * i));
+  };
+  size_t offset = header_bytes;
+  for (int k = 0; k < 3; ++k) offset += u32(44 + 12 * size_t(k));
+  const uint32_t old_size = u32(entry);
+  s.erase(s.begin() + long(offset), s.begin() + long(offset + old_size));
+  s.insert(s.begin() + long(offset), frame.begin(), frame.end());
+  put(entry, uint32_t(frame.size()));
+  put(entry + 4, uint32_t(gib));
+  put(entry + 8, wfc::crc32(frame.data(), frame.size()));
+  put(header_bytes - 4, wfc::crc32(s.data(), header_bytes - 4));
+  wfc::Mesh mesh;
+  wfc::Status st = wfc::decode(s.data(), s.size(), wfc::DecodeLimits{}, mesh);
+  EXPECT_EQ(st.code, Error::kCorruptStream) << st.message;
+  EXPECT_NE(st.message.find("winding stream: raw size"), std::string::npos) << st.message;
+}
+
+}  // namespace
