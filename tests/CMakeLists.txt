@@ -5,6 +5,7 @@ add_executable(wfc_tests
   mesh_io_test.cpp
   stream_robustness_test.cpp
   reconstruction_test.cpp
+  work_limit_test.cpp
   golden_test.cpp
   stream_forgery_test.cpp
   fuzz/raw_container.cpp

@@ -488,7 +488,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (command == "--version") {
-    std::printf("wfc 0.1.0 (format version 1)\n");
+    std::printf("wfc 0.1.0 (format version 2; decodes 1 and 2)\n");
     return 0;
   }
   if (kCommandHelp.count(command) == 0) return usageError("", "unknown command '" + command + "'");

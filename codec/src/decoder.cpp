@@ -46,7 +46,8 @@ Status decodeCanonical(const Header& h, const RawStreams& raw, const DecodeLimit
   st = readEdges(es.data(), es.size(), h.vertex_count, h.edge_count, model.edges);
   if (!st.ok()) return st;
   uint64_t max_candidates = limits.max_candidates ? limits.max_candidates : defaultCandidateLimit(h.edge_count);
-  st = listCandidates(h.vertex_count, max_candidates, model);
+  const uint64_t max_work = limits.max_work ? limits.max_work : defaultWorkLimit(h.edge_count);
+  st = listCandidates(h.vertex_count, max_candidates, max_work, model);
   if (!st.ok()) return st;
   // Version 1 numbered candidates in lexicographic order of their vertices.
   if (h.version == 1)
@@ -58,8 +59,9 @@ Status decodeCanonical(const Header& h, const RawStreams& raw, const DecodeLimit
   st = readHints(hs.data(), hs.size(), h.edge_count, model.candidates.size(), hints);
   if (!st.ok()) return st;
   ReplayedDecisions decisions(hints.decisions);
-  reconstructModel(Reconstruction(h.reconstruction), edgeFaceNeeds(h.edge_count, hints.edge_face_counts), decisions,
-                   model);
+  st = reconstructModel(Reconstruction(h.reconstruction), edgeFaceNeeds(h.edge_count, hints.edge_face_counts), decisions,
+                        max_work, model);
+  if (!st.ok()) return st;
   if (decisions.ranShort())
     return Status::failure(Error::kCorruptStream, "hint stream: the reconstruction asks for more decisions");
   if (!decisions.usedAll()) return Status::failure(Error::kCorruptStream, "hint stream: decisions left unused");

@@ -60,6 +60,7 @@ struct Prepared {
   Hints hints;                               // what the hint stream tells the reconstruction
   uint64_t faces_missed = 0;
   uint64_t duplicate_copies = 0;
+  Reconstruction reconstruction = Reconstruction::kPropagate;  // what the stream's decoder runs
   double reconstruction_seconds = 0;        // the chosen variant's reconstruction
 };
 
@@ -81,8 +82,8 @@ void edgesOffTwo(const FaceModel& model, const std::vector<uint32_t>& want, std:
 // under each hint set worth trying (none; the non-manifold edges' face counts;
 // every edge's count that is not 2), and keeps the one whose corrections and
 // hints compress smallest: side information only where it pays for itself.
-void chooseHints(const EncodeOptions& options, const std::vector<uint32_t>& want,
-                 const std::vector<CornerTriple>& explicit_faces, Prepared& p) {
+Status chooseHints(const EncodeOptions& options, const std::vector<uint32_t>& want,
+                   const std::vector<CornerTriple>& explicit_faces, Prepared& p) {
   std::vector<std::vector<EdgeFaceCount>> hint_sets(1);
   const int zstd_level = zstdLevelOf(options.level);
   uint64_t best_cost = UINT64_MAX;
@@ -93,8 +94,10 @@ void chooseHints(const EncodeOptions& options, const std::vector<uint32_t>& want
     std::vector<uint8_t> accepted;
     ReconstructionStats stats;
     auto start = std::chrono::steady_clock::now();
-    reconstructFaces(options.reconstruction, p.model.graph, p.model.candidates,
-                     edgeFaceNeeds(p.model.graph.edge_count, hints.edge_face_counts), decisions, accepted, stats);
+    Status st = reconstructFaces(options.reconstruction, p.model.graph, p.model.candidates,
+                                 edgeFaceNeeds(p.model.graph.edge_count, hints.edge_face_counts), decisions, accepted,
+                                 stats, defaultWorkLimit(p.model.graph.edge_count));
+    if (!st.ok()) return Status::failure(Error::kUnrepresentable, st.message);
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     hints.decisions = decisions.bits();
     Corrections corrections = computeCorrections(accepted, want, explicit_faces);
@@ -120,6 +123,7 @@ void chooseHints(const EncodeOptions& options, const std::vector<uint32_t>& want
       if (all.size() != non_manifold.size()) hint_sets.push_back(all);
     }
   }
+  return Status::success();
 }
 
 bool hasRepeatedVertex(const CornerTriple& t) { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; }
@@ -182,7 +186,7 @@ Status prepare(const Mesh& mesh, const EncodeOptions& options, Prepared& p) {
 
   // The decoder's candidate listing, under the decoder's default limit, so
   // that every stream we write decodes with default DecodeLimits.
-  st = listCandidates(n, defaultCandidateLimit(p.model.edges.size()), p.model);
+  st = listCandidates(n, defaultCandidateLimit(p.model.edges.size()), defaultWorkLimit(p.model.edges.size()), p.model);
   if (!st.ok()) return Status::failure(Error::kUnrepresentable, st.message);
   const std::vector<Candidate>& cands = p.model.candidates;
 
@@ -212,7 +216,18 @@ Status prepare(const Mesh& mesh, const EncodeOptions& options, Prepared& p) {
     ++want[c];
     want_flipped[c] += face_orientation[k];
   }
-  chooseHints(options, want, explicit_faces, p);
+  p.reconstruction = options.reconstruction;
+  st = chooseHints(options, want, explicit_faces, p);
+  if (!st.ok() && options.reconstruction == Reconstruction::kPropagate) {
+    // A graph too dense for the link rule's work limit (cliques): the
+    // paper's stages are linear, so the stream falls back to them rather
+    // than refusing the mesh; the header says which reconstruction to run.
+    EncodeOptions paper = options;
+    paper.reconstruction = Reconstruction::kPaper;
+    p.reconstruction = Reconstruction::kPaper;
+    st = chooseHints(paper, want, explicit_faces, p);
+  }
+  if (!st.ok()) return st;
   for (size_t c = 0; c < cands.size(); ++c) {
     p.faces_missed += want[c] > 0 && !p.model.accepted[c];
     p.duplicate_copies += want[c] > 1 ? want[c] - 1 : 0;
@@ -309,7 +324,7 @@ Status encode(const Mesh& mesh, const EncodeOptions& options, std::vector<uint8_
   h.flags = uint8_t((options.keep_order ? kFlagKeepOrder : 0) | (options.lossless_positions ? kFlagFloatPositions : 0) |
                     (p.grid.explicit_grid ? kFlagExplicitGrid : 0));
   h.quantization_bits = uint8_t(p.grid.bits);
-  h.reconstruction = uint8_t(options.reconstruction);
+  h.reconstruction = uint8_t(p.reconstruction);
   h.vertex_count = uint32_t(mesh.vertexCount());
   h.triangle_count = uint32_t(mesh.triangleCount());
   h.edge_count = uint32_t(p.model.edges.size());

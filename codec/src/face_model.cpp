@@ -6,25 +6,29 @@ namespace wfc {
 
 uint64_t defaultCandidateLimit(uint64_t edge_count) { return 4 * edge_count + 1024; }
 
+uint64_t defaultWorkLimit(uint64_t edge_count) { return 256 * edge_count + (uint64_t(1) << 22); }
+
 namespace {
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 }  // namespace
 
-Status listCandidates(uint32_t vertex_count, uint64_t max_candidates, FaceModel& model) {
+Status listCandidates(uint32_t vertex_count, uint64_t max_candidates, uint64_t max_work, FaceModel& model) {
   auto start = std::chrono::steady_clock::now();
   model.graph = buildEdgeGraph(vertex_count, model.edges);
-  Status st = enumerateTriangles(model.graph, max_candidates, model.candidates);
+  Status st = enumerateTriangles(model.graph, max_candidates, model.candidates, max_work);
   model.reconstruction_seconds = secondsSince(start);
   return st;
 }
 
-void reconstructModel(Reconstruction method, const std::vector<uint32_t>& edge_faces, DecisionSource& decisions,
-                      FaceModel& model) {
+Status reconstructModel(Reconstruction method, const std::vector<uint32_t>& edge_faces, DecisionSource& decisions,
+                        uint64_t max_work, FaceModel& model) {
   auto start = std::chrono::steady_clock::now();
-  reconstructFaces(method, model.graph, model.candidates, edge_faces, decisions, model.accepted, model.stats);
+  Status st = reconstructFaces(method, model.graph, model.candidates, edge_faces, decisions, model.accepted,
+                               model.stats, max_work);
   model.reconstruction_seconds += secondsSince(start);
+  return st;
 }
 
 std::vector<CornerTriple> canonicalFaces(const std::vector<Candidate>& candidates,

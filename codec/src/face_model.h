@@ -28,13 +28,18 @@ struct FaceModel {
 
 // The decoder's default candidate limit for an edge count (DecodeLimits).
 uint64_t defaultCandidateLimit(uint64_t edge_count);
+// The decoder's default work limit (DecodeLimits::max_work): steps of the
+// 3-cycle listing, and separately of the link rule. Real meshes take a few
+// per edge; hostile dense graphs are cut off with kLimitExceeded instead of
+// running for hours.
+uint64_t defaultWorkLimit(uint64_t edge_count);
 
 // Builds the graph of model.edges and lists its 3-cycles.
-Status listCandidates(uint32_t vertex_count, uint64_t max_candidates, FaceModel& model);
+Status listCandidates(uint32_t vertex_count, uint64_t max_candidates, uint64_t max_work, FaceModel& model);
 
 // Runs the reconstruction on the listed candidates (fills accepted, stats).
-void reconstructModel(Reconstruction method, const std::vector<uint32_t>& edge_faces, DecisionSource& decisions,
-                      FaceModel& model);
+Status reconstructModel(Reconstruction method, const std::vector<uint32_t>& edge_faces, DecisionSource& decisions,
+                        uint64_t max_work, FaceModel& model);
 
 // The decoded faces, canonical order (format-spec 5.2): the face instances
 // with their orientation, then the explicit faces.

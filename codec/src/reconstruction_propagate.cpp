@@ -39,12 +39,13 @@ constexpr uint32_t kNone = UINT32_MAX;
 class Propagation {
  public:
   Propagation(const EdgeGraph& g, const std::vector<Candidate>& cands, const std::vector<uint32_t>& need,
-              ReconstructionStats& stats)
-      : g_(g), cands_(cands), need_(need), stats_(stats) {}
+              ReconstructionStats& stats, uint64_t max_work)
+      : g_(g), cands_(cands), need_(need), stats_(stats), work_left_(max_work) {}
 
-  void run(DecisionSource& decisions) {
+  // False when the link rule ran out of work (hostile input).
+  bool run(DecisionSource& decisions) {
     settleEasyCandidates();
-    if (pending_.empty()) return;
+    if (pending_.empty()) return true;
     buildQueueIndexes();
     for (uint32_t e : hard_edges_) push(e);
     for (uint32_t v : hard_vertices_) push(g_.edge_count + v);
@@ -55,6 +56,7 @@ class Propagation {
         queued_[slotOf(item)] = 0;
         if (item < g_.edge_count) edgeRule(item);
         else vertexRule(item - g_.edge_count);
+        if (out_of_work_) return false;
       }
       while (next < pending_.size() && state_[pending_[next]] != kPending) ++next;
       if (next == pending_.size()) break;
@@ -63,6 +65,7 @@ class Propagation {
       if (decisions.isFace(t)) accept(t);
       else reject(t);
     }
+    return true;
   }
 
   void result(std::vector<uint8_t>& accepted) const {
@@ -228,6 +231,13 @@ class Propagation {
       return seen++;
     };
     const uint32_t begin = vertex_offsets_[slot], end = vertex_offsets_[slot + 1];
+    // Each candidate at v costs up to d steps (the neighbour search), twice.
+    const uint64_t steps = 2 * uint64_t(end - begin) * (d + 1);
+    if (steps > work_left_) {
+      out_of_work_ = true;
+      return;
+    }
+    work_left_ -= steps;
     for (uint32_t k = begin; k < end; ++k) {
       const Candidate& c = cands_[vertex_cands_[k]];
       uint32_t x, y, e_vx, e_vy;
@@ -298,16 +308,21 @@ class Propagation {
   std::vector<uint8_t> queued_;
   std::vector<uint32_t> queue_;
   size_t head_ = 0;
+  uint64_t work_left_;
+  bool out_of_work_ = false;
 };
 
 }  // namespace
 
-void reconstructPropagate(const EdgeGraph& graph, const std::vector<Candidate>& candidates,
-                          const std::vector<uint32_t>& edge_faces, DecisionSource& decisions,
-                          std::vector<uint8_t>& accepted, ReconstructionStats& stats) {
-  Propagation p(graph, candidates, edge_faces, stats);
-  p.run(decisions);
+Status reconstructPropagate(const EdgeGraph& graph, const std::vector<Candidate>& candidates,
+                            const std::vector<uint32_t>& edge_faces, DecisionSource& decisions,
+                            std::vector<uint8_t>& accepted, ReconstructionStats& stats, uint64_t max_work) {
+  Propagation p(graph, candidates, edge_faces, stats, max_work);
+  if (!p.run(decisions))
+    return Status::failure(Error::kLimitExceeded, "the link rule takes more than " + std::to_string(max_work) +
+                                                      " steps (decode limit)");
   p.result(accepted);
+  return Status::success();
 }
 
 }  // namespace wfc

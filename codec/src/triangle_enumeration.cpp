@@ -4,13 +4,15 @@
 
 namespace wfc {
 
-Status enumerateTriangles(const EdgeGraph& g, uint64_t max_candidates, std::vector<Candidate>& out) {
+Status enumerateTriangles(const EdgeGraph& g, uint64_t max_candidates, std::vector<Candidate>& out,
+                          uint64_t max_work) {
   out.clear();
   const uint32_t n = g.vertex_count;
   // A mesh has about as many triangles as 2/3 of its edges.
   out.reserve(std::min<uint64_t>(max_candidates, g.edge_count));
   // mark[w] = 1 + id of edge {u, w} while u is being processed.
   std::vector<uint32_t> mark(n, 0);
+  uint64_t work = 0;
   const uint32_t* offsets = g.out_offsets.data();
   const uint32_t* out_vertex = g.out_vertex.data();
   const uint32_t* out_edge = g.out_edge.data();
@@ -18,6 +20,12 @@ Status enumerateTriangles(const EdgeGraph& g, uint64_t max_candidates, std::vect
     const uint32_t begin = offsets[u], end = offsets[u + 1];
     if (end - begin < 2) continue;  // a 3-cycle's lowest-ranked vertex has two out-edges in it
     for (uint32_t k = begin; k < end; ++k) mark[out_vertex[k]] = out_edge[k] + 1;
+    uint64_t steps = 0;
+    for (uint32_t k = begin; k < end; ++k) steps += offsets[out_vertex[k] + 1] - offsets[out_vertex[k]];
+    if (steps > max_work - std::min(max_work, work))
+      return Status::failure(Error::kLimitExceeded, "listing the 3-cycles takes more than " +
+                                                        std::to_string(max_work) + " steps (decode limit)");
+    work += steps;
     for (uint32_t k = begin; k < end; ++k) {
       const uint32_t v = out_vertex[k], e_uv = out_edge[k];
       for (uint32_t j = offsets[v]; j < offsets[v + 1]; ++j) {

@@ -19,7 +19,10 @@ struct Candidate {
 // index order, for each out-neighbour v of u, for each out-neighbour w of v
 // that is also an out-neighbour of u, the cycle (u, v, w). That order is the
 // candidates' canonical order; no sort. Stops with kLimitExceeded past
-// max_candidates.
-Status enumerateTriangles(const EdgeGraph& graph, uint64_t max_candidates, std::vector<Candidate>& out);
+// max_candidates, or past max_work steps of the inner loop (a graph with
+// few triangles can still cost O(E^1.5) to list: a real mesh takes a few
+// steps per edge, a hostile stream is cut off).
+Status enumerateTriangles(const EdgeGraph& graph, uint64_t max_candidates, std::vector<Candidate>& out,
+                          uint64_t max_work = UINT64_MAX);
 
 }  // namespace wfc
