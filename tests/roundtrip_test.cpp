@@ -710,7 +710,9 @@ TEST(PaperClaims, csaszarTorusNeedsCorrectionsYetRoundTrips) {
     wfc::Mesh decoded;
     ASSERT_TRUE(roundTrip(mesh, optionsFor(configNamed(name)), decoded, &report));
     EXPECT_GT(corrections(report) + report.decisions, 0u);
-    if (configNamed(name).reconstruction == kPaper) EXPECT_GT(corrections(report), 0u);
+    if (configNamed(name).reconstruction == kPaper) {
+      EXPECT_GT(corrections(report), 0u);
+    }
     EXPECT_EQ(report.candidate_triangles, 35u);
     EXPECT_TRUE(sameMesh(configNamed(name), mesh, decoded));
   }
