@@ -51,6 +51,10 @@ struct Verification {
   double grid_step = 0;
 };
 
+// A peer's verdict: what changed from input to decoded, compared as cells
+// of grid (peers need not be exact; wfc is checked by wfc::verifyDecoded).
+Verification verifyByCells(const wfc::Mesh& input, const wfc::Mesh& decoded, const CellGrid& grid);
+
 class Codec {
  public:
   virtual ~Codec() = default;

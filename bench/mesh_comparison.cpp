@@ -1,5 +1,7 @@
 #include "mesh_comparison.h"
 
+#include "codec.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -152,6 +154,16 @@ MeshChanges compareByCells(const wfc::Mesh& input, const wfc::Mesh& decoded, con
   c.faces_added = int64_t(extra.size()) - c.faces_reoriented;
   c.faces_dropped_degenerate = int64_t(std::count_if(missing.begin(), missing.end(), hasRepeat));
   return c;
+}
+
+Verification verifyByCells(const wfc::Mesh& input, const wfc::Mesh& decoded, const CellGrid& grid) {
+  Verification v;
+  v.ok = true;
+  v.grid_step = grid.step();
+  v.changes = compareByCells(input, decoded, grid);
+  v.max_position_error = v.changes.max_position_error;
+  v.unchanged = v.changes.unchanged();
+  return v;
 }
 
 }  // namespace wfc_bench

@@ -103,13 +103,7 @@ class DracoCodec : public Codec {
     out.triangles.resize(size_t(decoded_->num_faces()) * 3);
     for (draco::FaceIndex k(0); k < decoded_->num_faces(); ++k)
       for (int j = 0; j < 3; ++j) out.triangles[3 * size_t(k.value()) + j] = decoded_->face(k)[j].value();
-    const CellGrid grid = CellGrid::dracoGrid(*input_, bits_);
-    v.ok = true;
-    v.grid_step = grid.step();
-    v.changes = compareByCells(*input_, out, grid);
-    v.max_position_error = v.changes.max_position_error;
-    v.unchanged = v.changes.unchanged();
-    return v;
+    return verifyByCells(*input_, out, CellGrid::dracoGrid(*input_, bits_));
   }
 
   void releaseDecoded() override { decoded_.reset(); }

@@ -120,16 +120,7 @@ class MeshoptCodec : public Codec {
     return wfc::Status::success();
   }
 
-  Verification verify() const override {
-    Verification v;
-    const CellGrid grid = CellGrid::wfcGrid(*input_, bits_);
-    v.ok = true;
-    v.grid_step = grid.step();
-    v.changes = compareByCells(*input_, decoded_, grid);
-    v.max_position_error = v.changes.max_position_error;
-    v.unchanged = v.changes.unchanged();
-    return v;
-  }
+  Verification verify() const override { return verifyByCells(*input_, decoded_, CellGrid::wfcGrid(*input_, bits_)); }
 
   void releaseDecoded() override { decoded_ = wfc::Mesh{}; }
   void releaseInput() override { input_ = nullptr; }
