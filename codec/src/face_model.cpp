@@ -6,7 +6,7 @@ namespace wfc {
 
 uint64_t defaultCandidateLimit(uint64_t edge_count) { return 4 * edge_count + 1024; }
 
-uint64_t defaultWorkLimit(uint64_t edge_count) { return 256 * edge_count + (uint64_t(1) << 22); }
+uint64_t defaultWorkLimit(uint64_t edge_count) { return 1024 * edge_count + (uint64_t(1) << 22); }
 
 namespace {
 double secondsSince(std::chrono::steady_clock::time_point start) {

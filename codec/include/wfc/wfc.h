@@ -96,7 +96,7 @@ struct DecodeLimits {
   // and far below what a hostile dense graph would ask for.
   uint64_t max_candidates = 0;
   // Steps of the 3-cycle listing, and separately of the propagating
-  // reconstruction's link rule; 0 means the default, 256 * edge_count + 2^22:
+  // reconstruction's link rule; 0 means the default, 1024 * edge_count + 2^22:
   // real meshes take a few per edge, while a small hostile stream (dense
   // cliques, triangle-free dense graphs) could otherwise run for hours.
   uint64_t max_work = 0;
