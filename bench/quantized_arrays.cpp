@@ -129,4 +129,15 @@ bool decompressZstdFrameInto(const uint8_t* p, size_t n, void* dst, size_t dst_s
   return true;
 }
 
+bool writeTwoFrames(QuantizedHeader header, const void* first, size_t first_size, const void* second,
+                    size_t second_size, int level, std::vector<uint8_t>& out, std::string& error) {
+  out.clear();
+  appendHeader(header, out);
+  const size_t first_bytes = appendZstdFrame(first, first_size, level, out, error);
+  if (!first_bytes || !appendZstdFrame(second, second_size, level, out, error)) return false;
+  header.first_frame_bytes = uint32_t(first_bytes);
+  std::memcpy(&out[kQuantizedHeaderBytes - 4], &header.first_frame_bytes, 4);
+  return true;
+}
+
 }  // namespace wfc_bench

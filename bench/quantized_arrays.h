@@ -43,6 +43,11 @@ void dequantizeVertices(const uint8_t* cells, size_t vertex_count, int component
 // Appends one zstd frame of data; returns its size, 0 on error.
 size_t appendZstdFrame(const void* data, size_t size, int level, std::vector<uint8_t>& out, std::string& error);
 
+// The layout both zstd baselines write: header, then two zstd frames (first
+// and second buffer), first_frame_bytes patched into the header. Replaces out.
+bool writeTwoFrames(QuantizedHeader header, const void* first, size_t first_size, const void* second,
+                    size_t second_size, int level, std::vector<uint8_t>& out, std::string& error);
+
 // Decompresses the single frame [p, p + n) into out (resized to its content
 // size); false with a message on any error.
 bool decompressZstdFrame(const uint8_t* p, size_t n, std::vector<uint8_t>& out, std::string& error);

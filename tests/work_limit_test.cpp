@@ -32,6 +32,12 @@ TEST(WorkLimit, denseCliqueFallsBackToThePaperStagesAndRoundTrips) {
   wfc::StreamInfo info;
   ASSERT_TRUE(wfc::readInfo(stream.data(), stream.size(), info).ok());
   EXPECT_EQ(info.reconstruction, wfc::Reconstruction::kPaper);
+  // analyze() (wfc check) reports the reconstruction the stream would use.
+  wfc::EncodeReport report;
+  ASSERT_TRUE(wfc::analyze(mesh, options, report).ok());
+  EXPECT_EQ(report.reconstruction, wfc::Reconstruction::kPaper);
+  ASSERT_TRUE(wfc::analyze(cliqueWithStrip(8), options, report).ok());
+  EXPECT_EQ(report.reconstruction, wfc::Reconstruction::kPropagate);
   wfc::Mesh decoded;
   ASSERT_TRUE(wfc::decode(stream.data(), stream.size(), wfc::DecodeLimits{}, decoded).ok());
   EXPECT_TRUE(wfc::verifyDecoded(mesh, options, decoded).ok());

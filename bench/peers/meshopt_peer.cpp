@@ -73,14 +73,10 @@ class MeshoptCodec : public Codec {
     if (index_bytes.empty() || vertex_bytes.empty())
       return wfc::Status::failure(wfc::Error::kInvalidArgument, "meshopt: encode buffer too small");
 
-    QuantizedHeader header = headerFor(*input_, grid);
-    appendHeader(header, out);
     std::string error;
-    const size_t first = appendZstdFrame(index_bytes.data(), index_bytes.size(), zstd_level_, out, error);
-    if (!first || !appendZstdFrame(vertex_bytes.data(), vertex_bytes.size(), zstd_level_, out, error))
+    if (!writeTwoFrames(headerFor(*input_, grid), index_bytes.data(), index_bytes.size(), vertex_bytes.data(),
+                        vertex_bytes.size(), zstd_level_, out, error))
       return wfc::Status::failure(wfc::Error::kInvalidArgument, error);
-    header.first_frame_bytes = uint32_t(first);
-    std::memcpy(&out[kQuantizedHeaderBytes - 4], &header.first_frame_bytes, 4);
     return wfc::Status::success();
   }
 

@@ -35,15 +35,10 @@ class NaiveCodec : public Codec {
     const CellGrid grid = CellGrid::wfcGrid(*input_, bits_);
     std::vector<uint8_t> cells;
     quantizeVertices(*input_, grid, 3, cells);
-    QuantizedHeader header = headerFor(*input_, grid);
-    appendHeader(header, out);
     std::string error;
-    const size_t first = appendZstdFrame(cells.data(), cells.size(), zstd_level_, out, error);
-    if (!first) return wfc::Status::failure(wfc::Error::kInvalidArgument, error);
-    if (!appendZstdFrame(input_->triangles.data(), input_->triangles.size() * 4, zstd_level_, out, error))
+    if (!writeTwoFrames(headerFor(*input_, grid), cells.data(), cells.size(), input_->triangles.data(),
+                        input_->triangles.size() * 4, zstd_level_, out, error))
       return wfc::Status::failure(wfc::Error::kInvalidArgument, error);
-    header.first_frame_bytes = uint32_t(first);
-    std::memcpy(&out[kQuantizedHeaderBytes - 4], &header.first_frame_bytes, 4);
     return wfc::Status::success();
   }
 

@@ -364,13 +364,13 @@ int runCheck(int argc, char** argv) {
   EncodeOptions options;
   std::string why;
   if (!parseEncodeOptions(args, options, why)) return usageError("check", why);
-  const Reconstruction method = options.reconstruction;
   Mesh mesh;
   Status st = loadMesh(args.get("-i"), args, mesh);
   if (!st.ok()) return fail(st);
   EncodeReport r;
   st = analyze(mesh, options, r);
   if (!st.ok()) return fail(about(args.get("-i"), st));
+  const Reconstruction method = r.reconstruction;  // the fallback, where the encoder would take it
   uint64_t corrections = r.removed + r.added_from_candidates + r.added_explicit;
   // Determined: the edge graph alone (no decision bit, no correction) gives the faces.
   bool determined = corrections == 0 && r.decisions == 0;

@@ -95,10 +95,7 @@ Status decodeCanonical(const Header& h, const RawStreams& raw, const DecodeLimit
     if (!st.ok()) return st;
   }
 
-  std::vector<CornerTriple> faces = canonicalFaces(model.candidates, instances, orientation, corrections);
-  mesh.triangles.resize(3 * faces.size());
-  for (size_t k = 0; k < faces.size(); ++k)
-    for (int j = 0; j < 3; ++j) mesh.triangles[3 * k + j] = faces[k][j];
+  canonicalFaces(model.candidates, instances, orientation, corrections, mesh.triangles);
   return Status::success();
 }
 

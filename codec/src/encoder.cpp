@@ -247,6 +247,7 @@ Status prepare(const Mesh& mesh, const EncodeOptions& options, Prepared& p) {
 }
 
 void fillReport(const Prepared& p, EncodeReport& report) {
+  report.reconstruction = p.reconstruction;
   report.candidate_triangles = p.model.candidates.size();
   for (int s = 0; s < 3; ++s) report.accepted_per_stage[s] = p.model.stats.accepted_per_stage[s];
   report.accepted_per_stage[3] = p.model.stats.rejected_stage4;

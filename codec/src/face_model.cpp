@@ -31,17 +31,22 @@ Status reconstructModel(Reconstruction method, const std::vector<uint32_t>& edge
   return st;
 }
 
-std::vector<CornerTriple> canonicalFaces(const std::vector<Candidate>& candidates,
-                                         const std::vector<uint32_t>& instances,
-                                         const std::vector<uint8_t>& orientation, const Corrections& corrections) {
-  std::vector<CornerTriple> faces;
-  faces.reserve(instances.size() + corrections.explicit_faces.size());
-  for (size_t i = 0; i < instances.size(); ++i) {
+void canonicalFaces(const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
+                    const std::vector<uint8_t>& orientation, const Corrections& corrections,
+                    std::vector<uint32_t>& triangles) {
+  triangles.resize(3 * (instances.size() + corrections.explicit_faces.size()));
+  uint32_t* out = triangles.data();
+  for (size_t i = 0; i < instances.size(); ++i, out += 3) {
     const Candidate& c = candidates[instances[i]];
-    faces.push_back(orientation[i] ? CornerTriple{c.v[0], c.v[2], c.v[1]} : CornerTriple{c.v[0], c.v[1], c.v[2]});
+    // Orientation 1 swaps the last two corners (format-spec 8).
+    out[0] = c.v[0];
+    out[1] = orientation[i] ? c.v[2] : c.v[1];
+    out[2] = orientation[i] ? c.v[1] : c.v[2];
   }
-  faces.insert(faces.end(), corrections.explicit_faces.begin(), corrections.explicit_faces.end());
-  return faces;
+  for (const CornerTriple& t : corrections.explicit_faces) {
+    for (int j = 0; j < 3; ++j) out[j] = t[j];
+    out += 3;
+  }
 }
 
 }  // namespace wfc

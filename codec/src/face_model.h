@@ -43,8 +43,10 @@ Status reconstructModel(Reconstruction method, const std::vector<uint32_t>& edge
 
 // The decoded faces, canonical order (format-spec 5.2): the face instances
 // with their orientation, then the explicit faces.
-std::vector<CornerTriple> canonicalFaces(const std::vector<Candidate>& candidates,
-                                         const std::vector<uint32_t>& instances,
-                                         const std::vector<uint8_t>& orientation, const Corrections& corrections);
+// Written straight into triangles (3 corners per face): the decoder's
+// output array, with no intermediate copy.
+void canonicalFaces(const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
+                    const std::vector<uint8_t>& orientation, const Corrections& corrections,
+                    std::vector<uint32_t>& triangles);
 
 }  // namespace wfc

@@ -130,6 +130,8 @@ struct EncodeReport {
   StreamInfo info;
   uint64_t candidate_triangles = 0;   // 3-cycles of the edge graph
   uint64_t accepted_per_stage[4] = {0, 0, 0, 0};  // paper stages 1..3 accept; [3] = stage 4 rejects
+  Reconstruction reconstruction = Reconstruction::kPropagate;  // what the stream's decoder runs: the
+                                      // requested one, or paper where propagate would exceed the work limit
   uint64_t decisions = 0;             // propagate: candidates settled by a decision bit
   uint64_t listed_edges = 0;          // propagate: edges whose face count the hint stream lists
   uint64_t false_accepted = 0;        // reconstructed triangles that are not faces (= removed)
