@@ -18,7 +18,10 @@ add_library(wfc_codec STATIC
   src/winding.cpp
   src/winding_v1.cpp
   src/vertex_codec.cpp
+  src/parallelogram_codec.cpp
   src/edge_codec.cpp
+  src/traversal_order.cpp
+  src/edge_front_codec.cpp
   src/order_codec.cpp
   src/container.cpp
   src/encoder.cpp

@@ -109,6 +109,11 @@ void expectDecodesToExpectedMesh(const fs::path& stream_path, uint32_t version) 
   EXPECT_EQ(decoded.triangles, expected.triangles) << "faces, their order or their first corners differ";
 }
 
+// The folders of each format version, oldest first: v1 and v2 are frozen
+// (their streams must decode, and fail, forever), v3 is what
+// wfc_make_golden writes.
+const char* const kVersionFolders[] = {"v1", "v2", "v3"};
+
 TEST(Golden, everyVersion1StreamDecodesToItsExpectedMesh) {
   std::vector<fs::path> files = filesIn(kGolden / "must-decode" / "v1", ".wfc");
   EXPECT_GE(files.size(), 12u);
@@ -121,26 +126,44 @@ TEST(Golden, everyVersion2StreamDecodesToItsExpectedMesh) {
   for (const fs::path& f : files) expectDecodesToExpectedMesh(f, 2);
 }
 
+TEST(Golden, everyVersion3StreamDecodesToItsExpectedMesh) {
+  std::vector<fs::path> files = filesIn(kGolden / "must-decode" / "v3", ".wfc");
+  EXPECT_GE(files.size(), 40u);
+  for (const fs::path& f : files) expectDecodesToExpectedMesh(f, 3);
+}
+
 TEST(Golden, everyExpectedMeshHasItsStream) {
-  for (const char* version : {"v1", "v2"})
+  for (const char* version : kVersionFolders)
     for (const fs::path& off : filesIn(kGolden / "must-decode" / version, ".off")) {
       fs::path stream = off;
       EXPECT_TRUE(fs::exists(stream.replace_extension(".wfc"))) << off;
     }
 }
 
-// Every stream error code (format-spec 13) has at least one must-fail file.
-TEST(Golden, everyMustFailStreamGivesTheErrorItIsNamedFor) {
-  const std::vector<fs::path> files = filesIn(kGolden / "must-fail", ".wfc");
-  const std::set<std::string> stream_errors = {"truncated",          "bad_magic",       "unsupported_version",
-                                               "reserved_bits_set",  "checksum_mismatch", "corrupt_stream",
-                                               "trailing_bytes",     "limit_exceeded",  "decompression_failed"};
+// Nothing outside the version folders: a stream left at the top level, or
+// in a folder no test reads, would be a test that never runs.
+TEST(Golden, everyGoldenFileIsInAVersionFolder) {
+  for (const char* kind : {"must-decode", "must-fail"})
+    for (const auto& e : fs::directory_iterator(kGolden / kind)) {
+      const std::string name = e.path().filename().string();
+      EXPECT_TRUE(e.is_directory() && std::count(std::begin(kVersionFolders), std::end(kVersionFolders), name) == 1)
+          << kind << "/" << name;
+    }
+}
+
+const std::set<std::string> kStreamErrors = {"truncated",         "bad_magic",         "unsupported_version",
+                                             "reserved_bits_set", "checksum_mismatch", "corrupt_stream",
+                                             "trailing_bytes",    "limit_exceeded",    "decompression_failed"};
+
+// Each must-fail file gives exactly the error its name starts with; returns
+// how many files each error name has.
+std::map<std::string, int> expectEveryMustFailStreamGivesItsError(const fs::path& dir) {
   std::map<std::string, int> seen;
-  for (const fs::path& f : files) {
-    SCOPED_TRACE(f.filename().string());
+  for (const fs::path& f : filesIn(dir, ".wfc")) {
+    SCOPED_TRACE(f.string());
     const std::string stem = f.stem().string();
     const std::string expected = stem.substr(0, stem.find('-'));
-    EXPECT_TRUE(stream_errors.count(expected)) << "'" << expected << "' is not the name of a stream error";
+    EXPECT_TRUE(kStreamErrors.count(expected)) << "'" << expected << "' is not the name of a stream error";
     wfc::Mesh out;
     wfc::Status st = decodeCopy(readBytes(f), out);
     EXPECT_EQ(std::string(wfc::errorName(st.code)), expected) << st.message;
@@ -148,23 +171,58 @@ TEST(Golden, everyMustFailStreamGivesTheErrorItIsNamedFor) {
     EXPECT_EQ(out.positions.size() + out.triangles.size(), 0u) << "a failed decode left a partial mesh";
     ++seen[expected];
   }
-  for (const std::string& name : stream_errors) EXPECT_GT(seen[name], 0) << "no must-fail file for " << name;
+  return seen;
+}
+
+// Version 2 streams through the version 2 decoder path (frozen files).
+// Every stream error name (format-spec 13) has at least one file.
+TEST(Golden, everyVersion2MustFailStreamGivesTheErrorItIsNamedFor) {
+  const fs::path dir = kGolden / "must-fail" / "v2";
+  EXPECT_GE(filesIn(dir, ".wfc").size(), 80u);
+  std::map<std::string, int> seen = expectEveryMustFailStreamGivesItsError(dir);
+  for (const std::string& name : kStreamErrors) EXPECT_GT(seen[name], 0) << "no v2 must-fail file for " << name;
+}
+
+// Version 3 streams (what wfc_make_golden writes): every stream error name
+// has at least one file here too.
+TEST(Golden, everyVersion3MustFailStreamGivesTheErrorItIsNamedFor) {
+  const fs::path dir = kGolden / "must-fail" / "v3";
+  EXPECT_GE(filesIn(dir, ".wfc").size(), 90u);
+  std::map<std::string, int> seen = expectEveryMustFailStreamGivesItsError(dir);
+  for (const std::string& name : kStreamErrors) EXPECT_GT(seen[name], 0) << "no v3 must-fail file for " << name;
+}
+
+// The must-fail streams of version 3 that are valid containers (all but the
+// header, checksum and frame cases) are version 3 streams: the damage is
+// meant for the version 3 decoder path.
+TEST(Golden, version3MustFailStreamsAreVersion3) {
+  for (const fs::path& f : filesIn(kGolden / "must-fail" / "v3", ".wfc")) {
+    const std::vector<uint8_t> bytes = readBytes(f);
+    wfc::StreamInfo info;
+    if (wfc::readInfo(bytes.data(), bytes.size(), info).ok()) {
+      EXPECT_EQ(info.format_version, 3u) << f.filename();
+    }
+  }
 }
 
 // readInfo stops after the header: the header errors are its errors too.
 TEST(Golden, readInfoRejectsEveryMustFailHeader) {
-  for (const fs::path& f : filesIn(kGolden / "must-fail", ".wfc")) {
-    const std::string stem = f.stem().string();
-    const std::vector<uint8_t> bytes = readBytes(f);
-    wfc::Mesh mesh;
-    wfc::StreamInfo info;
-    wfc::Status decoded = decodeCopy(bytes, mesh);
-    wfc::Status header = wfc::readInfo(bytes.data(), bytes.size(), info);
-    // When readInfo fails, decode fails the same way (its first step is the same check).
-    if (!header.ok()) {
-      EXPECT_EQ(header.code, decoded.code) << stem << ": " << header.message;
+  size_t files = 0;
+  for (const char* version : {"v2", "v3"})
+    for (const fs::path& f : filesIn(kGolden / "must-fail" / version, ".wfc")) {
+      ++files;
+      const std::string stem = f.stem().string();
+      const std::vector<uint8_t> bytes = readBytes(f);
+      wfc::Mesh mesh;
+      wfc::StreamInfo info;
+      wfc::Status decoded = decodeCopy(bytes, mesh);
+      wfc::Status header = wfc::readInfo(bytes.data(), bytes.size(), info);
+      // When readInfo fails, decode fails the same way (its first step is the same check).
+      if (!header.ok()) {
+        EXPECT_EQ(header.code, decoded.code) << version << "/" << stem << ": " << header.message;
+      }
     }
-  }
+  EXPECT_GE(files, 170u);
 }
 
 }  // namespace

@@ -39,25 +39,31 @@ std::vector<uint8_t> readBytes(const fs::path& path) {
 
 std::vector<fs::path> goldenStreams() {
   std::vector<fs::path> files;
-  for (const char* v : {"v1", "v2"})
+  for (const char* v : {"v1", "v2", "v3"})
     for (const auto& e : fs::directory_iterator(kGolden / "must-decode" / v))
       if (e.path().extension() == ".wfc") files.push_back(e.path());
   std::sort(files.begin(), files.end());
   return files;
 }
 
-// A spread of small valid streams: both versions, every stream kind in use
-// (corrections, winding, order, hint decisions and listed edges), both
-// position kinds and both reconstructions.
+// A spread of small valid streams: all three versions (each has its own
+// decoder path: version 3 its own edge and quantized vertex streams), every
+// stream kind in use (corrections, winding, order, hint decisions and listed
+// edges), both position kinds and both reconstructions.
 std::vector<std::pair<std::string, std::vector<uint8_t>>> sampleStreams() {
   std::vector<std::pair<std::string, std::vector<uint8_t>>> out;
   for (const char* name : {"v1/corrections-q14-keep-order", "v1/two-tetrahedra-lossless", "v2/corrections-q14-keep-order",
                            "v2/corrections-lossless", "v2/csaszar-torus-q14", "v2/crafted-listed-edge-face-counts",
                            "v2/two-tetrahedra-q14-paper", "v2/pages-on-a-strip-q3-explicit-grid",
-                           "v2/csaszar-torus-lossless-keep-order"})
+                           "v2/csaszar-torus-lossless-keep-order", "v3/corrections-q14-keep-order",
+                           "v3/corrections-lossless", "v3/csaszar-torus-q14", "v3/crafted-listed-edge-face-counts",
+                           "v3/crafted-unused-edge", "v3/two-tetrahedra-q14-paper",
+                           "v3/pages-on-a-strip-q3-explicit-grid", "v3/csaszar-torus-lossless-keep-order"}) {
     out.emplace_back(name, readBytes(kGolden / "must-decode" / (std::string(name) + ".wfc")));
-  // Generated here too: a Moebius strip (twisted edges), faces with a repeated
-  // vertex, duplicate faces.
+    EXPECT_FALSE(out.back().second.empty()) << name << ": missing golden stream";
+  }
+  // Generated here too (version 3, the encoder's): a Moebius strip (twisted
+  // edges), faces with a repeated vertex, duplicate faces.
   for (const char* name : {"mobius_strip", "repeated_vertex_faces", "duplicate_faces", "ring_triangular_profile"}) {
     wfc::EncodeOptions options;
     options.keep_order = true;
@@ -122,6 +128,15 @@ void expectPastTheContainer(const Outcome& o, const std::string& what) {
   EXPECT_NE(o.code, Error::kDecompressionFailed) << what << ": " << o.message;
 }
 
+TEST(StreamForgery, sampleStreamsCoverEveryFormatVersion) {
+  std::map<int, int> versions;
+  for (const auto& [name, stream] : sampleStreams()) {
+    ASSERT_GT(stream.size(), 4u) << name;
+    ++versions[stream[4]];
+  }
+  for (int v = 1; v <= wfc_test::kMaxKnownVersion; ++v) EXPECT_GE(versions[v], 2) << "version " << v;
+}
+
 TEST(StreamForgery, packingAnUnpackedStreamDecodesToTheSameMesh) {
   for (const auto& [name, stream] : sampleStreams()) {
     std::vector<uint8_t> repacked = pack(unpackOrFail(stream));
@@ -135,7 +150,7 @@ TEST(StreamForgery, packingAnUnpackedStreamDecodesToTheSameMesh) {
 
 TEST(StreamForgery, everyPrefixOfEveryGoldenStreamIsTruncated) {
   const std::vector<fs::path> files = goldenStreams();
-  ASSERT_GE(files.size(), 50u);
+  ASSERT_GE(files.size(), 90u);  // v1 12, v2 41, v3 42
   for (const fs::path& f : files) {
     const std::vector<uint8_t> s = readBytes(f);
     for (size_t n = 0; n < s.size(); ++n) {
@@ -177,7 +192,7 @@ TEST(StreamForgery, everyBitFlipOfTheHeaderFieldsGivesAnErrorOrAValidMesh) {
     for (size_t bit = 8 * 4; bit < 8 * wfc_test::kFixedHeaderBytes; ++bit) {
       RawContainer c = base;
       c.fixed[bit / 8] ^= uint8_t(1u << (bit % 8));
-      if (c.version() != 1 && c.version() != 2) continue;  // no container to pack
+      if (!wfc_test::knownVersion(c.version())) continue;  // no container to pack
       const std::string what = name + " header bit " + std::to_string(bit);
       expectPastTheContainer(decodeAndCheck(pack(c), what), what);
     }
@@ -251,39 +266,42 @@ TEST(StreamForgery, streamsSwappedBetweenMeshesGiveAnErrorOrAValidMesh) {
 // declares 1 GiB but holds one block only, so a decoder that allocated and
 // decompressed first would report decompression_failed, after the gigabyte.
 TEST(StreamForgery, rawSizeBeyondTheHeaderCountsIsRejectedBeforeDecompressing) {
-  const std::vector<uint8_t> base = readBytes(kGolden / "must-decode" / "v2" / "tetrahedron-q14.wfc");
-  RawContainer c = unpackOrFail(base);
-  c.raw[3] = {0x00, 0x01, 0x00};  // a valid winding stream: no twisted edge, one flipped component
-  std::vector<uint8_t> s = pack(c);
-  // Stream 3 (winding) is the last non-empty stream before the empty order
-  // and hint streams: replace its frame.
-  const uint64_t gib = uint64_t(1) << 30;
-  std::vector<uint8_t> frame = {0x28, 0xb5, 0x2f, 0xfd, 0xe0};  // 8-byte content size, single segment
-  for (int i = 0; i < 8; ++i) frame.push_back(uint8_t(gib >> (8 * i)));
-  for (uint32_t k = 0; k < (1u << 13); ++k) {  // 2^13 RLE blocks of 128 bytes: 1 MiB, not 1 GiB
-    const uint32_t header = (k + 1 == (1u << 13) ? 1u : 0u) | (1u << 1) | (128u << 3);
-    frame.insert(frame.end(), {uint8_t(header), uint8_t(header >> 8), uint8_t(header >> 16), 0});
+  for (const char* version : {"v2", "v3"}) {
+    SCOPED_TRACE(version);
+    const std::vector<uint8_t> base = readBytes(kGolden / "must-decode" / version / "tetrahedron-q14.wfc");
+    RawContainer c = unpackOrFail(base);
+    c.raw[3] = {0x00, 0x01, 0x00};  // a valid winding stream: no twisted edge, one flipped component
+    std::vector<uint8_t> s = pack(c);
+    // Stream 3 (winding) is the last non-empty stream before the empty order
+    // and hint streams: replace its frame.
+    const uint64_t gib = uint64_t(1) << 30;
+    std::vector<uint8_t> frame = {0x28, 0xb5, 0x2f, 0xfd, 0xe0};  // 8-byte content size, single segment
+    for (int i = 0; i < 8; ++i) frame.push_back(uint8_t(gib >> (8 * i)));
+    for (uint32_t k = 0; k < (1u << 13); ++k) {  // 2^13 RLE blocks of 128 bytes: 1 MiB, not 1 GiB
+      const uint32_t header = (k + 1 == (1u << 13) ? 1u : 0u) | (1u << 1) | (128u << 3);
+      frame.insert(frame.end(), {uint8_t(header), uint8_t(header >> 8), uint8_t(header >> 16), 0});
+    }
+    const size_t header_bytes = 120, entry = 44 + 12 * 3;
+    auto u32 = [&](size_t at) {
+      return uint32_t(s[at]) | uint32_t(s[at + 1]) << 8 | uint32_t(s[at + 2]) << 16 | uint32_t(s[at + 3]) << 24;
+    };
+    auto put = [&](size_t at, uint32_t v) {
+      for (int i = 0; i < 4; ++i) s[at + i] = uint8_t(v >> (8 * i));
+    };
+    size_t offset = header_bytes;
+    for (int k = 0; k < 3; ++k) offset += u32(44 + 12 * size_t(k));
+    const uint32_t old_size = u32(entry);
+    s.erase(s.begin() + long(offset), s.begin() + long(offset + old_size));
+    s.insert(s.begin() + long(offset), frame.begin(), frame.end());
+    put(entry, uint32_t(frame.size()));
+    put(entry + 4, uint32_t(gib));
+    put(entry + 8, wfc::crc32(frame.data(), frame.size()));
+    put(header_bytes - 4, wfc::crc32(s.data(), header_bytes - 4));
+    wfc::Mesh mesh;
+    wfc::Status st = wfc::decode(s.data(), s.size(), wfc::DecodeLimits{}, mesh);
+    EXPECT_EQ(st.code, Error::kCorruptStream) << st.message;
+    EXPECT_NE(st.message.find("winding stream: raw size"), std::string::npos) << st.message;
   }
-  const size_t header_bytes = 120, entry = 44 + 12 * 3;
-  auto u32 = [&](size_t at) {
-    return uint32_t(s[at]) | uint32_t(s[at + 1]) << 8 | uint32_t(s[at + 2]) << 16 | uint32_t(s[at + 3]) << 24;
-  };
-  auto put = [&](size_t at, uint32_t v) {
-    for (int i = 0; i < 4; ++i) s[at + i] = uint8_t(v >> (8 * i));
-  };
-  size_t offset = header_bytes;
-  for (int k = 0; k < 3; ++k) offset += u32(44 + 12 * size_t(k));
-  const uint32_t old_size = u32(entry);
-  s.erase(s.begin() + long(offset), s.begin() + long(offset + old_size));
-  s.insert(s.begin() + long(offset), frame.begin(), frame.end());
-  put(entry, uint32_t(frame.size()));
-  put(entry + 4, uint32_t(gib));
-  put(entry + 8, wfc::crc32(frame.data(), frame.size()));
-  put(header_bytes - 4, wfc::crc32(s.data(), header_bytes - 4));
-  wfc::Mesh mesh;
-  wfc::Status st = wfc::decode(s.data(), s.size(), wfc::DecodeLimits{}, mesh);
-  EXPECT_EQ(st.code, Error::kCorruptStream) << st.message;
-  EXPECT_NE(st.message.find("winding stream: raw size"), std::string::npos) << st.message;
 }
 
 }  // namespace

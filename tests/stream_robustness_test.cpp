@@ -17,8 +17,10 @@ namespace {
 
 using wfc::Error;
 
-// Format version 2: 44 fixed bytes, six 12-byte stream entries, a checksum.
+// Format version 3 (the encoder's), as version 2: 44 fixed bytes, six
+// 12-byte stream entries, a checksum.
 constexpr size_t kHeaderBytes = 120;
+constexpr uint8_t kEncoderVersion = 3;
 
 std::vector<uint8_t> encodeOrDie(const wfc::Mesh& mesh, const wfc::EncodeOptions& options = {}) {
   std::vector<uint8_t> stream;
@@ -106,10 +108,23 @@ TEST(StreamRobustness, decodeRejectsBadMagic) {
   EXPECT_EQ(decodeCopy(s.data(), s.size(), out), Error::kBadMagic);
 }
 
+TEST(StreamRobustness, encoderWritesFormatVersion3) {
+  std::vector<uint8_t> s = encodeOrDie(awkwardMesh());
+  ASSERT_GT(s.size(), kHeaderBytes);
+  EXPECT_EQ(s[4], kEncoderVersion);
+  wfc::StreamInfo info;
+  ASSERT_TRUE(wfc::readInfo(s.data(), s.size(), info).ok());
+  EXPECT_EQ(info.format_version, kEncoderVersion);
+  EXPECT_EQ(info.header_bytes, kHeaderBytes);
+}
+
 TEST(StreamRobustness, decodeRejectsUnknownVersion) {
-  std::vector<uint8_t> s = withHeaderByte(encodeOrDie(awkwardMesh()), 4, 3);
-  wfc::Mesh out;
-  EXPECT_EQ(decodeCopy(s.data(), s.size(), out), Error::kUnsupportedVersion);
+  const std::vector<uint8_t> base = encodeOrDie(awkwardMesh());
+  for (int version : {0, 4, 5, 255}) {
+    std::vector<uint8_t> s = withHeaderByte(base, 4, uint8_t(version));
+    wfc::Mesh out;
+    EXPECT_EQ(decodeCopy(s.data(), s.size(), out), Error::kUnsupportedVersion) << "version " << version;
+  }
 }
 
 TEST(StreamRobustness, decodeRejectsReservedFlagBits) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "traversal_order.h"
+
 namespace wfc {
 namespace {
 
@@ -24,11 +26,35 @@ inline bool mortonLess(const uint32_t* a, const uint32_t* b) {
 
 }  // namespace
 
-std::vector<uint32_t> canonicalVertexOrder(const std::vector<uint32_t>& keys) {
+std::vector<uint32_t> mortonVertexOrder(const std::vector<uint32_t>& keys) {
   std::vector<uint32_t> order(keys.size() / 3);
   std::iota(order.begin(), order.end(), 0u);
   std::stable_sort(order.begin(), order.end(),
                    [&](uint32_t a, uint32_t b) { return mortonLess(&keys[3 * size_t(a)], &keys[3 * size_t(b)]); });
+  return order;
+}
+
+std::vector<std::pair<uint32_t, uint32_t>> faceEdges(const Mesh& mesh, const std::vector<uint32_t>& id_of_vertex) {
+  std::vector<std::pair<uint32_t, uint32_t>> edges;
+  edges.reserve(mesh.triangles.size());
+  for (size_t k = 0; k < mesh.triangleCount(); ++k) {
+    const uint32_t t[3] = {id_of_vertex[mesh.triangles[3 * k]], id_of_vertex[mesh.triangles[3 * k + 1]],
+                           id_of_vertex[mesh.triangles[3 * k + 2]]};
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+    for (int j = 0; j < 3; ++j) edges.emplace_back(std::min(t[j], t[(j + 1) % 3]), std::max(t[j], t[(j + 1) % 3]));
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
+std::vector<uint32_t> canonicalVertexOrder(const Mesh& mesh, const std::vector<uint32_t>& keys) {
+  const std::vector<uint32_t> vertex_of_rank = mortonVertexOrder(keys);
+  const uint32_t n = uint32_t(vertex_of_rank.size());
+  std::vector<uint32_t> rank_of_vertex(n);
+  for (uint32_t i = 0; i < n; ++i) rank_of_vertex[vertex_of_rank[i]] = i;
+  std::vector<uint32_t> order = traversalOrder(n, faceEdges(mesh, rank_of_vertex));
+  for (uint32_t& v : order) v = vertex_of_rank[v];
   return order;
 }
 

@@ -2,14 +2,28 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
+
+#include "wfc/wfc.h"
 
 namespace wfc {
 
 // Vertices sorted by the Morton (z-order) interleaving of their three order
 // keys (x most significant at each bit), ties by input index. Returns, for
-// each canonical position, the input vertex index.
-std::vector<uint32_t> canonicalVertexOrder(const std::vector<uint32_t>& keys);
+// each position, the input vertex index. The canonical order of format
+// versions 1 and 2, and the rank that breaks ties in version 3's.
+std::vector<uint32_t> mortonVertexOrder(const std::vector<uint32_t>& keys);
+
+// The canonical vertex order of format version 3 (format-spec 5.1): the
+// breadth-first traversal of the mesh's edge graph (traversal_order.h), ties
+// and component starts by Morton rank. Returns, for each canonical position,
+// the input vertex index.
+std::vector<uint32_t> canonicalVertexOrder(const Mesh& mesh, const std::vector<uint32_t>& keys);
+
+// The edges of the faces with three distinct corners, as (a, b), a < b,
+// sorted and unique, in the ids id_of_vertex gives (format-spec 6.1).
+std::vector<std::pair<uint32_t, uint32_t>> faceEdges(const Mesh& mesh, const std::vector<uint32_t>& id_of_vertex);
 
 // The rotation (0, 1 or 2) of a corner triple that is lexicographically
 // smallest; rotate(t, r) = (t[r], t[r+1], t[r+2]).

@@ -54,8 +54,17 @@ Status checkRawSizes(const Header& h, const DecodeLimits& limits) {
                                                       " is more than " + std::to_string(L) +
                                                       " candidates and twice the triangles allow");
   uint64_t most[kStreamCount];
-  most[kVertexStream] = (h.flags & kFlagFloatPositions) ? 12 * V : 30 * V;  // 3 f32 or 3 varints per vertex
-  most[kEdgeStream] = 10 * (V + E);                                          // a degree per vertex, a gap per edge
+  if (h.version <= 2) {
+    most[kVertexStream] = (h.flags & kFlagFloatPositions) ? 12 * V : 30 * V;  // 3 f32 or 3 varints per vertex
+    most[kEdgeStream] = 10 * (V + E);                                          // a degree per vertex, a gap per edge
+  } else {
+    // Range coded (2.4): a decision costs at most 8 bits (probabilities stay
+    // within 31/4096 of 0 and 1). Per cell at most 65 decisions; per vertex
+    // 5 unary ends (children, runs) and per edge one unary step and at most
+    // one 62-decision gap; 5 bytes of coder flush.
+    most[kVertexStream] = (h.flags & kFlagFloatPositions) ? 12 * V : 8 + 3 * 65 * V;
+    most[kEdgeStream] = 8 + 5 * V + 64 * E;
+  }
   most[kCorrectionStream] = h.correction_count == 0 ? 0 : 30 + 30 * uint64_t(h.correction_count);  // 3 counts, <= 3 varints per entry
   most[kWindingStream] = 20 + 10 * (E + T);  // version 1: one list of ranks; version 2: twisted edges, flipped components
   most[kOrderStream] = 10 * (V + T);

@@ -12,8 +12,10 @@ namespace wfc {
 
 constexpr uint8_t kMagic[4] = {'W', 'F', 'C', 0x1A};
 // Version 2 added the hint stream and reconstruction 1 (propagate);
-// version 1 streams (five streams, paper reconstruction only) still decode.
-constexpr uint8_t kFormatVersion = 2;
+// version 3 the traversal order with its range-coded edge stream and the
+// parallelogram-predicted vertex stream. Versions 1 (five streams, paper
+// reconstruction only) and 2 still decode.
+constexpr uint8_t kFormatVersion = 3;
 constexpr int kStreamCount = StreamInfo::kStreamCount;
 enum StreamId {
   kVertexStream = 0,

@@ -7,8 +7,10 @@
 #include "corrections.h"
 #include "hint_codec.h"
 #include "edge_codec.h"
+#include "edge_front_codec.h"
 #include "face_model.h"
 #include "order_codec.h"
+#include "parallelogram_codec.h"
 #include "quantization.h"
 #include "vertex_codec.h"
 #include "winding.h"
@@ -18,14 +20,20 @@
 namespace wfc {
 namespace {
 
-Status decodePositions(const Header& h, const RawStreams& raw, std::vector<float>& positions) {
+// Versions 1 and 2 code positions on their own (format-spec 9.1); version 3
+// predicts quantized cells over the decoded faces and edges (9.2), so its
+// vertex stream is read last.
+Status decodePositions(const Header& h, const RawStreams& raw, const std::vector<uint32_t>& triangles,
+                       const std::vector<std::pair<uint32_t, uint32_t>>& edges, std::vector<float>& positions) {
   const std::vector<uint8_t>& s = raw[kVertexStream];
   if (h.flags & kFlagFloatPositions) return readFloatVertices(s.data(), s.size(), h.vertex_count, positions);
   // The default grid holds cells 0 .. 2^bits - 1; an explicit one any int32.
   int64_t min_cell = 0, max_cell = (int64_t(1) << h.quantization_bits) - 1;
   if (h.flags & kFlagExplicitGrid) min_cell = INT32_MIN, max_cell = INT32_MAX;
   std::vector<int32_t> cells;
-  Status st = readQuantizedVertices(s.data(), s.size(), h.vertex_count, min_cell, max_cell, cells);
+  Status st = h.version >= 3 ? readPredictedCells(s.data(), s.size(), h.vertex_count, triangles, edges, min_cell,
+                                                  max_cell, cells)
+                             : readQuantizedVertices(s.data(), s.size(), h.vertex_count, min_cell, max_cell, cells);
   if (!st.ok()) return st;
   positions.resize(cells.size());
   for (size_t i = 0; i < cells.size(); ++i) {
@@ -38,12 +46,16 @@ Status decodePositions(const Header& h, const RawStreams& raw, std::vector<float
 }
 
 Status decodeCanonical(const Header& h, const RawStreams& raw, const DecodeLimits& limits, Mesh& mesh) {
-  Status st = decodePositions(h, raw, mesh.positions);
-  if (!st.ok()) return st;
+  Status st;
+  if (h.version <= 2) {
+    st = decodePositions(h, raw, {}, {}, mesh.positions);
+    if (!st.ok()) return st;
+  }
 
   FaceModel model;
   const std::vector<uint8_t>& es = raw[kEdgeStream];
-  st = readEdges(es.data(), es.size(), h.vertex_count, h.edge_count, model.edges);
+  st = h.version >= 3 ? readFrontEdges(es.data(), es.size(), h.vertex_count, h.edge_count, model.edges)
+                      : readEdges(es.data(), es.size(), h.vertex_count, h.edge_count, model.edges);
   if (!st.ok()) return st;
   uint64_t max_candidates = limits.max_candidates ? limits.max_candidates : defaultCandidateLimit(h.edge_count);
   const uint64_t max_work = limits.max_work ? limits.max_work : defaultWorkLimit(h.edge_count);
@@ -96,6 +108,7 @@ Status decodeCanonical(const Header& h, const RawStreams& raw, const DecodeLimit
   }
 
   canonicalFaces(model.candidates, instances, orientation, corrections, mesh.triangles);
+  if (h.version >= 3) return decodePositions(h, raw, mesh.triangles, model.edges, mesh.positions);
   return Status::success();
 }
 

@@ -9,9 +9,10 @@
 #include "container.h"
 #include "corrections.h"
 #include "hint_codec.h"
-#include "edge_codec.h"
+#include "edge_front_codec.h"
 #include "face_model.h"
 #include "order_codec.h"
+#include "parallelogram_codec.h"
 #include "quantization.h"
 #include "vertex_codec.h"
 #include "winding.h"
@@ -147,7 +148,7 @@ Status prepare(const Mesh& mesh, const EncodeOptions& options, Prepared& p) {
     if (!st.ok()) return st;
     for (size_t i = 0; i < keys.size(); ++i) keys[i] = orderKeyOfCell(input_cells[i]);
   }
-  p.vertex_of_canonical = canonicalVertexOrder(keys);
+  p.vertex_of_canonical = canonicalVertexOrder(mesh, keys);
   std::vector<uint32_t> canonical_of_vertex(n);
   for (uint32_t i = 0; i < n; ++i) canonical_of_vertex[p.vertex_of_canonical[i]] = i;
   if (options.lossless_positions) {
@@ -164,8 +165,6 @@ Status prepare(const Mesh& mesh, const EncodeOptions& options, Prepared& p) {
   const size_t f = mesh.triangleCount();
   p.input_faces.resize(f);
   std::vector<CornerTriple> explicit_faces;
-  p.model.edges.clear();
-  p.model.edges.reserve(3 * f);
   for (size_t k = 0; k < f; ++k) {
     CornerTriple t;
     for (int j = 0; j < 3; ++j) t[j] = canonical_of_vertex[mesh.triangles[3 * k + j]];
@@ -173,15 +172,9 @@ Status prepare(const Mesh& mesh, const EncodeOptions& options, Prepared& p) {
     if (hasRepeatedVertex(t)) {
       int r = smallestRotation(t.data());
       explicit_faces.push_back({t[r], t[(r + 1) % 3], t[(r + 2) % 3]});
-      continue;
-    }
-    for (int j = 0; j < 3; ++j) {
-      uint32_t a = t[j], b = t[(j + 1) % 3];
-      p.model.edges.emplace_back(std::min(a, b), std::max(a, b));
     }
   }
-  std::sort(p.model.edges.begin(), p.model.edges.end());
-  p.model.edges.erase(std::unique(p.model.edges.begin(), p.model.edges.end()), p.model.edges.end());
+  p.model.edges = faceEdges(mesh, canonical_of_vertex);
   if (p.model.edges.size() > UINT32_MAX) return Status::failure(Error::kUnrepresentable, "more than 2^32 - 1 edges");
 
   // The decoder's candidate listing, under the decoder's default limit, so
@@ -336,9 +329,16 @@ Status encode(const Mesh& mesh, const EncodeOptions& options, std::vector<uint8_
   }
 
   RawStreams raw;
-  if (options.lossless_positions) writeFloatVertices(p.float_positions, raw[kVertexStream]);
-  else writeQuantizedVertices(p.cells, raw[kVertexStream]);
-  writeEdges(h.vertex_count, p.model.edges, raw[kEdgeStream]);
+  if (options.lossless_positions) {
+    writeFloatVertices(p.float_positions, raw[kVertexStream]);
+  } else {
+    // Predicted over the faces the decoder will have rebuilt (format-spec 9.2).
+    std::vector<uint32_t> decoded_faces;
+    canonicalFaces(p.model.candidates, p.instances, p.orientation, p.corrections, decoded_faces);
+    writePredictedCells(p.cells, decoded_faces, p.model.edges, raw[kVertexStream]);
+  }
+  st = writeFrontEdges(h.vertex_count, p.model.edges, raw[kEdgeStream]);
+  if (!st.ok()) return st;
   writeCorrections(p.corrections, raw[kCorrectionStream]);
   writeWinding(p.winding, raw[kWindingStream]);
   if (options.keep_order) writeOrder(p.vertex_of_canonical, faceCodes(p), raw[kOrderStream]);

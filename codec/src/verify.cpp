@@ -28,7 +28,7 @@ bool correspondence(const Mesh& input, const EncodeOptions& options, std::vector
     if (!chooseGrid(input, options, grid).ok() || !quantizePositions(input.positions, grid, cells).ok()) return false;
     for (size_t i = 0; i < keys.size(); ++i) keys[i] = orderKeyOfCell(cells[i]);
   }
-  input_of_decoded = canonicalVertexOrder(keys);
+  input_of_decoded = canonicalVertexOrder(input, keys);
   return true;
 }
 

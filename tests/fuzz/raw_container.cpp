@@ -25,7 +25,7 @@ bool unpackStream(const uint8_t* data, size_t size, RawContainer& out) {
   out = RawContainer{};
   if (size < kFixedHeaderBytes) return false;
   std::memcpy(out.fixed, data, kFixedHeaderBytes);
-  if (out.version() != 1 && out.version() != 2) return false;
+  if (!knownVersion(out.version())) return false;
   const int streams = out.streamCount();
   const size_t header_bytes = kFixedHeaderBytes + 12 * size_t(streams) + 4;
   if (size < header_bytes) return false;
@@ -48,7 +48,7 @@ bool unpackStream(const uint8_t* data, size_t size, RawContainer& out) {
 
 bool packStream(const RawContainer& c, std::vector<uint8_t>& out) {
   out.clear();
-  if (c.version() != 1 && c.version() != 2) return false;
+  if (!knownVersion(c.version())) return false;
   const int streams = c.streamCount();
   std::array<std::vector<uint8_t>, kMaxStreams> stored;
   for (int s = 0; s < streams; ++s) {
@@ -82,7 +82,7 @@ bool parseRaw(const uint8_t* data, size_t size, RawContainer& out) {
   out = RawContainer{};
   if (size < kFixedHeaderBytes) return false;
   std::memcpy(out.fixed, data, kFixedHeaderBytes);
-  if (out.version() != 1 && out.version() != 2) return false;
+  if (!knownVersion(out.version())) return false;
   size_t offset = kFixedHeaderBytes;
   for (int s = 0; s < out.streamCount(); ++s) {
     if (size - offset < 4) break;  // the remaining streams are empty

@@ -7,7 +7,7 @@
 // Serialized layout (the input of the fuzz_decode_raw target):
 //   44 bytes   the header's fixed fields, as in format-spec 3.1 (magic to
 //              grid_step); the magic is rewritten by pack()
-//   per stream of the version (5 in version 1, 6 in version 2):
+//   per stream of the version (5 in version 1, 6 in versions 2 and 3):
 //     u32      raw length n (little-endian; clamped to the bytes left)
 //     n bytes  the raw stream
 // Bytes after the last stream are ignored.
@@ -31,13 +31,19 @@ struct RawContainer {
   int streamCount() const { return version() == 1 ? 5 : 6; }
 };
 
-// A valid wfc stream (version 1 or 2) -> its raw container. False when the
+// Versions with a container layout these functions know: 1, and 2 and 3
+// (version 3 changed what is inside the edge and vertex streams, not the
+// container). A version added to the codec must be added here too.
+constexpr uint8_t kMaxKnownVersion = 3;
+inline bool knownVersion(uint8_t version) { return version >= 1 && version <= kMaxKnownVersion; }
+
+// A valid wfc stream (version 1, 2 or 3) -> its raw container. False when the
 // stream is not a well-formed container (its streams must decompress).
 bool unpackStream(const uint8_t* data, size_t size, RawContainer& out);
 
 // Raw container -> a wfc stream whose container layer is valid: zstd frames
 // (level 1) with their sizes and CRCs in the table, and the header CRC.
-// False when version is neither 1 nor 2.
+// False when the version is not one of knownVersion.
 bool packStream(const RawContainer& container, std::vector<uint8_t>& out);
 
 // Serialized form, as described above.

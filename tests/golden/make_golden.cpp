@@ -1,13 +1,19 @@
-// Writes the golden streams of tests/golden (README there):
-//   must-decode/v2/NAME.wfc + NAME.off   streams of the current encoder (format
-//                                        version 2) and the meshes they decode to
-//   must-fail/ERROR-WHAT.wfc             streams that must fail with wfc::errorName
-//                                        ERROR, each crafted so that exactly the
-//                                        intended check fires (every CRC correct
-//                                        unless the CRC is the point)
-// must-decode/v1 is copied from format-spec/test-vectors (version 1), not written here.
+// Writes the golden streams of the current format version, 3, into
+// tests/golden (README there):
+//   must-decode/v3/NAME.wfc + NAME.off   streams of the current encoder and
+//                                        the meshes they decode to
+//   must-fail/v3/ERROR-WHAT.wfc          version 3 streams that must fail with
+//                                        wfc::errorName ERROR, each crafted so
+//                                        that exactly the intended check fires
+//                                        (every CRC correct unless the CRC is
+//                                        the point)
+// It never touches the folders of older versions: must-decode/v1 is copied
+// from format-spec/test-vectors, and must-decode/v2 and must-fail/v2 were
+// written by this program while version 2 was current and are frozen
+// regression files now (version 2 streams must decode forever).
 //
 //   wfc_make_golden tests/golden
+//   wfc_make_golden --spec-vectors format-spec/test-vectors/v3   (README there)
 //
 // Every file is checked as it is written: a must-decode stream must decode to
 // a mesh equal to its input (wfc::verifyDecoded; bit for bit in lossless +
@@ -15,6 +21,7 @@
 // The committed files are the test; rerun this only to change them, and
 // review the diff (a changed must-decode stream is a format change).
 #include <algorithm>
+#include <array>
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
@@ -23,11 +30,14 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <string>
 #include <vector>
 
 #include "byte_io.h"
 #include "crc32.h"
+#include "edge_front_codec.h"
+#include "parallelogram_codec.h"
 #include "raw_container.h"
 #include "wfc/verify.h"
 #include "wfc/wfc.h"
@@ -180,14 +190,78 @@ Bytes encodeOrDie(const wfc::Mesh& mesh, const wfc::EncodeOptions& options) {
   return s;
 }
 
+// The decoded mesh is the input up to a renumbering of the vertices: each
+// decoded vertex is within half a grid step (bit for bit when lossless) of
+// exactly one input vertex, distinct decoded vertices of distinct input
+// ones, and the faces, mapped back, are the input's face multiset with the
+// same winding (each face in its smallest rotation).
+bool sameMeshUpToNumbering(const wfc::Mesh& input, const wfc::EncodeOptions& options, const wfc::Mesh& decoded,
+                           std::string& why) {
+  const size_t n = input.vertexCount();
+  if (decoded.vertexCount() != n || decoded.triangleCount() != input.triangleCount()) {
+    why = "counts differ";
+    return false;
+  }
+  const double half = options.lossless_positions ? 0 : 0.5 * wfc::gridStep(input, options) * (1 + 1e-6);
+  std::vector<uint32_t> input_of(n);
+  std::vector<bool> used(n, false);
+  for (size_t d = 0; d < n; ++d) {
+    // The first unused match: input vertices at one position are
+    // interchangeable unless faces tell them apart (then the faces differ
+    // below and the check fails, never passes wrongly).
+    size_t found = n;
+    for (size_t i = 0; i < n && found == n; ++i) {
+      bool near = !used[i];
+      for (int a = 0; a < 3; ++a) {
+        const float x = decoded.positions[3 * d + a], y = input.positions[3 * i + a];
+        near = near && (options.lossless_positions ? std::memcmp(&x, &y, sizeof x) == 0 : std::fabs(double(x) - y) <= half);
+      }
+      if (near) found = i;
+    }
+    if (found == n) {
+      why = "decoded vertex " + std::to_string(d) + " is at no unmatched input vertex";
+      return false;
+    }
+    used[found] = true;
+    input_of[d] = uint32_t(found);
+  }
+  auto rotated = [](uint32_t a, uint32_t b, uint32_t c) {
+    std::array<uint32_t, 3> t = {a, b, c};
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    return t;
+  };
+  std::vector<std::array<uint32_t, 3>> want, got;
+  for (size_t k = 0; k < input.triangleCount(); ++k) {
+    const uint32_t* t = &input.triangles[3 * k];
+    want.push_back(rotated(t[0], t[1], t[2]));
+    const uint32_t* u = &decoded.triangles[3 * k];
+    got.push_back(rotated(input_of[u[0]], input_of[u[1]], input_of[u[2]]));
+  }
+  std::sort(want.begin(), want.end());
+  std::sort(got.begin(), got.end());
+  if (want != got) {
+    why = "the faces differ";
+    return false;
+  }
+  return true;
+}
+
 void writeMustDecode(const fs::path& dir, const std::string& name, const Bytes& stream, const wfc::Mesh* input,
                      const wfc::EncodeOptions& options) {
   wfc::Mesh decoded;
   wfc::Status st = wfc::decode(stream.data(), stream.size(), wfc::DecodeLimits{}, decoded);
   check(st.ok(), name + ": does not decode: " + st.message);
   if (input) {
-    st = wfc::verifyDecoded(*input, options, decoded);
-    check(st.ok(), name + ": decodes to another mesh: " + st.message);
+    // wfc::verifyDecoded checks the vertex correspondence of the canonical
+    // order too; sameMeshUpToNumbering does not depend on it (it matches
+    // vertices by position), so a stale canonical order in verify.cpp and
+    // a wrong mesh are told apart.
+    std::string why;
+    check(sameMeshUpToNumbering(*input, options, decoded, why), name + ": decodes to another mesh: " + why);
+    if (options.keep_order) {
+      st = wfc::verifyDecoded(*input, options, decoded);
+      check(st.ok(), name + ": decodes to another mesh: " + st.message);
+    }
     if (options.lossless_positions && options.keep_order)
       check(decoded.positions == input->positions && decoded.triangles == input->triangles,
             name + ": lossless keep-order mesh differs bitwise");
@@ -273,17 +347,6 @@ Bytes varints(std::initializer_list<uint64_t> values) {
 
 enum : int { kVertex = 0, kEdge = 1, kCorrection = 2, kWinding = 3, kOrder = 4, kHint = 5 };
 
-// Raw edge stream of the complete graph on n vertices.
-Bytes completeGraphEdges(uint32_t n) {
-  Bytes out;
-  wfc::ByteWriter w(out);
-  for (uint32_t a = 0; a < n; ++a) {
-    w.varint(n - 1 - a);
-    for (uint32_t b = a + 1; b < n; ++b) w.varint(0);
-  }
-  return out;
-}
-
 void writeMustFail(const fs::path& dir, const std::string& name, const Bytes& stream) {
   const std::string expected = name.substr(0, name.find('-'));
   wfc::Mesh out;
@@ -294,21 +357,270 @@ void writeMustFail(const fs::path& dir, const std::string& name, const Bytes& st
   writeFile(dir / (name + ".wfc"), stream);
 }
 
+
+using EdgeList = std::vector<std::pair<uint32_t, uint32_t>>;
+
+uint32_t fixedU32(const RawContainer& c, size_t at) {
+  return uint32_t(c.fixed[at]) | uint32_t(c.fixed[at + 1]) << 8 | uint32_t(c.fixed[at + 2]) << 16 |
+         uint32_t(c.fixed[at + 3]) << 24;
+}
+
+// Edge list of the complete graph on n vertices, (a, b) sorted, a < b.
+EdgeList completeGraph(uint32_t n) {
+  EdgeList edges;
+  for (uint32_t a = 0; a < n; ++a)
+    for (uint32_t b = a + 1; b < n; ++b) edges.emplace_back(a, b);
+  return edges;
+}
+
+// Version 3 edge stream (format-spec 10.2) of edges over vertices numbered in
+// a breadth-first order the decoder can follow.
+Bytes frontEdges(uint32_t n, const EdgeList& edges) {
+  Bytes out;
+  wfc::Status st = wfc::writeFrontEdges(n, edges, out);
+  if (!st.ok()) {
+    std::fprintf(stderr, "make_golden: writeFrontEdges: %s\n", st.message.c_str());
+    std::exit(1);
+  }
+  return out;
+}
+
+EdgeList frontEdgesOf(const RawContainer& c) {
+  EdgeList edges;
+  const Bytes& e = c.raw[kEdge];
+  wfc::Status st = wfc::readFrontEdges(e.data(), e.size(), fixedU32(c, 8), fixedU32(c, 16), edges);
+  check(st.ok(), "readFrontEdges of an encoder stream: " + st.message);
+  return edges;
+}
+
+wfc::Status decodeStatus(const Bytes& s) {
+  wfc::Mesh out;
+  return wfc::decode(s.data(), s.size(), wfc::DecodeLimits{}, out);
+}
+
+// The first single-byte change of raw stream k (bytes in order, values
+// ascending) whose stream fails with `error` and a message containing `what`.
+// For checks no simple edit reaches (a range-coded stream's bytes have no
+// fields to edit); the committed file is what the test checks, by its
+// error name (the message may change with the codec).
+bool searchByteChange(const Bytes& base, int k, wfc::Error error, const std::string& what, Bytes& found) {
+  const RawContainer c0 = unpack(base);
+  for (size_t i = 0; i < c0.raw[k].size(); ++i)
+    for (int v = 0; v < 256; ++v) {
+      if (v == c0.raw[k][i]) continue;
+      RawContainer c = c0;
+      c.raw[k][i] = uint8_t(v);
+      Bytes s = pack(c);
+      wfc::Status st = decodeStatus(s);
+      if (st.code == error && st.message.find(what) != std::string::npos) {
+        found = s;
+        return true;
+      }
+    }
+  return false;
+}
+
+
+// ---------------------------------------------------------------------------
+// The specification's test vectors (format-spec section 15), version 3:
+// the inputs, modes and reconstructions of ../v2, written by the current
+// encoder, with a README listing each file's header, raw streams and decoded
+// mesh. The version 1 and 2 sets were made the same way by the encoder of
+// their time (no generator was committed then; this is it from version 3
+// on) and are frozen.
+
+uint32_t rotr(uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
+
+// SHA-256 (FIPS 180-4), for the README's file digests.
+std::string sha256Hex(const Bytes& data) {
+  static const uint32_t k[64] = {
+      0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4, 0xab1c5ed5, 0xd807aa98,
+      0x12835b01, 0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe, 0x9bdc06a7, 0xc19bf174, 0xe49b69c1, 0xefbe4786,
+      0x0fc19dc6, 0x240ca1cc, 0x2de92c6f, 0x4a7484aa, 0x5cb0a9dc, 0x76f988da, 0x983e5152, 0xa831c66d, 0xb00327c8,
+      0xbf597fc7, 0xc6e00bf3, 0xd5a79147, 0x06ca6351, 0x14292967, 0x27b70a85, 0x2e1b2138, 0x4d2c6dfc, 0x53380d13,
+      0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85, 0xa2bfe8a1, 0xa81a664b, 0xc24b8b70, 0xc76c51a3, 0xd192e819,
+      0xd6990624, 0xf40e3585, 0x106aa070, 0x19a4c116, 0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a,
+      0x5b9cca4f, 0x682e6ff3, 0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7,
+      0xc67178f2};
+  uint32_t h[8] = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
+  Bytes m = data;
+  const uint64_t bits = uint64_t(data.size()) * 8;
+  m.push_back(0x80);
+  while (m.size() % 64 != 56) m.push_back(0);
+  for (int i = 7; i >= 0; --i) m.push_back(uint8_t(bits >> (8 * i)));
+  for (size_t off = 0; off < m.size(); off += 64) {
+    uint32_t w[64];
+    for (int i = 0; i < 16; ++i)
+      w[i] = uint32_t(m[off + 4 * i]) << 24 | uint32_t(m[off + 4 * i + 1]) << 16 | uint32_t(m[off + 4 * i + 2]) << 8 |
+             uint32_t(m[off + 4 * i + 3]);
+    for (int i = 16; i < 64; ++i) {
+      uint32_t s0 = rotr(w[i - 15], 7) ^ rotr(w[i - 15], 18) ^ (w[i - 15] >> 3);
+      uint32_t s1 = rotr(w[i - 2], 17) ^ rotr(w[i - 2], 19) ^ (w[i - 2] >> 10);
+      w[i] = w[i - 16] + s0 + w[i - 7] + s1;
+    }
+    uint32_t a = h[0], b = h[1], c = h[2], d = h[3], e = h[4], f = h[5], g = h[6], hh = h[7];
+    for (int i = 0; i < 64; ++i) {
+      uint32_t t1 = hh + (rotr(e, 6) ^ rotr(e, 11) ^ rotr(e, 25)) + ((e & f) ^ (~e & g)) + k[i] + w[i];
+      uint32_t t2 = (rotr(a, 2) ^ rotr(a, 13) ^ rotr(a, 22)) + ((a & b) ^ (a & c) ^ (b & c));
+      hh = g, g = f, f = e, e = d + t1, d = c, c = b, b = a, a = t1 + t2;
+    }
+    h[0] += a, h[1] += b, h[2] += c, h[3] += d, h[4] += e, h[5] += f, h[6] += g, h[7] += hh;
+  }
+  char buf[65];
+  for (int i = 0; i < 8; ++i) std::snprintf(buf + 8 * i, 9, "%08x", h[i]);
+  return buf;
+}
+
+std::string g9(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+std::string meshTable(const wfc::Mesh& m) {
+  std::string s = "| vertex | x | y | z |\n| ---: | ---: | ---: | ---: |\n";
+  for (size_t i = 0; i < m.vertexCount(); ++i)
+    s += "| " + std::to_string(i) + " | " + g9(m.positions[3 * i]) + " | " + g9(m.positions[3 * i + 1]) + " | " +
+         g9(m.positions[3 * i + 2]) + " |\n";
+  s += "\nfaces:";
+  for (size_t k = 0; k < m.triangleCount(); ++k)
+    s += std::string(k ? ", " : " ") + "(" + std::to_string(m.triangles[3 * k]) + " " +
+         std::to_string(m.triangles[3 * k + 1]) + " " + std::to_string(m.triangles[3 * k + 2]) + ")";
+  return s + "\n";
+}
+
+// The k7-torus of ../v2 (tests/test_meshes.cpp's csaszarTorus, radius 2):
+// the coordinates as its README lists them (9 digits: exact float32).
+wfc::Mesh k7Torus() {
+  wfc::Mesh m = csaszarTorus();
+  m.positions = {3,          0,           0,           0.685234725f, 0.859257162f, 0.433883727f,
+                 -0.583781421f, 2.55771351f, -0.781831503f, -1.6014533f, 0.771219254f, 0.974927902f,
+                 -1.6014533f, -0.771219254f, -0.974927902f, -0.583781421f, -2.55771351f, 0.781831503f,
+                 0.685234725f, -0.859257162f, -0.433883727f};
+  return m;
+}
+
+wfc::Mesh tetrahedraAroundEdge() {
+  return {{0, 0, -1, 0, 0, 1, 1, 0, 0, -0.5f, 0.75f, 0, -0.5f, -0.75f, 0},
+          {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3, 0, 4, 1, 0, 3, 4, 1, 4, 3, 0, 2, 4, 1, 4, 2}};
+}
+
+wfc::Mesh moebius5() {
+  wfc::Mesh m{{2, 0, 0, 1, 2, 1, -2, 1, 0, -2, -1, 1, 1, -2, 0}, {}};
+  for (uint32_t i = 0; i < 5; ++i) m.triangles.insert(m.triangles.end(), {i, (i + 1) % 5, (i + 2) % 5});
+  return m;
+}
+
+int writeSpecVectors(const fs::path& dir) {
+  fs::create_directories(dir);
+  for (const auto& e : fs::directory_iterator(dir)) fs::remove(e.path());
+  struct Input {
+    const char* name;
+    const char* about;
+    wfc::Mesh mesh;
+    bool all_modes;
+  };
+  const std::vector<Input> inputs = {
+      {"triangle", "A single triangle.", triangle(), true},
+      {"tetrahedron", "A closed tetrahedron, outward winding.", tetrahedron(), true},
+      {"two-tetrahedra", "The seed paper's Fig. 9: two tetrahedra glued on a face (Table 2 coordinates).",
+       twoTetrahedra(), true},
+      {"corrections", "Removed, added, duplicate and explicit faces, an unreferenced vertex (as ../v2).",
+       corrections(), true},
+      {"k7-torus", "Csaszar's 7-vertex torus: its edge graph is K7 (as ../v2).", k7Torus(), false},
+      {"tetrahedra-around-edge", "Three tetrahedra around the edge 0-1, inner faces included (as ../v2).",
+       tetrahedraAroundEdge(), false},
+      {"moebius5", "The 5-vertex Moebius strip, faces (i, i+1, i+2) mod 5 (as ../v2).", moebius5(), false}};
+  std::string md =
+      "# wfc test vectors, format version 3\n\n"
+      "Streams written by the reference encoder (`wfc::encode`) from the inputs below, by\n"
+      "`wfc_make_golden --spec-vectors format-spec/test-vectors/v3` (tests/golden/make_golden.cpp). A\n"
+      "conforming decoder MUST decode each file to exactly the mesh listed: the same coordinates (float32,\n"
+      "9 significant digits) and the same faces in the same order with the same first corner.\n\n"
+      "Version 3 has the container of version 2 (120-byte header, six streams); the canonical vertex\n"
+      "order is the breadth-first traversal, the edge stream and the quantized vertex stream are range\n"
+      "coded. File names and modes as in `../v2/README.md`: `INPUT-MODE-RECONSTRUCTION.wfc`.\n"
+      "The raw streams (after zstd decompression) are canonical; the `.wfc` files also depend on the\n"
+      "zstd version and level.\n";
+  const char* mode_names[] = {"q14", "lossless", "q14-keep-order"};
+  int files = 0;
+  for (const Input& in : inputs) {
+    md += std::string("\n## Input `") + in.name + "`\n\n" + in.about + "\n\n" + meshTable(in.mesh);
+    for (int mode = 0; mode < (in.all_modes ? 3 : 1); ++mode)
+      for (wfc::Reconstruction r : {wfc::Reconstruction::kPropagate, wfc::Reconstruction::kPaper}) {
+        wfc::EncodeOptions o;
+        o.lossless_positions = mode == 1;
+        o.keep_order = mode == 2;
+        o.reconstruction = r;
+        const std::string name = std::string(in.name) + "-" + mode_names[mode] + "-" +
+                                 (r == wfc::Reconstruction::kPaper ? "paper" : "propagate");
+        Bytes s = encodeOrDie(in.mesh, o);
+        wfc::Mesh decoded;
+        wfc::Status st = wfc::decode(s.data(), s.size(), wfc::DecodeLimits{}, decoded);
+        std::string why;
+        check(st.ok() && s[4] == 3, name + ": " + st.message);
+        check(sameMeshUpToNumbering(in.mesh, o, decoded, why), name + ": decodes to another mesh: " + why);
+        for (size_t n = 0; n < s.size(); ++n)
+          if (wfc::decode(s.data(), n, wfc::DecodeLimits{}, decoded).code != wfc::Error::kTruncated) {
+            check(false, name + ": prefix " + std::to_string(n) + " is not truncated");
+            break;
+          }
+        wfc::decode(s.data(), s.size(), wfc::DecodeLimits{}, decoded);
+        writeFile(dir / (name + ".wfc"), s);
+        ++files;
+        wfc::StreamInfo info;
+        wfc::readInfo(s.data(), s.size(), info);
+        char flags[8];
+        std::snprintf(flags, sizeof flags, "0x%02x", unsigned(s[5]));
+        md += "\n### `" + name + ".wfc`\n\n";
+        md += std::string("Encoded with `EncodeOptions{}` (level 7") +
+              (o.lossless_positions ? ") with `lossless_positions = true`" : ", 14 bits, default grid)") +
+              (o.keep_order ? " with `keep_order = true`" : "") +
+              (r == wfc::Reconstruction::kPaper ? ", `reconstruction = kPaper`" : ", `reconstruction = kPropagate` (the default)") +
+              ": " + std::to_string(s.size()) + " bytes, SHA-256 `" + sha256Hex(s) + "`.\n\n";
+        md += "Header: version 3, flags " + std::string(flags) + ", quantization_bits " +
+              std::to_string(info.quantization_bits) + ", reconstruction " + std::to_string(int(info.reconstruction)) +
+              ", vertex_count " + std::to_string(info.vertex_count) + ", triangle_count " +
+              std::to_string(info.triangle_count) + ", edge_count " + std::to_string(info.edge_count) +
+              ", correction_count " + std::to_string(info.correction_count) + ", grid_origin (" +
+              g9(info.grid_origin[0]) + ", " + g9(info.grid_origin[1]) + ", " + g9(info.grid_origin[2]) +
+              "), grid_step " + [&] {
+                char b[40];
+                std::snprintf(b, sizeof b, "%.17g", info.grid_step);
+                return std::string(b);
+              }() + ".\n\n";
+        md += "Raw streams (after zstd decompression, hex):\n\n| stream | bytes |\n| --- | --- |\n";
+        const RawContainer c = unpack(s);
+        for (int k = 0; k < 6; ++k) {
+          std::string hex;
+          char b[4];
+          for (uint8_t x : c.raw[k]) std::snprintf(b, sizeof b, "%s%02x", hex.empty() ? "" : " ", x), hex += b;
+          md += std::string("| ") + info.stream_names[k] + " | " + (hex.empty() ? "(empty)" : "`" + hex + "`") + " |\n";
+        }
+        md += "\nDecoded mesh:\n\n" + meshTable(decoded);
+      }
+  }
+  writeFile(dir / "README.md", md);
+  std::printf("%d test vectors in %s\n", files, dir.c_str());
+  return failures ? 1 : 0;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 3 && std::strcmp(argv[1], "--spec-vectors") == 0) return writeSpecVectors(argv[2]);
   if (argc != 2) {
-    std::fprintf(stderr, "usage: wfc_make_golden GOLDEN_DIR\n");
+    std::fprintf(stderr, "usage: wfc_make_golden GOLDEN_DIR | --spec-vectors DIR\n");
     return 2;
   }
   const fs::path root = argv[1];
-  const fs::path v2 = root / "must-decode" / "v2", fail_dir = root / "must-fail";
-  fs::create_directories(v2);
+  // Version 3 only: the folders of versions 1 and 2 are frozen.
+  const fs::path v3 = root / "must-decode" / "v3", fail_dir = root / "must-fail" / "v3";
+  fs::create_directories(v3);
   fs::create_directories(fail_dir);
-  for (const fs::path& d : {v2, fail_dir})
+  for (const fs::path& d : {v3, fail_dir})
     for (const auto& e : fs::directory_iterator(d)) fs::remove(e.path());
 
-  // ---- must-decode, version 2 ----
+  // ---- must-decode, version 3 ----
   struct Input {
     const char* name;
     wfc::Mesh mesh;
@@ -319,38 +631,50 @@ int main(int argc, char** argv) {
   for (const Input& in : inputs)
     for (const Mode& m : modes()) {
       Bytes s = encodeOrDie(in.mesh, m.options);
-      writeMustDecode(v2, std::string(in.name) + "-" + m.suffix, s, &in.mesh, m.options);
+      check(s.size() > 4 && s[4] == 3, std::string(in.name) + "-" + m.suffix + ": the encoder did not write version 3");
+      writeMustDecode(v3, std::string(in.name) + "-" + m.suffix, s, &in.mesh, m.options);
     }
   wfc::EncodeOptions plain;
-  writeMustDecode(v2, "empty-q14", encodeOrDie(wfc::Mesh{}, plain), nullptr, plain);
+  writeMustDecode(v3, "empty-q14", encodeOrDie(wfc::Mesh{}, plain), nullptr, plain);
   wfc::Mesh cloud = pointCloud();
-  writeMustDecode(v2, "point-cloud-q14", encodeOrDie(cloud, plain), &cloud, plain);
+  writeMustDecode(v3, "point-cloud-q14", encodeOrDie(cloud, plain), &cloud, plain);
+  wfc::Mesh mobius_mesh = mobiusStrip(5);
+  writeMustDecode(v3, "moebius-strip-q14", encodeOrDie(mobius_mesh, plain), &mobius_mesh, plain);
 
   // Streams no encoder writes that a decoder MUST still decode (format-spec
   // 13, "Not corrupted"): an edge that no face uses, vertices out of
-  // canonical order.
+  // canonical order, listed edge face counts.
   {
+    // A triangle and an isolated vertex, with the edge (2, 3) added. The
+    // vertex stream is predicted over the edges (the isolated vertex's
+    // parent changes), so it is rewritten from the base's cells over the
+    // new edges: the same positions.
     wfc::Mesh mesh = triangle();
-    mesh.positions.insert(mesh.positions.end(), {5, 5, 5});  // an isolated vertex 3
+    mesh.positions.insert(mesh.positions.end(), {5, 5, 5});
     Bytes base = encodeOrDie(mesh, plain);
     RawContainer c = unpack(base);
-    // Vertex 3 is last in canonical order (largest Morton code); vertex 2's
-    // forward degree goes from 0 to 1 with the edge (2, 3).
-    std::vector<uint8_t>& edges = c.raw[kEdge];
-    check(edges.size() == 7 && edges[5] == 0 && edges[6] == 0, "unused-edge: unexpected edge stream");
-    edges = {edges[0], edges[1], edges[2], edges[3], edges[4], 1, 0, 0};
+    EdgeList edges = frontEdgesOf(c);
+    check(edges == EdgeList{{0, 1}, {0, 2}, {1, 2}}, "unused-edge: the triangle is not vertices 0 1 2");
+    wfc::Mesh canonical;
+    check(wfc::decode(base.data(), base.size(), wfc::DecodeLimits{}, canonical).ok(), "unused-edge: base");
+    std::vector<int32_t> cells;
+    const Bytes& vs = c.raw[kVertex];
+    wfc::Status st = wfc::readPredictedCells(vs.data(), vs.size(), 4, canonical.triangles, edges, 0, (1 << 14) - 1, cells);
+    check(st.ok(), "unused-edge: base cells: " + st.message);
+    edges.emplace_back(2, 3);
+    c.raw[kEdge] = frontEdges(4, edges);
+    wfc::writePredictedCells(cells, canonical.triangles, edges, c.raw[kVertex]);
     putU32(c.fixed + 16, 4);  // edge_count
     Bytes crafted = pack(c);
-    wfc::Mesh expected, got;
-    wfc::decode(base.data(), base.size(), wfc::DecodeLimits{}, expected);
+    wfc::Mesh got;
     wfc::decode(crafted.data(), crafted.size(), wfc::DecodeLimits{}, got);
-    check(got.positions == expected.positions && got.triangles == expected.triangles,
+    check(got.positions == canonical.positions && got.triangles == canonical.triangles,
           "crafted-unused-edge decodes differently from its base");
-    writeMustDecode(v2, "crafted-unused-edge", crafted, nullptr, plain);
+    writeMustDecode(v3, "crafted-unused-edge", crafted, nullptr, plain);
   }
   {
-    // Vertices in reverse canonical order, lossless, with the edge stream
-    // renumbered to match: the same mesh up to vertex numbering.
+    // Vertices in reverse canonical order, lossless: K4 has the same edge
+    // stream in any numbering, so the same mesh up to vertex numbering.
     wfc::Mesh mesh = tetrahedron();
     wfc::EncodeOptions lossless;
     lossless.lossless_positions = true;
@@ -360,16 +684,13 @@ int main(int argc, char** argv) {
     std::vector<uint8_t> reversed;
     for (size_t i = v.size() / 12; i-- > 0;) reversed.insert(reversed.end(), v.begin() + long(12 * i), v.begin() + long(12 * i + 12));
     v = reversed;
-    // Complete graph K4 in any numbering: the same edge stream.
-    check(c.raw[kEdge] == completeGraphEdges(4), "noncanonical: tetrahedron edge stream is not K4");
+    check(c.raw[kEdge] == frontEdges(4, completeGraph(4)), "noncanonical: tetrahedron edge stream is not K4");
     c.raw[kWinding].clear();
     Bytes crafted = pack(c);
-    wfc::Mesh got;
-    wfc::Status st = wfc::decode(crafted.data(), crafted.size(), wfc::DecodeLimits{}, got);
+    wfc::Status st = decodeStatus(crafted);
     check(st.ok(), "crafted-noncanonical-vertex-order: " + st.message);
-    writeMustDecode(v2, "crafted-noncanonical-vertex-order", crafted, nullptr, lossless);
+    writeMustDecode(v3, "crafted-noncanonical-vertex-order", crafted, nullptr, lossless);
   }
-
   {
     // Hints listing every edge's face count that is not 2 (the encoder's
     // third hint set): the reconstruction needs no correction and no
@@ -403,12 +724,12 @@ int main(int argc, char** argv) {
     RawContainer c = unpack(base);
     c.raw[kHint] = hint;
     Bytes crafted = pack(c);
-    writeMustDecode(v2, "crafted-listed-edge-face-counts", crafted, &mesh, plain);
+    writeMustDecode(v3, "crafted-listed-edge-face-counts", crafted, &mesh, plain);
   }
 
-  // ---- must-fail ----
+  // ---- must-fail, version 3 ----
   std::printf("must-fail:\n");
-  const Bytes tet = encodeOrDie(tetrahedron(), plain);                 // v2, no correction, no winding
+  const Bytes tet = encodeOrDie(tetrahedron(), plain);                 // no correction, no winding
   wfc::EncodeOptions keep;
   keep.keep_order = true;
   const Bytes corr_keep = encodeOrDie(corrections(), keep);            // every stream but hints
@@ -417,20 +738,11 @@ int main(int argc, char** argv) {
   const Bytes tet_lossless = encodeOrDie(tetrahedron(), lossless);
   const Bytes torus = encodeOrDie(csaszarTorus(), plain);              // decision bits
   const Bytes strip = encodeOrDie(pagesOnAStrip(), plain);             // listed edge face counts
-  const Bytes mobius = encodeOrDie(mobiusStrip(5), plain);             // a twisted edge
-  const Bytes tet_v1 = [] {
-    // Version 1 = version 2 without the hint stream, paper reconstruction only.
-    wfc::EncodeOptions paper;
-    paper.reconstruction = wfc::Reconstruction::kPaper;
-    RawContainer c = unpack(encodeOrDie(tetrahedron(), paper));
-    c.fixed[4] = 1;
-    c.raw[kHint].clear();
-    return pack(c);
-  }();
-  {
-    wfc::Mesh m;
-    check(wfc::decode(tet_v1.data(), tet_v1.size(), wfc::DecodeLimits{}, m).ok(), "crafted v1 tetrahedron");
-  }
+  const Bytes mobius = encodeOrDie(mobius_mesh, plain);                // a twisted edge
+  const Bytes two_tet = encodeOrDie(twoTetrahedra(), plain);
+  const Bytes empty = encodeOrDie(wfc::Mesh{}, plain);
+  for (const Bytes* s : {&tet, &corr_keep, &tet_lossless, &torus, &strip, &mobius, &two_tet, &empty})
+    check((*s)[4] == 3, "a must-fail base stream is not version 3");
 
   auto header = [](Bytes s, size_t at, std::initializer_list<uint8_t> bytes) {
     for (uint8_t b : bytes) s[at++] = b;
@@ -454,9 +766,9 @@ int main(int argc, char** argv) {
   writeMustFail(fail_dir, "bad_magic", header(tet, 0, {'W', 'F', 'D'}));
   writeMustFail(fail_dir, "bad_magic-ply-file", Bytes{'p', 'l', 'y', '\n', 'f', 'o', 'r', 'm', 'a', 't'});
   writeMustFail(fail_dir, "unsupported_version-0", header(tet, 4, {0}));
-  writeMustFail(fail_dir, "unsupported_version-3", header(tet, 4, {3}));
+  writeMustFail(fail_dir, "unsupported_version-4", header(tet, 4, {4}));
+  writeMustFail(fail_dir, "unsupported_version-255", header(tet, 4, {255}));
   writeMustFail(fail_dir, "unsupported_version-reconstruction-2", header(tet, 7, {2}));
-  writeMustFail(fail_dir, "unsupported_version-v1-reconstruction-1", header(tet_v1, 7, {1}));
   writeMustFail(fail_dir, "checksum_mismatch-header", [&] {
     Bytes s = tet;
     s[8] ^= 1;  // vertex_count, CRC not fixed
@@ -485,11 +797,17 @@ int main(int argc, char** argv) {
   writeMustFail(fail_dir, "limit_exceeded-triangles", headerU32(tet, 12, (1u << 29) + 1));
   writeMustFail(fail_dir, "limit_exceeded-edges", headerU32(tet, 16, (1u << 29) + 1));
   // Raw sizes beyond what the header's counts let a stream hold, found
-  // before anything is decompressed (the allocation bound).
+  // before anything is decompressed (the allocation bound). Version 3's
+  // range-coded streams have their own bounds (V = 4, E = 6 here): vertex
+  // 8 + 195 V, edge 8 + 5 V + 64 E.
   writeMustFail(fail_dir, "corrupt_stream-raw-size-beyond-counts-winding",
                 raw(tet, [](RawContainer& c) { c.raw[kWinding].assign(1000, 0); }));
   writeMustFail(fail_dir, "corrupt_stream-raw-size-beyond-counts-vertex",
-                raw(tet, [](RawContainer& c) { c.raw[kVertex].assign(121, 0); }));
+                raw(tet, [](RawContainer& c) { c.raw[kVertex].assign(8 + 195 * 4 + 1, 0); }));
+  writeMustFail(fail_dir, "corrupt_stream-raw-size-beyond-counts-float-vertex",
+                raw(tet_lossless, [](RawContainer& c) { c.raw[kVertex].assign(12 * 4 + 1, 0); }));
+  writeMustFail(fail_dir, "corrupt_stream-raw-size-beyond-counts-edge",
+                raw(tet, [](RawContainer& c) { c.raw[kEdge].assign(8 + 5 * 4 + 64 * 6 + 1, 0); }));
   writeMustFail(fail_dir, "corrupt_stream-raw-size-beyond-counts-correction-without-corrections",
                 raw(tet, [](RawContainer& c) { c.raw[kCorrection] = {0, 0, 1, 0, 0, 0}; }));
   writeMustFail(fail_dir, "limit_exceeded-raw-size-beyond-candidate-limit-hint",
@@ -498,6 +816,11 @@ int main(int argc, char** argv) {
   writeMustFail(fail_dir, "checksum_mismatch-edge-stream", [&] {
     Bytes s = tet;
     s[streamOffset(s, kEdge) + 5] ^= 0x10;  // inside the frame, CRC not fixed
+    return s;
+  }());
+  writeMustFail(fail_dir, "checksum_mismatch-vertex-stream", [&] {
+    Bytes s = tet;
+    s[streamOffset(s, kVertex) + 5] ^= 0x10;
     return s;
   }());
   writeMustFail(fail_dir, "checksum_mismatch-empty-stream-with-crc", headerU32(tet, 52 + 12 * kCorrection, 1));
@@ -540,53 +863,89 @@ int main(int argc, char** argv) {
     return withStoredStream(tet, kEdge, frame, uint32_t(raw_edges.size()));
   }());
 
-  // Streams (format-spec 13, items 18 to 25, and the hint stream of
-  // version 2), forged through raw containers so every CRC and frame is right.
-  writeMustFail(fail_dir, "truncated-vertex-varint", raw(tet, [](RawContainer& c) { c.raw[kVertex].back() |= 0x80; }));
-  writeMustFail(fail_dir, "corrupt_stream-vertex-count-beyond-stream", headerU32(tet, 8, 1000));
-  writeMustFail(fail_dir, "corrupt_stream-vertex-varint-redundant-zero", raw(tet, [](RawContainer& c) {
-    // The first coordinate, 0, written as 80 00; the stream loses its last
-    // (zero) byte to keep 3 V varints.
-    std::vector<uint8_t>& v = c.raw[kVertex];
-    v.insert(v.begin(), 0x80);
+  // Streams, forged through raw containers so every CRC and frame is right.
+  // The edge stream of version 3 (format-spec 10.2): range coded, so damage
+  // is found by the coder's exact-length rule and the first-byte rule, or
+  // by the counts the symbols add up to.
+  writeMustFail(fail_dir, "corrupt_stream-edge-stream-cut-short", raw(tet, [](RawContainer& c) { c.raw[kEdge].pop_back(); }));
+  writeMustFail(fail_dir, "corrupt_stream-edge-stream-trailing-byte",
+                raw(tet, [](RawContainer& c) { c.raw[kEdge].push_back(0); }));
+  writeMustFail(fail_dir, "corrupt_stream-edge-stream-first-byte-not-0", raw(tet, [](RawContainer& c) {
+    check(!c.raw[kEdge].empty() && c.raw[kEdge][0] == 0, "tetrahedron edge stream does not start with 0");
+    c.raw[kEdge][0] = 1;
   }));
-  writeMustFail(fail_dir, "corrupt_stream-vertex-varint-overflow", raw(tet, [](RawContainer& c) {
-    std::vector<uint8_t>& v = c.raw[kVertex];
-    v.erase(v.begin());
-    const uint8_t eleven[] = {0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0x7f};
-    v.insert(v.begin(), eleven, eleven + 10);
+  writeMustFail(fail_dir, "corrupt_stream-edge-stream-empty-with-vertices",
+                raw(tet, [](RawContainer& c) { c.raw[kEdge].clear(); }));
+  writeMustFail(fail_dir, "corrupt_stream-edge-stream-without-vertices", raw(empty, [&](RawContainer& c) {
+    c.raw[kEdge] = unpack(tet).raw[kEdge];  // the bytes of a tetrahedron, no vertex to put them on
   }));
-  writeMustFail(fail_dir, "corrupt_stream-vertex-cell-outside-grid", raw(tet, [](RawContainer& c) {
-    std::vector<uint8_t>& v = c.raw[kVertex];
-    v.erase(v.begin());
-    Bytes big = varints({uint64_t(1) << 15});  // zigzag: cell 2^14, grid 0..2^14 - 1
-    v.insert(v.begin(), big.begin(), big.end());
+  writeMustFail(fail_dir, "corrupt_stream-edge-count-below-stream", headerU32(tet, 16, 5));
+  writeMustFail(fail_dir, "corrupt_stream-edge-count-above-stream", headerU32(tet, 16, 7));
+  writeMustFail(fail_dir, "corrupt_stream-edge-count-far-above-stream", headerU32(tet, 16, 1000));
+  writeMustFail(fail_dir, "corrupt_stream-vertex-count-above-stream", headerU32(tet, 8, 5));
+  writeMustFail(fail_dir, "corrupt_stream-vertex-count-far-above-stream", headerU32(tet, 8, 1000));
+  {
+    // More new neighbours announced than vertices remain.
+    Bytes s;
+    check(searchByteChange(torus, kEdge, wfc::Error::kCorruptStream, "vertices are left", s),
+          "no single-byte change of the torus edge stream announces more neighbours than vertices");
+    writeMustFail(fail_dir, "corrupt_stream-edge-neighbours-beyond-vertices-left", s);
+  }
+  writeMustFail(fail_dir, "limit_exceeded-candidates-complete-graph-30", raw(tet_lossless, [](RawContainer& c) {
+    // K30: 4060 3-cycles, above the default 4 x 435 + 1024 (found before
+    // the positions, which version 3 reads last).
+    c.raw[kVertex].assign(12 * 30, 0);
+    c.raw[kEdge] = frontEdges(30, completeGraph(30));
+    putU32(c.fixed + 8, 30);
+    putU32(c.fixed + 16, 435);
   }));
-  writeMustFail(fail_dir, "corrupt_stream-vertex-cell-negative", raw(tet, [](RawContainer& c) {
-    c.raw[kVertex][0] = 1;  // zigzag 1 = -1
+  // The quantized vertex stream of version 3 (format-spec 9.2), read last.
+  writeMustFail(fail_dir, "corrupt_stream-vertex-stream-cut-short", raw(tet, [](RawContainer& c) { c.raw[kVertex].pop_back(); }));
+  writeMustFail(fail_dir, "corrupt_stream-vertex-stream-trailing-byte",
+                raw(tet, [](RawContainer& c) { c.raw[kVertex].push_back(0); }));
+  writeMustFail(fail_dir, "corrupt_stream-vertex-stream-first-byte-not-0", raw(tet, [](RawContainer& c) {
+    check(!c.raw[kVertex].empty() && c.raw[kVertex][0] == 0, "tetrahedron vertex stream does not start with 0");
+    c.raw[kVertex][0] = 1;
   }));
-  writeMustFail(fail_dir, "corrupt_stream-vertex-unread-bytes", raw(tet, [](RawContainer& c) { c.raw[kVertex].push_back(0); }));
+  writeMustFail(fail_dir, "corrupt_stream-vertex-stream-empty-with-vertices",
+                raw(tet, [](RawContainer& c) { c.raw[kVertex].clear(); }));
+  // The cells of a 14-bit stream read on a 1-bit grid (cells 0 and 1).
+  writeMustFail(fail_dir, "corrupt_stream-vertex-cell-outside-grid", header(tet, 6, {1}));
+  {
+    Bytes s;
+    check(searchByteChange(tet, kVertex, wfc::Error::kCorruptStream, "outside the grid", s),
+          "no single-byte change of the tetrahedron vertex stream puts a cell outside the grid");
+    writeMustFail(fail_dir, "corrupt_stream-vertex-cell-outside-grid-byte-changed", s);
+  }
   writeMustFail(fail_dir, "corrupt_stream-float-vertex-nan", raw(tet_lossless, [](RawContainer& c) {
     std::vector<uint8_t>& v = c.raw[kVertex];
     v[0] = 0, v[1] = 0, v[2] = 0xc0, v[3] = 0x7f;
   }));
   writeMustFail(fail_dir, "corrupt_stream-float-vertex-stream-size", raw(tet_lossless, [](RawContainer& c) { c.raw[kVertex].resize(47); }));
-  writeMustFail(fail_dir, "corrupt_stream-edge-out-of-range", raw(tet, [](RawContainer& c) {
-    // K4: vertex 0 lists 1, 2, 3 as gaps 0 0 0; a last gap of 1 names vertex 4.
-    check(c.raw[kEdge] == completeGraphEdges(4), "edge-out-of-range: tetrahedron edge stream is not K4");
-    c.raw[kEdge][3] = 1;
+  // Streams of another mesh in a consistent container: each stream is
+  // well formed, but not for this header and these other streams.
+  writeMustFail(fail_dir, "corrupt_stream-edge-stream-of-another-mesh",
+                raw(tet, [&](RawContainer& c) { c.raw[kEdge] = unpack(two_tet).raw[kEdge]; }));
+  writeMustFail(fail_dir, "corrupt_stream-vertex-stream-of-another-mesh",
+                raw(tet, [&](RawContainer& c) { c.raw[kVertex] = unpack(two_tet).raw[kVertex]; }));
+  writeMustFail(fail_dir, "corrupt_stream-float-vertex-stream-of-another-mesh",
+                raw(tet_lossless, [&](RawContainer& c) { c.raw[kVertex] = unpack(encodeOrDie(twoTetrahedra(), lossless)).raw[kVertex]; }));
+  writeMustFail(fail_dir, "corrupt_stream-quantized-vertex-stream-with-float-flag", raw(tet, [&](RawContainer& c) {
+    c.raw[kVertex] = unpack(tet_lossless).raw[kVertex];
   }));
-  writeMustFail(fail_dir, "corrupt_stream-edge-forward-degree-too-large", raw(tet, [](RawContainer& c) { c.raw[kEdge][0] = 4; }));
-  writeMustFail(fail_dir, "corrupt_stream-edge-count-below-stream", headerU32(tet, 16, 5));
-  writeMustFail(fail_dir, "corrupt_stream-edge-count-above-stream", headerU32(tet, 16, 7));
-  writeMustFail(fail_dir, "corrupt_stream-edge-stream-too-short-for-counts", headerU32(tet, 16, 1000));
-  writeMustFail(fail_dir, "corrupt_stream-edge-unread-bytes", raw(tet, [](RawContainer& c) { c.raw[kEdge].push_back(0); }));
-  writeMustFail(fail_dir, "limit_exceeded-candidates-complete-graph-30", raw(tet, [](RawContainer& c) {
-    // K30: 4060 3-cycles, above the default 4 x 435 + 1024.
-    c.raw[kVertex].assign(90, 0);
-    c.raw[kEdge] = completeGraphEdges(30);
-    putU32(c.fixed + 8, 30);
-    putU32(c.fixed + 16, 435);
+  {
+    // A frozen version 2 stream relabelled version 3: the version 2 edge
+    // and vertex bytes are not what the version 3 codecs read.
+    std::ifstream in(root / "must-decode" / "v2" / "tetrahedron-q14.wfc", std::ios::binary);
+    Bytes v2((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    check(v2.size() > 120 && v2[4] == 2, "must-decode/v2/tetrahedron-q14.wfc is missing");
+    if (v2.size() > 120) writeMustFail(fail_dir, "corrupt_stream-version-2-streams-labelled-version-3", header(v2, 4, {3}));
+  }
+  // Corrections (unchanged from version 2; candidates listed as version 2 does).
+  writeMustFail(fail_dir, "truncated-correction-varint", raw(tet, [](RawContainer& c) {
+    c.raw[kCorrection] = varints({1, 0, 0});
+    c.raw[kCorrection].push_back(0x80);  // the removed candidate's varint runs past the end
+    putU32(c.fixed + 20, 1);
   }));
   writeMustFail(fail_dir, "corrupt_stream-correction-count-mismatch", headerU32(tet, 20, 1));
   writeMustFail(fail_dir, "corrupt_stream-triangle-count-mismatch", headerU32(tet, 12, 5));
@@ -625,7 +984,7 @@ int main(int argc, char** argv) {
     putU32(c.fixed + 20, 2);
     putU32(c.fixed + 12, 6);
   }));
-  // Winding stream (version 2): twisted edges, then flipped components.
+  // Winding stream (as version 2): twisted edges, then flipped components.
   writeMustFail(fail_dir, "corrupt_stream-winding-twisted-edge-out-of-range",
                 raw(tet, [](RawContainer& c) { c.raw[kWinding] = varints({1, 6, 0}); }));
   writeMustFail(fail_dir, "corrupt_stream-winding-flipped-component-out-of-range",
@@ -640,10 +999,12 @@ int main(int argc, char** argv) {
                 raw(tet, [](RawContainer& c) { c.raw[kWinding] = varints({0, 1, 1}); }));
   writeMustFail(fail_dir, "corrupt_stream-winding-edge-contradicts", raw(mobius, [](RawContainer& c) {
     // A Moebius strip has no consistent orientation: without its twisted
-    // edge the joins around the strip contradict.
+    // edges the joins around the strip contradict.
     std::vector<uint8_t>& w = c.raw[kWinding];
-    check(w.size() >= 2 && w[0] == 1, "mobius winding stream: expected one twisted edge");
-    w.erase(w.begin() + 1);
+    check(w.size() >= 2 && w[0] >= 1 && w[0] < 0x80, "mobius winding stream: expected twisted edges");
+    // Drop every twisted edge (single-byte gaps for this small mesh), keep the flipped components.
+    const size_t twisted = w[0];
+    w.erase(w.begin() + 1, w.begin() + 1 + long(twisted));
     w[0] = 0;
     if (w == Bytes{0, 0}) w.clear();
   }));

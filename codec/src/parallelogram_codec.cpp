@@ -1,0 +1,325 @@
+#include "parallelogram_codec.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cstdlib>
+#include <limits>
+#include <string>
+
+#include "range_coder.h"
+
+namespace wfc {
+namespace {
+
+// Spec 9.2.2. A vertex takes at most kMaxParallelograms predictions; of the
+// faces on each owned face's opposite edge at most kMaxEdgeFaceScan are
+// looked at (a manifold edge has 2), so an edge shared by k faces costs O(k),
+// not O(k^2), and the whole predictor is O(V + E + T).
+constexpr uint32_t kMaxParallelograms = 16;
+constexpr uint32_t kMaxEdgeFaceScan = 8;
+constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+
+// Prediction rules (spec 9.2.2), also the first context component.
+enum Rule : int { kRuleParallelograms = 0, kRuleParallelogram = 1, kRuleMidpoint = 2, kRuleNeighbour = 3 };
+constexpr int kRuleCount = 4;
+
+using EdgeList = std::vector<std::pair<uint32_t, uint32_t>>;
+
+inline int64_t floorDiv(int64_t a, int64_t b) {  // b > 0
+  int64_t q = a / b;
+  if ((a % b) != 0 && a < 0) --q;
+  return q;
+}
+
+inline int bitLength(uint64_t v) {
+  int n = 0;
+  while (v != 0) {
+    ++n;
+    v >>= 1;
+  }
+  return n;
+}
+
+// Median of count (1..16) values, sorted in place; for an even count the
+// rounded-up mean of the two middle values (for 2: the rounded mean).
+// Measured on the corpus: the mean of 3 or more parallelograms is 2% worse
+// (creases and non-manifold fans give outliers).
+inline int64_t median(int64_t* p, uint32_t count) {
+  for (uint32_t i = 1; i < count; ++i)
+    for (uint32_t j = i; j > 0 && p[j - 1] > p[j]; --j) std::swap(p[j - 1], p[j]);
+  const uint32_t k = count / 2;
+  return count % 2 != 0 ? p[k] : floorDiv(p[k - 1] + p[k] + 1, 2);
+}
+
+// What the residual contexts need from a prediction (spec 9.2.3).
+struct Prediction {
+  Rule rule;
+  int64_t cell[3];
+  uint32_t ref[2];   // vertices whose residual sizes select the context (kNone: none)
+  int64_t scale[3];  // per axis, the size of the predicting shape (rules 0-2)
+};
+
+// The faces and edges in the flat arrays the predictor walks (spec 9.2.1).
+// A face is *usable* when its three vertices differ and its three edges are
+// in the edge list; its *owner* is its largest vertex, the one a decoder
+// reaches last.
+class Predictor {
+ public:
+  // Returns false when an id is out of range or edges are not (a < b),
+  // strictly ascending.
+  bool build(uint32_t n, const std::vector<uint32_t>& triangles, const EdgeList& edges) {
+    edges_ = &edges;
+    for (size_t i = 0; i < edges.size(); ++i) {
+      if (edges[i].first >= edges[i].second || edges[i].second >= n) return false;
+      if (i > 0 && edges[i - 1] >= edges[i]) return false;
+    }
+    if (triangles.size() % 3 != 0 || edges.size() >= kNone || triangles.size() >= kNone) return false;
+    for (uint32_t id : triangles)
+      if (id >= n) return false;
+
+    // Edges by their smaller endpoint (edges are sorted, so contiguous).
+    lower_offsets_.assign(size_t(n) + 1, 0);
+    for (const auto& e : edges) ++lower_offsets_[e.first + 1];
+    for (uint32_t v = 0; v < n; ++v) lower_offsets_[v + 1] += lower_offsets_[v];
+
+    // The BFS parent: the smallest neighbour below v. Edges ascend by their
+    // first endpoint, so the first edge (a, v) seen has the smallest a.
+    parent_.assign(n, kNone);
+    for (const auto& e : edges)
+      if (parent_[e.second] == kNone) parent_[e.second] = e.first;
+
+    // Two passes (count, fill) so that no per-face edge ids are kept.
+    const size_t face_count = triangles.size() / 3;
+    owned_offsets_.assign(size_t(n) + 1, 0);
+    edge_offsets_.assign(edges.size() + 1, 0);
+    uint32_t ids[3];
+    for (size_t f = 0; f < face_count; ++f) {
+      const uint32_t* t = &triangles[3 * f];
+      if (!faceEdges(t, ids)) continue;
+      ++owned_offsets_[std::max({t[0], t[1], t[2]}) + 1];
+      for (uint32_t id : ids) ++edge_offsets_[id + 1];
+    }
+    for (uint32_t v = 0; v < n; ++v) owned_offsets_[v + 1] += owned_offsets_[v];
+    for (size_t e = 0; e < edges.size(); ++e) edge_offsets_[e + 1] += edge_offsets_[e];
+    owned_edge_.resize(owned_offsets_[n]);
+    apex_.resize(edge_offsets_[edges.size()]);
+    std::vector<uint32_t> owned_fill(owned_offsets_.begin(), owned_offsets_.end() - 1);
+    std::vector<uint32_t> edge_fill(edge_offsets_.begin(), edge_offsets_.end() - 1);
+    for (size_t f = 0; f < face_count; ++f) {
+      const uint32_t* t = &triangles[3 * f];
+      if (!faceEdges(t, ids)) continue;
+      // ids[i] is the edge (t[i], t[i+1]); its apex is t[i+2].
+      for (int i = 0; i < 3; ++i) apex_[edge_fill[ids[i]]++] = t[(i + 2) % 3];
+      const int owner = t[0] > t[1] ? (t[0] > t[2] ? 0 : 2) : (t[1] > t[2] ? 1 : 2);
+      owned_edge_[owned_fill[t[owner]]++] = ids[(owner + 1) % 3];
+    }
+    return true;
+  }
+
+  // The prediction of vertex v from the cells of vertices < v (spec 9.2.2).
+  void predict(uint32_t v, const int32_t* cells, Prediction& out) const {
+    const EdgeList& edges = *edges_;
+    const uint32_t owned_begin = owned_offsets_[v], owned_end = owned_offsets_[v + 1];
+    int64_t candidates[3][kMaxParallelograms];
+    uint32_t count = 0;
+    for (uint32_t i = owned_begin; i < owned_end && count < kMaxParallelograms; ++i) {
+      const uint32_t e = owned_edge_[i];
+      const int32_t* a = cells + 3 * size_t(edges[e].first);
+      const int32_t* b = cells + 3 * size_t(edges[e].second);
+      const uint32_t scan_end = std::min(edge_offsets_[e + 1], edge_offsets_[e] + kMaxEdgeFaceScan);
+      for (uint32_t j = edge_offsets_[e]; j < scan_end && count < kMaxParallelograms; ++j) {
+        const uint32_t c_id = apex_[j];
+        if (c_id >= v) continue;
+        const int32_t* c = cells + 3 * size_t(c_id);
+        for (int d = 0; d < 3; ++d) {
+          if (count == 0) out.scale[d] = std::abs(int64_t(a[d]) - c[d]) + std::abs(int64_t(b[d]) - c[d]);
+          candidates[d][count] = int64_t(a[d]) + int64_t(b[d]) - int64_t(c[d]);
+        }
+        ++count;
+      }
+    }
+    if (count > 0) {
+      out.rule = count >= 2 ? kRuleParallelograms : kRuleParallelogram;
+      // A parallelogram can leave int32 (a + b - c); the clamp keeps |residual| < 2^32.
+      for (int d = 0; d < 3; ++d)
+        out.cell[d] = std::clamp<int64_t>(median(candidates[d], count), std::numeric_limits<int32_t>::min(),
+                                          std::numeric_limits<int32_t>::max());
+    } else if (owned_begin < owned_end) {
+      const auto& e = edges[owned_edge_[owned_begin]];
+      const int32_t* a = cells + 3 * size_t(e.first);
+      const int32_t* b = cells + 3 * size_t(e.second);
+      for (int d = 0; d < 3; ++d) {
+        out.cell[d] = floorDiv(int64_t(a[d]) + int64_t(b[d]), 2);
+        out.scale[d] = std::abs(int64_t(a[d]) - b[d]);
+      }
+      out.rule = kRuleMidpoint;
+    } else {
+      const uint32_t p = parent_[v] != kNone ? parent_[v] : (v > 0 ? v - 1 : kNone);
+      for (int d = 0; d < 3; ++d) out.cell[d] = p != kNone ? cells[3 * size_t(p) + d] : 0;
+      out.rule = kRuleNeighbour;
+      out.ref[0] = out.ref[1] = p;
+      return;
+    }
+    // Rules 0-2: the ends of the edge opposite v in v's first usable face.
+    const auto& e = edges[owned_edge_[owned_begin]];
+    out.ref[0] = e.first;
+    out.ref[1] = e.second;
+  }
+
+ private:
+  uint32_t findEdge(uint32_t a, uint32_t b) const {
+    if (a > b) std::swap(a, b);
+    const EdgeList& edges = *edges_;
+    const uint32_t end = lower_offsets_[a + 1];
+    uint32_t lo = lower_offsets_[a], hi = end;
+    // The first edge (a, >= b) is in [lo, hi]. Most vertices have a few edges
+    // up: a scan beats the mispredicted branches of a search.
+    while (hi - lo > 8) {
+      const uint32_t mid = lo + (hi - lo) / 2;
+      if (edges[mid].second < b)
+        lo = mid + 1;
+      else
+        hi = mid;
+    }
+    for (; lo < end; ++lo)
+      if (edges[lo].second >= b) return edges[lo].second == b ? lo : kNone;
+    return kNone;
+  }
+
+  bool faceEdges(const uint32_t* t, uint32_t ids[3]) const {
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return false;
+    for (int i = 0; i < 3; ++i)
+      if ((ids[i] = findEdge(t[i], t[(i + 1) % 3])) == kNone) return false;
+    return true;
+  }
+
+  const EdgeList* edges_ = nullptr;
+  std::vector<uint32_t> lower_offsets_;  // n + 1: edges with smaller endpoint v
+  std::vector<uint32_t> parent_;         // smallest neighbour below v, or kNone
+  std::vector<uint32_t> owned_offsets_;  // n + 1: usable faces owned by v
+  std::vector<uint32_t> owned_edge_;     // per owned face, ascending face index: the edge opposite the owner
+  std::vector<uint32_t> edge_offsets_;   // E + 1: usable faces of edge e
+  std::vector<uint32_t> apex_;           // per (edge, face), ascending face index: the face's third vertex
+};
+
+// Residual contexts (spec 9.2.3): rule x axis x size bucket, 72 in all. The
+// bucket estimates the residual's bit length from three sizes: the shape
+// that predicted (a parallelogram spanning s cells gives residuals ~ s/4),
+// the same axis's residuals at the two reference vertices, and this vertex's
+// residual on the previous axis. Measured on the corpus, ~1% fewer bits
+// than one context per rule and axis; more buckets cost more to learn than
+// they gain on the small meshes.
+constexpr int kBuckets = 6;
+
+struct ResidualModel {
+  BitModel zero;
+  BitModel sign;
+  GammaModel magnitude;
+};
+
+class Contexts {
+ public:
+  explicit Contexts(uint32_t n) : bits_(size_t(n) * 3, 0), models_(kRuleCount * 3 * kBuckets) {}
+
+  ResidualModel& model(const Prediction& p, int axis, const int current_bits[3]) const {
+    int neighbours = 0;
+    if (p.ref[0] != kNone)
+      neighbours = (bits_[3 * size_t(p.ref[0]) + axis] + bits_[3 * size_t(p.ref[1]) + axis] + 1) / 2;
+    int bucket = neighbours;
+    if (p.rule != kRuleNeighbour) {
+      const int previous = axis > 0 ? current_bits[axis - 1] : neighbours;
+      bucket = std::max(0, bitLength(uint64_t(p.scale[axis])) + neighbours + previous - 1) / 3;
+    }
+    bucket = std::min(bucket, kBuckets - 1);
+    return models_[(p.rule * 3 + axis) * kBuckets + bucket];
+  }
+  // Returns the residual's bit length.
+  int record(uint32_t v, int axis, uint64_t magnitude) {
+    return bits_[3 * size_t(v) + axis] = uint8_t(bitLength(magnitude));
+  }
+
+ private:
+  std::vector<uint8_t> bits_;  // per vertex and axis: bit length of |residual|
+  mutable std::vector<ResidualModel> models_;
+};
+
+}  // namespace
+
+void writePredictedCells(const std::vector<int32_t>& cells, const std::vector<uint32_t>& triangles,
+                         const EdgeList& edges, std::vector<uint8_t>& out) {
+  out.clear();
+  assert(cells.size() % 3 == 0 && cells.size() / 3 < kNone);
+  const uint32_t n = uint32_t(cells.size() / 3);
+  Predictor predictor;
+  const bool built = predictor.build(n, triangles, edges);
+  assert(built);
+  (void)built;
+  Contexts contexts(n);
+  RangeEncoder rc(out);
+  for (uint32_t v = 0; v < n; ++v) {
+    Prediction p;
+    predictor.predict(v, cells.data(), p);
+    int current_bits[3] = {0, 0, 0};
+    for (int d = 0; d < 3; ++d) {
+      ResidualModel& m = contexts.model(p, d, current_bits);
+      const int64_t r = int64_t(cells[3 * size_t(v) + d]) - p.cell[d];
+      const uint64_t magnitude = uint64_t(r < 0 ? -r : r);  // < 2^32: both sides are in int32
+      rc.bit(m.zero, r != 0);
+      if (r != 0) {
+        rc.bit(m.sign, r < 0);
+        encodeGamma(rc, m.magnitude, uint32_t(magnitude - 1));
+      }
+      current_bits[d] = contexts.record(v, d, magnitude);
+    }
+  }
+  rc.finish();
+}
+
+Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_count, const std::vector<uint32_t>& triangles,
+                          const EdgeList& edges, int64_t min_cell, int64_t max_cell, std::vector<int32_t>& cells) {
+  cells.clear();
+  if (min_cell < std::numeric_limits<int32_t>::min() || max_cell > std::numeric_limits<int32_t>::max() ||
+      vertex_count == kNone)
+    return Status::failure(Error::kInvalidArgument, "vertex stream: cell range outside int32");
+  Predictor predictor;
+  if (!predictor.build(vertex_count, triangles, edges))
+    return Status::failure(Error::kInvalidArgument,
+                           "vertex stream: faces or edges out of range, or edges not ascending pairs a < b");
+  Contexts contexts(vertex_count);
+  cells.resize(size_t(vertex_count) * 3);
+  RangeDecoder rc(data, size);
+  for (uint32_t v = 0; v < vertex_count; ++v) {
+    Prediction p;
+    predictor.predict(v, cells.data(), p);
+    int current_bits[3] = {0, 0, 0};
+    for (int d = 0; d < 3; ++d) {
+      ResidualModel& m = contexts.model(p, d, current_bits);
+      uint64_t magnitude = 0;
+      int64_t c = p.cell[d];
+      if (rc.bit(m.zero)) {
+        const bool negative = rc.bit(m.sign) != 0;
+        magnitude = uint64_t(decodeGamma(rc, m.magnitude)) + 1;  // <= 2^32 - 1: c stays far inside int64
+        c = negative ? c - int64_t(magnitude) : c + int64_t(magnitude);
+      }
+      if (c < min_cell || c > max_cell) {
+        cells.clear();
+        return Status::failure(Error::kCorruptStream, "vertex stream: cell " + std::to_string(c) + " of vertex " +
+                                                          std::to_string(v) + " axis " + std::to_string(d) +
+                                                          " outside the grid");
+      }
+      cells[3 * size_t(v) + d] = int32_t(c);
+      current_bits[d] = contexts.record(v, d, magnitude);
+    }
+    // A truncated stream decodes zeros from here on; its end is rejected below.
+    if (rc.overrun()) break;
+  }
+  if (!rc.finishedExactly()) {
+    cells.clear();
+    return Status::failure(Error::kCorruptStream, rc.overrun()
+                                                      ? "vertex stream: truncated (range coder read past the end)"
+                                                      : "vertex stream: bytes left after the last vertex, or a bad first byte");
+  }
+  return Status::success();
+}
+
+}  // namespace wfc

@@ -1,0 +1,335 @@
+// The version 3 quantized vertex stream (parallelogram_codec.h, format-spec
+// 9.2): round trips that must restore the exact cells on every mesh shape
+// the predictor has a rule for, and the strict decoder's rejections.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "parallelogram_codec.h"
+#include "quantization.h"
+#include "test_meshes.h"
+#include "vertex_codec.h"
+#include "wfc/wfc.h"
+
+namespace {
+
+using wfc::Error;
+using Edges = std::vector<std::pair<uint32_t, uint32_t>>;
+constexpr int64_t kInt32Min = std::numeric_limits<int32_t>::min();
+constexpr int64_t kInt32Max = std::numeric_limits<int32_t>::max();
+
+struct CellMesh {
+  std::vector<int32_t> cells;
+  std::vector<uint32_t> triangles;
+  Edges edges;
+  uint32_t vertexCount() const { return uint32_t(cells.size() / 3); }
+};
+
+// The edge graph of the faces (faces with a repeated vertex add their one
+// real edge) plus extra wire edges: sorted, unique, a < b.
+Edges edgeGraph(const std::vector<uint32_t>& triangles, const Edges& wires = {}) {
+  Edges edges = wires;
+  for (size_t f = 0; f < triangles.size(); f += 3)
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t a = triangles[f + k], b = triangles[f + (k + 1) % 3];
+      if (a != b) edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  for (auto& e : edges)
+    if (e.first > e.second) std::swap(e.first, e.second);
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
+// Renumbers the vertices breadth-first over the edge graph (like the stream's
+// traversal order), so that most vertices are predicted by parallelograms.
+CellMesh breadthFirst(const CellMesh& in) {
+  const uint32_t n = in.vertexCount();
+  std::vector<std::vector<uint32_t>> adjacency(n);
+  for (const auto& e : in.edges) {
+    adjacency[e.first].push_back(e.second);
+    adjacency[e.second].push_back(e.first);
+  }
+  std::vector<uint32_t> order, new_id(n, UINT32_MAX);
+  for (uint32_t seed = 0; seed < n; ++seed) {
+    if (new_id[seed] != UINT32_MAX) continue;
+    new_id[seed] = uint32_t(order.size());
+    order.push_back(seed);
+    for (size_t head = order.size() - 1; head < order.size(); ++head) {
+      std::vector<uint32_t> next = adjacency[order[head]];
+      std::sort(next.begin(), next.end());
+      for (uint32_t w : next)
+        if (new_id[w] == UINT32_MAX) {
+          new_id[w] = uint32_t(order.size());
+          order.push_back(w);
+        }
+    }
+  }
+  CellMesh out;
+  out.cells.resize(in.cells.size());
+  for (uint32_t v = 0; v < n; ++v)
+    for (int d = 0; d < 3; ++d) out.cells[3 * size_t(new_id[v]) + d] = in.cells[3 * size_t(v) + d];
+  for (uint32_t id : in.triangles) out.triangles.push_back(new_id[id]);
+  for (const auto& e : in.edges) out.edges.emplace_back(new_id[e.first], new_id[e.second]);
+  for (auto& e : out.edges)
+    if (e.first > e.second) std::swap(e.first, e.second);
+  std::sort(out.edges.begin(), out.edges.end());
+  return out;
+}
+
+CellMesh quantized(const wfc::Mesh& mesh, int bits = 14) {
+  wfc::EncodeOptions options;
+  options.quantization_bits = bits;
+  wfc::Grid grid;
+  EXPECT_TRUE(wfc::chooseGrid(mesh, options, grid).ok());
+  CellMesh out;
+  EXPECT_TRUE(wfc::quantizePositions(mesh.positions, grid, out.cells).ok());
+  out.triangles = mesh.triangles;
+  out.edges = edgeGraph(mesh.triangles);
+  return out;
+}
+
+// A bumpy height field over an n x n grid, cells offset by `origin`.
+CellMesh heightField(uint32_t n, int32_t origin, int32_t step) {
+  CellMesh out;
+  std::mt19937 rng(7);
+  for (uint32_t y = 0; y < n; ++y)
+    for (uint32_t x = 0; x < n; ++x) {
+      out.cells.push_back(origin + int32_t(x) * step);
+      out.cells.push_back(origin + int32_t(y) * step);
+      out.cells.push_back(origin + int32_t(rng() % 64) + int32_t(x * y % 17));
+    }
+  for (uint32_t y = 0; y + 1 < n; ++y)
+    for (uint32_t x = 0; x + 1 < n; ++x) {
+      const uint32_t a = y * n + x, b = a + 1, c = a + n, d = c + 1;
+      out.triangles.insert(out.triangles.end(), {a, b, d, a, d, c});
+    }
+  out.edges = edgeGraph(out.triangles);
+  return out;
+}
+
+std::vector<uint8_t> encode(const CellMesh& m) {
+  std::vector<uint8_t> bytes;
+  wfc::writePredictedCells(m.cells, m.triangles, m.edges, bytes);
+  return bytes;
+}
+
+// Decodes from an exact-size heap copy, so that ASan sees any overread.
+wfc::Status decode(const std::vector<uint8_t>& bytes, size_t size, const CellMesh& m, int64_t min_cell,
+                   int64_t max_cell, std::vector<int32_t>& cells) {
+  std::unique_ptr<uint8_t[]> copy(new uint8_t[std::max<size_t>(size, 1)]);
+  std::copy(bytes.begin(), bytes.begin() + size, copy.get());
+  return wfc::readPredictedCells(copy.get(), size, m.vertexCount(), m.triangles, m.edges, min_cell, max_cell, cells);
+}
+
+void expectRoundTrip(const CellMesh& m, int64_t min_cell = kInt32Min, int64_t max_cell = kInt32Max) {
+  const std::vector<uint8_t> bytes = encode(m);
+  std::vector<int32_t> cells;
+  const wfc::Status status = decode(bytes, bytes.size(), m, min_cell, max_cell, cells);
+  ASSERT_TRUE(status.ok()) << status.message;
+  EXPECT_EQ(cells, m.cells);
+}
+
+TEST(ParallelogramCodec, roundtripRestoresGridCells) {
+  expectRoundTrip(breadthFirst(heightField(40, 0, 100)), 0, 1 << 14);
+}
+
+TEST(ParallelogramCodec, roundtripRestoresSphereCellsInBreadthFirstOrder) {
+  expectRoundTrip(breadthFirst(quantized(wfc_test::icosphere(3))), 0, (1 << 14) - 1);
+}
+
+TEST(ParallelogramCodec, roundtripRestoresSphereCellsInInputOrder) {
+  expectRoundTrip(quantized(wfc_test::icosphere(3)), 0, (1 << 14) - 1);
+}
+
+TEST(ParallelogramCodec, predictionMakesSmoothMeshesSmallerThanDeltas) {
+  // A plane grid is made of exact parallelograms: almost every residual is 0.
+  CellMesh flat = breadthFirst(heightField(64, 0, 50));
+  for (size_t i = 2; i < flat.cells.size(); i += 3) flat.cells[i] = 1000;
+  const size_t bytes = encode(flat).size();
+  EXPECT_LT(bytes * 8, flat.vertexCount()) << "expected < 1 bit per vertex, got " << bytes << " bytes";
+  // A sphere: well under the zigzag-varint deltas of format version 2.
+  const CellMesh sphere = breadthFirst(quantized(wfc_test::icosphere(4)));
+  std::vector<uint8_t> deltas;
+  wfc::writeQuantizedVertices(sphere.cells, deltas);
+  EXPECT_LT(encode(sphere).size() * 2, deltas.size());
+}
+
+TEST(ParallelogramCodec, roundtripKeepsWireEdgesAndIsolatedVertices) {
+  CellMesh m = breadthFirst(heightField(8, 0, 100));
+  const uint32_t n = m.vertexCount();
+  // Wire vertices hanging off the grid, a wire path of its own, and
+  // isolated vertices (no edge at all).
+  for (int i = 0; i < 6; ++i) {
+    m.cells.insert(m.cells.end(), {900 + 13 * i, 5 * i, 70 - i});
+  }
+  m.edges = edgeGraph(m.triangles, {{0, n}, {n, n + 1}, {n + 2, n + 3}, {5, n + 3}});
+  expectRoundTrip(m, 0, 1 << 14);
+}
+
+TEST(ParallelogramCodec, roundtripWithDuplicateFacesAndRepeatedVertices) {
+  CellMesh m = breadthFirst(heightField(10, 0, 100));
+  const std::vector<uint32_t> extra = {m.triangles[0], m.triangles[1], m.triangles[2],   // duplicate
+                                       m.triangles[5], m.triangles[4], m.triangles[3],   // opposite winding
+                                       m.triangles[6], m.triangles[6], m.triangles[7],   // repeated vertex
+                                       9, 9, 9};
+  m.triangles.insert(m.triangles.end(), extra.begin(), extra.end());
+  m.edges = edgeGraph(m.triangles);
+  expectRoundTrip(m, 0, 1 << 14);
+}
+
+TEST(ParallelogramCodec, roundtripOfNonManifoldFanStaysLinear) {
+  // 5000 faces on one edge: every apex sees the whole fan; the scan cap keeps
+  // this linear (quadratic would be 2.5e7 steps per coordinate, still quick,
+  // so this pins the round trip through the capped scan, not the time).
+  CellMesh m;
+  m.cells = {0, 0, 0, 1000, 0, 0};
+  for (uint32_t i = 0; i < 5000; ++i) {
+    m.cells.insert(m.cells.end(), {int32_t(i % 1000), int32_t(100 + i % 7), int32_t(i)});
+    m.triangles.insert(m.triangles.end(), {0, 1, i + 2});
+  }
+  m.edges = edgeGraph(m.triangles);
+  expectRoundTrip(m, 0, 1 << 14);
+}
+
+TEST(ParallelogramCodec, roundtripNegativeCellsOfAnExplicitGrid) {
+  expectRoundTrip(breadthFirst(heightField(20, -5000, 37)), -6000, 6000);
+}
+
+TEST(ParallelogramCodec, roundtripExtremeCellsAtInt32Limits) {
+  // Parallelograms a + b - c reach 3 x 2^31 here; residuals reach 2^32 - 1.
+  CellMesh m = breadthFirst(heightField(12, 0, 1));
+  std::mt19937 rng(3);
+  for (auto& c : m.cells) {
+    const uint32_t pick = rng() % 4;
+    c = pick == 0 ? int32_t(kInt32Min) : pick == 1 ? int32_t(kInt32Max) : pick == 2 ? int32_t(kInt32Min + 1) : int32_t(rng());
+  }
+  expectRoundTrip(m, kInt32Min, kInt32Max);
+}
+
+TEST(ParallelogramCodec, roundtripSingleVertex) {
+  CellMesh m;
+  m.cells = {-7, 123456, kInt32Max};
+  expectRoundTrip(m);
+}
+
+TEST(ParallelogramCodec, roundtripZeroVertices) {
+  const CellMesh m;
+  const std::vector<uint8_t> bytes = encode(m);
+  std::vector<int32_t> cells = {1, 2, 3};
+  ASSERT_TRUE(decode(bytes, bytes.size(), m, 0, 0, cells).ok());
+  EXPECT_TRUE(cells.empty());
+}
+
+TEST(ParallelogramCodec, encodeIsDeterministic) {
+  const CellMesh m = breadthFirst(quantized(wfc_test::icosphere(3)));
+  EXPECT_EQ(encode(m), encode(m));
+}
+
+// A wheel: hub 0 and a rim of `spokes` vertices (integer positions, no libm
+// in a golden). The hub has more edges than the edge lookup scans linearly.
+CellMesh wheel(uint32_t spokes) {
+  CellMesh out;
+  out.cells = {500, 500, 40};
+  for (uint32_t i = 0; i < spokes; ++i) {
+    out.cells.insert(out.cells.end(), {int32_t(100 + i * 37 % 800), int32_t(100 + i * 53 % 800), int32_t(i % 3 * 11)});
+    out.triangles.insert(out.triangles.end(), {0, 1 + i, 1 + (i + 1) % spokes});
+  }
+  out.edges = edgeGraph(out.triangles);
+  return out;
+}
+
+TEST(ParallelogramCodec, encodeMatchesGoldenBytes) {
+  // Pins the stream format (spec 9.2): any change to a rule, a table, a
+  // context or a model must be a deliberate format change.
+  CellMesh m = breadthFirst(heightField(4, 10, 100));
+  m.cells.insert(m.cells.end(), {1, 2, 3});  // an isolated vertex
+  const CellMesh hub = wheel(20);
+  const uint32_t offset = m.vertexCount();
+  m.cells.insert(m.cells.end(), hub.cells.begin(), hub.cells.end());
+  for (uint32_t id : hub.triangles) m.triangles.push_back(offset + id);
+  m.edges = edgeGraph(m.triangles);
+  const std::vector<uint8_t> bytes = encode(m);
+  std::string hex;
+  for (uint8_t b : bytes) hex += "0123456789abcdef"[b >> 4], hex += "0123456789abcdef"[b & 15];
+  EXPECT_EQ(hex, "00b95ca7b37e91fcb5da2976a1dd7b7a0c1dcff6f57dbbc04289a3f73930bff01e7a19842e609e11f5f2171624e404c48a192b946fb36af712ec0241f5f0f30b1aaba36d6fe1e3fbfe14c923203884c7e2fcd1afc9ee8f215c5f381b9e081486fba36109d009e7eb6546cc1f061285e1043bb03a8f172f50f775d0796058c41ba97017ee39a3a5c7e15c920255b3e894fd716c3b71f0b724d828200000");
+}
+
+TEST(ParallelogramCodec, decodeRejectsEveryTruncation) {
+  const CellMesh m = breadthFirst(quantized(wfc_test::icosphere(2)));
+  const std::vector<uint8_t> bytes = encode(m);
+  for (size_t size = 0; size < bytes.size(); ++size) {
+    std::vector<int32_t> cells;
+    const wfc::Status status = decode(bytes, size, m, 0, (1 << 14) - 1, cells);
+    ASSERT_EQ(status.code, Error::kCorruptStream) << "prefix of " << size << " bytes";
+    EXPECT_EQ(status.message.rfind("vertex stream: ", 0), 0u) << status.message;
+    EXPECT_TRUE(cells.empty());
+  }
+}
+
+TEST(ParallelogramCodec, decodeRejectsTrailingByte) {
+  const CellMesh m = breadthFirst(quantized(wfc_test::icosphere(2)));
+  for (uint8_t extra : {0x00, 0x5a, 0xff}) {
+    std::vector<uint8_t> bytes = encode(m);
+    bytes.push_back(extra);
+    std::vector<int32_t> cells;
+    const wfc::Status status = decode(bytes, bytes.size(), m, 0, (1 << 14) - 1, cells);
+    EXPECT_EQ(status.code, Error::kCorruptStream) << int(extra);
+    EXPECT_TRUE(cells.empty());
+  }
+}
+
+TEST(ParallelogramCodec, decodeRejectsCellOutsideRange) {
+  const CellMesh m = breadthFirst(heightField(6, 0, 100));
+  const int32_t low = *std::min_element(m.cells.begin(), m.cells.end());
+  const int32_t high = *std::max_element(m.cells.begin(), m.cells.end());
+  const std::vector<uint8_t> bytes = encode(m);
+  std::vector<int32_t> cells;
+  ASSERT_TRUE(decode(bytes, bytes.size(), m, low, high, cells).ok());
+  const wfc::Status above = decode(bytes, bytes.size(), m, low, high - 1, cells);
+  EXPECT_EQ(above.code, Error::kCorruptStream);
+  EXPECT_NE(above.message.find("outside the grid"), std::string::npos) << above.message;
+  EXPECT_TRUE(cells.empty());
+  EXPECT_EQ(decode(bytes, bytes.size(), m, low + 1, high, cells).code, Error::kCorruptStream);
+}
+
+TEST(ParallelogramCodec, decodeRejectsFaceIndexOutOfRange) {
+  CellMesh m = breadthFirst(heightField(3, 0, 100));
+  const std::vector<uint8_t> bytes = encode(m);
+  m.triangles.push_back(0);
+  m.triangles.push_back(1);
+  m.triangles.push_back(m.vertexCount());
+  std::vector<int32_t> cells;
+  EXPECT_EQ(decode(bytes, bytes.size(), m, 0, 1 << 14, cells).code, Error::kInvalidArgument);
+}
+
+TEST(ParallelogramCodec, decodeOfArbitraryBytesFailsOrStaysInRange) {
+  const CellMesh m = breadthFirst(quantized(wfc_test::icosphere(1)));
+  std::mt19937 rng(11);
+  int accepted = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::vector<uint8_t> bytes(1 + rng() % 64);
+    for (auto& b : bytes) b = uint8_t(rng());
+    if (trial % 2 == 0) bytes[0] = 0;  // get past the first-byte check
+    std::vector<int32_t> cells;
+    const wfc::Status status = decode(bytes, bytes.size(), m, 0, 1023, cells);
+    if (!status.ok()) {
+      EXPECT_EQ(status.code, Error::kCorruptStream);
+      EXPECT_TRUE(cells.empty());
+      continue;
+    }
+    ++accepted;
+    ASSERT_EQ(cells.size(), m.cells.size());
+    for (int32_t c : cells) ASSERT_TRUE(c >= 0 && c <= 1023);
+  }
+  (void)accepted;
+}
+
+}  // namespace
