@@ -23,16 +23,22 @@ namespace {
 // Versions 1 and 2 code positions on their own (format-spec 9.1); version 3
 // predicts quantized cells over the decoded faces and edges (9.2), so its
 // vertex stream is read last.
-Status decodePositions(const Header& h, const RawStreams& raw, const std::vector<uint32_t>& triangles,
-                       const std::vector<std::pair<uint32_t, uint32_t>>& edges, std::vector<float>& positions) {
+// faces: the decoded face instances (version 3 only; their candidates carry the edge ids).
+struct DecodedFaces {
+  const std::vector<Candidate>* candidates = nullptr;
+  const std::vector<uint32_t>* instances = nullptr;
+  const std::vector<std::pair<uint32_t, uint32_t>>* edges = nullptr;
+};
+
+Status decodePositions(const Header& h, const RawStreams& raw, const DecodedFaces& faces, std::vector<float>& positions) {
   const std::vector<uint8_t>& s = raw[kVertexStream];
   if (h.flags & kFlagFloatPositions) return readFloatVertices(s.data(), s.size(), h.vertex_count, positions);
   // The default grid holds cells 0 .. 2^bits - 1; an explicit one any int32.
   int64_t min_cell = 0, max_cell = (int64_t(1) << h.quantization_bits) - 1;
   if (h.flags & kFlagExplicitGrid) min_cell = INT32_MIN, max_cell = INT32_MAX;
   std::vector<int32_t> cells;
-  Status st = h.version >= 3 ? readPredictedCells(s.data(), s.size(), h.vertex_count, triangles, edges, min_cell,
-                                                  max_cell, cells)
+  Status st = h.version >= 3 ? readPredictedCells(s.data(), s.size(), h.vertex_count, *faces.candidates,
+                                                  *faces.instances, *faces.edges, min_cell, max_cell, cells)
                              : readQuantizedVertices(s.data(), s.size(), h.vertex_count, min_cell, max_cell, cells);
   if (!st.ok()) return st;
   positions.resize(cells.size());
@@ -48,7 +54,7 @@ Status decodePositions(const Header& h, const RawStreams& raw, const std::vector
 Status decodeCanonical(const Header& h, const RawStreams& raw, const DecodeLimits& limits, Mesh& mesh) {
   Status st;
   if (h.version <= 2) {
-    st = decodePositions(h, raw, {}, {}, mesh.positions);
+    st = decodePositions(h, raw, DecodedFaces{}, mesh.positions);
     if (!st.ok()) return st;
   }
 
@@ -108,7 +114,8 @@ Status decodeCanonical(const Header& h, const RawStreams& raw, const DecodeLimit
   }
 
   canonicalFaces(model.candidates, instances, orientation, corrections, mesh.triangles);
-  if (h.version >= 3) return decodePositions(h, raw, mesh.triangles, model.edges, mesh.positions);
+  if (h.version >= 3)
+    return decodePositions(h, raw, DecodedFaces{&model.candidates, &instances, &model.edges}, mesh.positions);
   return Status::success();
 }
 

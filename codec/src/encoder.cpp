@@ -332,10 +332,8 @@ Status encode(const Mesh& mesh, const EncodeOptions& options, std::vector<uint8_
   if (options.lossless_positions) {
     writeFloatVertices(p.float_positions, raw[kVertexStream]);
   } else {
-    // Predicted over the faces the decoder will have rebuilt (format-spec 9.2).
-    std::vector<uint32_t> decoded_faces;
-    canonicalFaces(p.model.candidates, p.instances, p.orientation, p.corrections, decoded_faces);
-    writePredictedCells(p.cells, decoded_faces, p.model.edges, raw[kVertexStream]);
+    // Predicted over the faces the decoder will have rebuilt (format-spec 9.3).
+    writePredictedCells(p.cells, p.model.candidates, p.instances, p.model.edges, raw[kVertexStream]);
   }
   st = writeFrontEdges(h.vertex_count, p.model.edges, raw[kEdgeStream]);
   if (!st.ok()) return st;

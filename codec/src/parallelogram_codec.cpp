@@ -7,6 +7,7 @@
 #include <string>
 
 #include "range_coder.h"
+#include "triangle_enumeration.h"
 
 namespace wfc {
 namespace {
@@ -66,9 +67,8 @@ struct Prediction {
 class Predictor {
  public:
   // Returns false when an id is out of range or edges are not (a < b),
-  // strictly ascending.
+  // strictly ascending. Finds each face's edges by search.
   bool build(uint32_t n, const std::vector<uint32_t>& triangles, const EdgeList& edges) {
-    edges_ = &edges;
     for (size_t i = 0; i < edges.size(); ++i) {
       if (edges[i].first >= edges[i].second || edges[i].second >= n) return false;
       if (i > 0 && edges[i - 1] >= edges[i]) return false;
@@ -76,46 +76,70 @@ class Predictor {
     if (triangles.size() % 3 != 0 || edges.size() >= kNone || triangles.size() >= kNone) return false;
     for (uint32_t id : triangles)
       if (id >= n) return false;
-
+    edges_ = &edges;
     // Edges by their smaller endpoint (edges are sorted, so contiguous).
     lower_offsets_.assign(size_t(n) + 1, 0);
     for (const auto& e : edges) ++lower_offsets_[e.first + 1];
     for (uint32_t v = 0; v < n; ++v) lower_offsets_[v + 1] += lower_offsets_[v];
+    const size_t face_count = triangles.size() / 3;
+    buildTables(n, edges, [&](auto&& visit) {
+      uint32_t ids[3];
+      for (size_t f = 0; f < face_count; ++f) {
+        const uint32_t* t = &triangles[3 * f];
+        if (faceEdges(t, ids)) visit(t, ids);
+      }
+    });
+    return true;
+  }
 
+  // The same tables from the decoder's face instances, whose candidates
+  // carry their edge ids: the usable faces of the canonical list (5.2) are
+  // exactly the instances, in order (the explicit faces after them have a
+  // repeated vertex). Orientation does not matter to the tables.
+  void build(uint32_t n, const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
+             const EdgeList& edges) {
+    edges_ = &edges;
+    buildTables(n, edges, [&](auto&& visit) {
+      for (uint32_t c : instances) {
+        const Candidate& cand = candidates[c];
+        // Edges (v0,v1), (v1,v2), (v2,v0): e[0], e[1], e[2].
+        visit(cand.v, cand.e);
+      }
+    });
+  }
+
+ private:
+  // forEachFace(visit) calls visit(t, ids) for every usable face in list
+  // order, ids[i] the edge (t[i], t[i+1]); it is run twice (count, fill) so
+  // that no per-face edge ids are kept.
+  template <typename ForEachFace>
+  void buildTables(uint32_t n, const EdgeList& edges, ForEachFace forEachFace) {
     // The BFS parent: the smallest neighbour below v. Edges ascend by their
     // first endpoint, so the first edge (a, v) seen has the smallest a.
     parent_.assign(n, kNone);
     for (const auto& e : edges)
       if (parent_[e.second] == kNone) parent_[e.second] = e.first;
-
-    // Two passes (count, fill) so that no per-face edge ids are kept.
-    const size_t face_count = triangles.size() / 3;
     owned_offsets_.assign(size_t(n) + 1, 0);
     edge_offsets_.assign(edges.size() + 1, 0);
-    uint32_t ids[3];
-    for (size_t f = 0; f < face_count; ++f) {
-      const uint32_t* t = &triangles[3 * f];
-      if (!faceEdges(t, ids)) continue;
+    forEachFace([&](const uint32_t* t, const uint32_t* ids) {
       ++owned_offsets_[std::max({t[0], t[1], t[2]}) + 1];
-      for (uint32_t id : ids) ++edge_offsets_[id + 1];
-    }
+      for (int i = 0; i < 3; ++i) ++edge_offsets_[ids[i] + 1];
+    });
     for (uint32_t v = 0; v < n; ++v) owned_offsets_[v + 1] += owned_offsets_[v];
     for (size_t e = 0; e < edges.size(); ++e) edge_offsets_[e + 1] += edge_offsets_[e];
     owned_edge_.resize(owned_offsets_[n]);
     apex_.resize(edge_offsets_[edges.size()]);
     std::vector<uint32_t> owned_fill(owned_offsets_.begin(), owned_offsets_.end() - 1);
     std::vector<uint32_t> edge_fill(edge_offsets_.begin(), edge_offsets_.end() - 1);
-    for (size_t f = 0; f < face_count; ++f) {
-      const uint32_t* t = &triangles[3 * f];
-      if (!faceEdges(t, ids)) continue;
+    forEachFace([&](const uint32_t* t, const uint32_t* ids) {
       // ids[i] is the edge (t[i], t[i+1]); its apex is t[i+2].
       for (int i = 0; i < 3; ++i) apex_[edge_fill[ids[i]]++] = t[(i + 2) % 3];
       const int owner = t[0] > t[1] ? (t[0] > t[2] ? 0 : 2) : (t[1] > t[2] ? 1 : 2);
       owned_edge_[owned_fill[t[owner]]++] = ids[(owner + 1) % 3];
-    }
-    return true;
+    });
   }
 
+ public:
   // The prediction of vertex v from the cells of vertices < v (spec 9.2.2).
   void predict(uint32_t v, const int32_t* cells, Prediction& out) const {
     const EdgeList& edges = *edges_;
@@ -245,15 +269,11 @@ class Contexts {
 
 }  // namespace
 
-void writePredictedCells(const std::vector<int32_t>& cells, const std::vector<uint32_t>& triangles,
-                         const EdgeList& edges, std::vector<uint8_t>& out) {
+namespace {
+
+void writeWithPredictor(const Predictor& predictor, const std::vector<int32_t>& cells, std::vector<uint8_t>& out) {
   out.clear();
-  assert(cells.size() % 3 == 0 && cells.size() / 3 < kNone);
   const uint32_t n = uint32_t(cells.size() / 3);
-  Predictor predictor;
-  const bool built = predictor.build(n, triangles, edges);
-  assert(built);
-  (void)built;
   Contexts contexts(n);
   RangeEncoder rc(out);
   for (uint32_t v = 0; v < n; ++v) {
@@ -275,16 +295,8 @@ void writePredictedCells(const std::vector<int32_t>& cells, const std::vector<ui
   rc.finish();
 }
 
-Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_count, const std::vector<uint32_t>& triangles,
-                          const EdgeList& edges, int64_t min_cell, int64_t max_cell, std::vector<int32_t>& cells) {
-  cells.clear();
-  if (min_cell < std::numeric_limits<int32_t>::min() || max_cell > std::numeric_limits<int32_t>::max() ||
-      vertex_count == kNone)
-    return Status::failure(Error::kInvalidArgument, "vertex stream: cell range outside int32");
-  Predictor predictor;
-  if (!predictor.build(vertex_count, triangles, edges))
-    return Status::failure(Error::kInvalidArgument,
-                           "vertex stream: faces or edges out of range, or edges not ascending pairs a < b");
+Status readWithPredictor(const Predictor& predictor, const uint8_t* data, size_t size, uint32_t vertex_count,
+                         int64_t min_cell, int64_t max_cell, std::vector<int32_t>& cells) {
   Contexts contexts(vertex_count);
   cells.resize(size_t(vertex_count) * 3);
   RangeDecoder rc(data, size);
@@ -320,6 +332,55 @@ Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_coun
                                                       : "vertex stream: bytes left after the last vertex, or a bad first byte");
   }
   return Status::success();
+}
+
+Status checkCellRange(int64_t min_cell, int64_t max_cell, uint32_t vertex_count) {
+  if (min_cell < std::numeric_limits<int32_t>::min() || max_cell > std::numeric_limits<int32_t>::max() ||
+      vertex_count == kNone)
+    return Status::failure(Error::kInvalidArgument, "vertex stream: cell range outside int32");
+  return Status::success();
+}
+
+}  // namespace
+
+void writePredictedCells(const std::vector<int32_t>& cells, const std::vector<uint32_t>& triangles,
+                         const EdgeList& edges, std::vector<uint8_t>& out) {
+  assert(cells.size() % 3 == 0 && cells.size() / 3 < kNone);
+  Predictor predictor;
+  const bool built = predictor.build(uint32_t(cells.size() / 3), triangles, edges);
+  assert(built);
+  (void)built;
+  writeWithPredictor(predictor, cells, out);
+}
+
+void writePredictedCells(const std::vector<int32_t>& cells, const std::vector<Candidate>& candidates,
+                         const std::vector<uint32_t>& instances, const EdgeList& edges, std::vector<uint8_t>& out) {
+  Predictor predictor;
+  predictor.build(uint32_t(cells.size() / 3), candidates, instances, edges);
+  writeWithPredictor(predictor, cells, out);
+}
+
+Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_count, const std::vector<uint32_t>& triangles,
+                          const EdgeList& edges, int64_t min_cell, int64_t max_cell, std::vector<int32_t>& cells) {
+  cells.clear();
+  Status st = checkCellRange(min_cell, max_cell, vertex_count);
+  if (!st.ok()) return st;
+  Predictor predictor;
+  if (!predictor.build(vertex_count, triangles, edges))
+    return Status::failure(Error::kInvalidArgument,
+                           "vertex stream: faces or edges out of range, or edges not ascending pairs a < b");
+  return readWithPredictor(predictor, data, size, vertex_count, min_cell, max_cell, cells);
+}
+
+Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_count,
+                          const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
+                          const EdgeList& edges, int64_t min_cell, int64_t max_cell, std::vector<int32_t>& cells) {
+  cells.clear();
+  Status st = checkCellRange(min_cell, max_cell, vertex_count);
+  if (!st.ok()) return st;
+  Predictor predictor;
+  predictor.build(vertex_count, candidates, instances, edges);
+  return readWithPredictor(predictor, data, size, vertex_count, min_cell, max_cell, cells);
 }
 
 }  // namespace wfc

@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "triangle_enumeration.h"
 #include "wfc/wfc.h"
 
 namespace wfc {
@@ -34,6 +35,19 @@ void writePredictedCells(const std::vector<int32_t>& cells, const std::vector<ui
 // kCorruptStream. triangles and edges as for the writer, with ids <
 // vertex_count (else kInvalidArgument). On error, cells is left empty.
 Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_count, const std::vector<uint32_t>& triangles,
+                          const std::vector<std::pair<uint32_t, uint32_t>>& edges, int64_t min_cell, int64_t max_cell,
+                          std::vector<int32_t>& cells);
+
+// The same streams from the decoder's face instances (the candidates of
+// instances, in order: the faces of the canonical list that have three
+// distinct vertices, format-spec 5.2), whose edge ids the candidates carry:
+// no edge search. Encoder and decoder use these; the triangle forms above
+// are the reference the tests compare with.
+void writePredictedCells(const std::vector<int32_t>& cells, const std::vector<Candidate>& candidates,
+                         const std::vector<uint32_t>& instances, const std::vector<std::pair<uint32_t, uint32_t>>& edges,
+                         std::vector<uint8_t>& out);
+Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_count,
+                          const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
                           const std::vector<std::pair<uint32_t, uint32_t>>& edges, int64_t min_cell, int64_t max_cell,
                           std::vector<int32_t>& cells);
 
