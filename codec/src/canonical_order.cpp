@@ -35,16 +35,32 @@ std::vector<uint32_t> mortonVertexOrder(const std::vector<uint32_t>& keys) {
 }
 
 std::vector<std::pair<uint32_t, uint32_t>> faceEdges(const Mesh& mesh, const std::vector<uint32_t>& id_of_vertex) {
+  // Bucketed by the smaller end, then each (short) bucket sorted: linear
+  // where one sort of all 3F pairs was the encoder's largest cost.
+  const size_t n = id_of_vertex.size();
+  std::vector<uint32_t> start(n + 1, 0);
+  auto forEachEdge = [&](auto&& visit) {
+    for (size_t k = 0; k < mesh.triangleCount(); ++k) {
+      const uint32_t t[3] = {id_of_vertex[mesh.triangles[3 * k]], id_of_vertex[mesh.triangles[3 * k + 1]],
+                             id_of_vertex[mesh.triangles[3 * k + 2]]};
+      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+      for (int j = 0; j < 3; ++j) visit(std::min(t[j], t[(j + 1) % 3]), std::max(t[j], t[(j + 1) % 3]));
+    }
+  };
+  forEachEdge([&](uint32_t a, uint32_t) { ++start[a + 1]; });
+  for (size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+  std::vector<uint32_t> upper(start[n]);
+  std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+  forEachEdge([&](uint32_t a, uint32_t b) { upper[fill[a]++] = b; });
   std::vector<std::pair<uint32_t, uint32_t>> edges;
-  edges.reserve(mesh.triangles.size());
-  for (size_t k = 0; k < mesh.triangleCount(); ++k) {
-    const uint32_t t[3] = {id_of_vertex[mesh.triangles[3 * k]], id_of_vertex[mesh.triangles[3 * k + 1]],
-                           id_of_vertex[mesh.triangles[3 * k + 2]]};
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
-    for (int j = 0; j < 3; ++j) edges.emplace_back(std::min(t[j], t[(j + 1) % 3]), std::max(t[j], t[(j + 1) % 3]));
+  edges.reserve(upper.size() / 2 + 1);
+  for (size_t a = 0; a < n; ++a) {
+    uint32_t* first = upper.data() + start[a];
+    uint32_t* last = upper.data() + start[a + 1];
+    std::sort(first, last);
+    for (uint32_t* p = first; p != last; ++p)
+      if (p == first || *p != p[-1]) edges.emplace_back(uint32_t(a), *p);
   }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   return edges;
 }
 

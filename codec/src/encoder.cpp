@@ -185,12 +185,28 @@ Status prepare(const Mesh& mesh, const EncodeOptions& options, Prepared& p) {
 
   // Match each proper face to its candidate; count faces per candidate and
   // per orientation (0 when the corners are an even permutation of v0<v1<v2).
-  // Candidates come in listing order; look faces up through a sorted index.
-  std::vector<uint32_t> by_vertices(cands.size());
-  for (uint32_t c = 0; c < uint32_t(cands.size()); ++c) by_vertices[c] = c;
-  std::sort(by_vertices.begin(), by_vertices.end(), [&](uint32_t a, uint32_t b) {
-    return std::lexicographical_compare(cands[a].v, cands[a].v + 3, cands[b].v, cands[b].v + 3);
-  });
+  // Candidates come in listing order; a face finds its candidate through
+  // its first edge {v0, v1} (edges bucketed by v0), then v2 among the
+  // candidates on that edge (sorted by v2): no sort of all candidates.
+  const auto& edges = p.model.edges;
+  std::vector<uint32_t> edges_from(size_t(n) + 1, 0);
+  for (const auto& e : edges) ++edges_from[e.first + 1];
+  for (uint32_t v = 0; v < n; ++v) edges_from[v + 1] += edges_from[v];
+  auto edgeId = [&](uint32_t a, uint32_t b) {
+    auto first = edges.begin() + edges_from[a], last = edges.begin() + edges_from[a + 1];
+    return uint32_t(std::lower_bound(first, last, std::make_pair(a, b)) - edges.begin());
+  };
+  std::vector<uint32_t> on_first_edge(edges.size() + 1, 0), by_first_edge(cands.size());
+  for (const Candidate& c : cands) ++on_first_edge[c.e[0] + 1];
+  for (size_t e = 0; e < edges.size(); ++e) on_first_edge[e + 1] += on_first_edge[e];
+  {
+    std::vector<uint32_t> fill(on_first_edge.begin(), on_first_edge.end() - 1);
+    for (uint32_t c = 0; c < uint32_t(cands.size()); ++c) by_first_edge[fill[cands[c].e[0]]++] = c;
+  }
+  auto byThird = [&](uint32_t a, uint32_t b) { return cands[a].v[2] < cands[b].v[2]; };
+  for (size_t e = 0; e < edges.size(); ++e)
+    if (on_first_edge[e + 1] - on_first_edge[e] > 1)
+      std::sort(by_first_edge.begin() + on_first_edge[e], by_first_edge.begin() + on_first_edge[e + 1], byThird);
   std::vector<uint32_t> want(cands.size(), 0), want_flipped(cands.size(), 0);
   p.candidate_of_face.assign(f, UINT32_MAX);
   std::vector<uint8_t> face_orientation(f, 0);
@@ -199,9 +215,9 @@ Status prepare(const Mesh& mesh, const EncodeOptions& options, Prepared& p) {
     if (hasRepeatedVertex(t)) continue;
     CornerTriple s = t;
     std::sort(s.begin(), s.end());
-    auto it = std::lower_bound(by_vertices.begin(), by_vertices.end(), s, [&](uint32_t c, const CornerTriple& key) {
-      return std::lexicographical_compare(cands[c].v, cands[c].v + 3, key.begin(), key.end());
-    });
+    const uint32_t e = edgeId(s[0], s[1]);
+    auto it = std::lower_bound(by_first_edge.begin() + on_first_edge[e], by_first_edge.begin() + on_first_edge[e + 1],
+                               s[2], [&](uint32_t c, uint32_t third) { return cands[c].v[2] < third; });
     uint32_t c = *it;  // every proper face is a 3-cycle of its own edges
     p.candidate_of_face[k] = c;
     int inversions = (t[0] > t[1]) + (t[0] > t[2]) + (t[1] > t[2]);
