@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "parallelogram_codec.h"
+#include "range_coder.h"
 #include "quantization.h"
 #include "test_meshes.h"
 #include "vertex_codec.h"
@@ -259,7 +260,37 @@ TEST(ParallelogramCodec, encodeMatchesGoldenBytes) {
   const std::vector<uint8_t> bytes = encode(m);
   std::string hex;
   for (uint8_t b : bytes) hex += "0123456789abcdef"[b >> 4], hex += "0123456789abcdef"[b & 15];
-  EXPECT_EQ(hex, "00b95ca7b37e91fcb5da2976a1dd7b7a0c1dcff6f57dbbc04289a3f73930bff01e7a19842e609e11f5f2171624e404c48a192b946fb36af712ec0241f5f0f30b1aaba36d6fe1e3fbfe14c923203884c7e2fcd1afc9ee8f215c5f381b9e081486fba36109d009e7eb6546cc1f061285e1043bb03a8f172f50f775d0796058c41ba97017ee39a3a5c7e15c920255b3e894fd716c3b71f0b724d828200000");
+  EXPECT_EQ(hex, "005cae4fd9bf48fe5aed14bb51827b651cd20857230923d61944f9269c985ff35f4e576f2420af2061f82de61234725e58f9358473db5ee237752c3721404f598d3fb0f955e7f1c97ec263aa223625cc51184a3233a962a397e991f64da99624bdd64f6d74de7bc57e59cddc9884bd92a7abfd7c53d905d1868ecb0081be0425f5b8895e272ec1610bf3a28898e5b2dfb49a1a5210bae1926033b80000");
+}
+
+// The stream's first decision (spec 9.3.4): snapping on or off.
+bool snappingOn(const std::vector<uint8_t>& bytes) {
+  wfc::RangeDecoder rc(bytes.data(), bytes.size());
+  wfc::BitModel first;
+  return rc.bit(first) == 1;
+}
+
+TEST(ParallelogramCodec, axisAlignedMeshSnapsToNeighbourCoordinates) {
+  // A stepped plate like a CAD part: grid lines at irregular spacing, so
+  // parallelograms miss, but every coordinate repeats a neighbour's.
+  CellMesh m = heightField(30, 0, 1);
+  std::mt19937 rng(3);
+  std::vector<int32_t> lines(30);
+  for (int32_t i = 1; i < 30; ++i) lines[i] = lines[i - 1] + 1 + int32_t(rng() % 200);
+  for (uint32_t v = 0; v < m.vertexCount(); ++v) {
+    m.cells[3 * v] = lines[m.cells[3 * v]];
+    m.cells[3 * v + 1] = lines[m.cells[3 * v + 1]];
+    m.cells[3 * v + 2] = (m.cells[3 * v] / 600) * 50;
+  }
+  m = breadthFirst(m);
+  const std::vector<uint8_t> bytes = encode(m);
+  EXPECT_TRUE(snappingOn(bytes));
+  expectRoundTrip(m, 0, 1 << 14);
+  // A scanned-like surface (no symmetry, no shared coordinates) gains
+  // nothing from snapping: it stays off.
+  CellMesh sphere = quantized(wfc_test::icosphere(3));
+  for (int32_t& c : sphere.cells) c += int32_t(rng() % 64);
+  EXPECT_FALSE(snappingOn(encode(breadthFirst(sphere))));
 }
 
 TEST(ParallelogramCodec, decodeRejectsEveryTruncation) {

@@ -19,6 +19,11 @@ namespace {
 constexpr uint32_t kMaxParallelograms = 16;
 constexpr uint32_t kMaxEdgeFaceScan = 8;
 constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+// Spec 9.3.4: a coordinate the prediction misses may equal the same axis of
+// an earlier neighbour (CAD meshes: axis-aligned edges everywhere). At most
+// kSnapScan neighbours are looked at, kMaxSnapValues values offered.
+constexpr uint32_t kSnapScan = 16;
+constexpr uint32_t kMaxSnapValues = 8;
 
 // Prediction rules (spec 9.2.2), also the first context component.
 enum Rule : int { kRuleParallelograms = 0, kRuleParallelogram = 1, kRuleMidpoint = 2, kRuleNeighbour = 3 };
@@ -119,6 +124,15 @@ class Predictor {
     parent_.assign(n, kNone);
     for (const auto& e : edges)
       if (parent_[e.second] == kNone) parent_[e.second] = e.first;
+    // Earlier neighbours per vertex, descending (spec 9.3.4, the snap values).
+    earlier_offsets_.assign(size_t(n) + 1, 0);
+    for (const auto& e : edges) ++earlier_offsets_[e.second + 1];
+    for (uint32_t v = 0; v < n; ++v) earlier_offsets_[v + 1] += earlier_offsets_[v];
+    earlier_.resize(edges.size());
+    {
+      std::vector<uint32_t> fill(earlier_offsets_.begin() + 1, earlier_offsets_.end());
+      for (const auto& e : edges) earlier_[--fill[e.second]] = e.first;  // edges ascend: filled from the top down
+    }
     owned_offsets_.assign(size_t(n) + 1, 0);
     edge_offsets_.assign(edges.size() + 1, 0);
     forEachFace([&](const uint32_t* t, const uint32_t* ids) {
@@ -140,6 +154,22 @@ class Predictor {
   }
 
  public:
+  // The distinct values of axis d among the first kSnapScan earlier
+  // neighbours of v (descending index) other than prediction, at most
+  // kMaxSnapValues, in that order (spec 9.3.4). Returns how many.
+  uint32_t snapValues(uint32_t v, int d, int64_t prediction, const int32_t* cells, int32_t* out) const {
+    uint32_t count = 0;
+    const uint32_t end = std::min(earlier_offsets_[v + 1], earlier_offsets_[v] + kSnapScan);
+    for (uint32_t k = earlier_offsets_[v]; k < end && count < kMaxSnapValues; ++k) {
+      const int32_t value = cells[3 * size_t(earlier_[k]) + d];
+      if (value == prediction) continue;
+      bool seen = false;
+      for (uint32_t j = 0; j < count; ++j) seen |= out[j] == value;
+      if (!seen) out[count++] = value;
+    }
+    return count;
+  }
+
   // The prediction of vertex v from the cells of vertices < v (spec 9.2.2).
   void predict(uint32_t v, const int32_t* cells, Prediction& out) const {
     const EdgeList& edges = *edges_;
@@ -220,6 +250,8 @@ class Predictor {
   const EdgeList* edges_ = nullptr;
   std::vector<uint32_t> lower_offsets_;  // n + 1: edges with smaller endpoint v
   std::vector<uint32_t> parent_;         // smallest neighbour below v, or kNone
+  std::vector<uint32_t> earlier_offsets_;  // n + 1
+  std::vector<uint32_t> earlier_;          // per vertex its neighbours below it, descending
   std::vector<uint32_t> owned_offsets_;  // n + 1: usable faces owned by v
   std::vector<uint32_t> owned_edge_;     // per owned face, ascending face index: the edge opposite the owner
   std::vector<uint32_t> edge_offsets_;   // E + 1: usable faces of edge e
@@ -239,6 +271,13 @@ struct ResidualModel {
   BitModel zero;
   BitModel sign;
   GammaModel magnitude;
+};
+
+// The snap decision (spec 9.3.4): [rule][axis][an earlier axis of this
+// vertex snapped], and the value's rank.
+struct SnapModels {
+  BitModel snap[kRuleCount][3][2];
+  BitModel rank[4];
 };
 
 class Contexts {
@@ -271,23 +310,39 @@ class Contexts {
 
 namespace {
 
-void writeWithPredictor(const Predictor& predictor, const std::vector<int32_t>& cells, std::vector<uint8_t>& out) {
+void writeWithPredictor(const Predictor& predictor, const std::vector<int32_t>& cells, bool snapping,
+                        std::vector<uint8_t>& out) {
   out.clear();
   const uint32_t n = uint32_t(cells.size() / 3);
   Contexts contexts(n);
+  SnapModels snap;
   RangeEncoder rc(out);
+  BitModel snapping_model;
+  rc.bit(snapping_model, snapping);
   for (uint32_t v = 0; v < n; ++v) {
     Prediction p;
     predictor.predict(v, cells.data(), p);
     int current_bits[3] = {0, 0, 0};
+    int snapped = 0;
     for (int d = 0; d < 3; ++d) {
       ResidualModel& m = contexts.model(p, d, current_bits);
       const int64_t r = int64_t(cells[3 * size_t(v) + d]) - p.cell[d];
       const uint64_t magnitude = uint64_t(r < 0 ? -r : r);  // < 2^32: both sides are in int32
       rc.bit(m.zero, r != 0);
       if (r != 0) {
-        rc.bit(m.sign, r < 0);
-        encodeGamma(rc, m.magnitude, uint32_t(magnitude - 1));
+        int32_t values[kMaxSnapValues];
+        const uint32_t count = snapping ? predictor.snapValues(v, d, p.cell[d], cells.data(), values) : 0;
+        uint32_t rank = 0;
+        while (rank < count && values[rank] != cells[3 * size_t(v) + d]) ++rank;
+        if (count > 0) rc.bit(snap.snap[p.rule][d][snapped], rank < count);
+        if (rank < count) {
+          for (uint32_t i = 0; i < rank; ++i) rc.bit(snap.rank[std::min<uint32_t>(i, 3)], 1);
+          if (rank + 1 < count) rc.bit(snap.rank[std::min<uint32_t>(rank, 3)], 0);
+          snapped = 1;
+        } else {
+          rc.bit(m.sign, r < 0);
+          encodeGamma(rc, m.magnitude, uint32_t(magnitude - 1));
+        }
       }
       current_bits[d] = contexts.record(v, d, magnitude);
     }
@@ -295,23 +350,47 @@ void writeWithPredictor(const Predictor& predictor, const std::vector<int32_t>& 
   rc.finish();
 }
 
+// The stream's first decision says whether snapping is on (spec 9.3.4):
+// the encoder writes both and keeps the smaller, so meshes without
+// axis-aligned structure pay one bit, not a snap flag per coordinate.
+void writeSmaller(const Predictor& predictor, const std::vector<int32_t>& cells, std::vector<uint8_t>& out) {
+  std::vector<uint8_t> snapped;
+  writeWithPredictor(predictor, cells, false, out);
+  writeWithPredictor(predictor, cells, true, snapped);
+  if (snapped.size() < out.size()) out.swap(snapped);
+}
+
 Status readWithPredictor(const Predictor& predictor, const uint8_t* data, size_t size, uint32_t vertex_count,
                          int64_t min_cell, int64_t max_cell, std::vector<int32_t>& cells) {
   Contexts contexts(vertex_count);
+  SnapModels snap;
   cells.resize(size_t(vertex_count) * 3);
   RangeDecoder rc(data, size);
+  BitModel snapping_model;
+  const bool snapping = rc.bit(snapping_model) != 0;
   for (uint32_t v = 0; v < vertex_count; ++v) {
     Prediction p;
     predictor.predict(v, cells.data(), p);
     int current_bits[3] = {0, 0, 0};
+    int snapped = 0;
     for (int d = 0; d < 3; ++d) {
       ResidualModel& m = contexts.model(p, d, current_bits);
       uint64_t magnitude = 0;
       int64_t c = p.cell[d];
       if (rc.bit(m.zero)) {
-        const bool negative = rc.bit(m.sign) != 0;
-        magnitude = uint64_t(decodeGamma(rc, m.magnitude)) + 1;  // <= 2^32 - 1: c stays far inside int64
-        c = negative ? c - int64_t(magnitude) : c + int64_t(magnitude);
+        int32_t values[kMaxSnapValues];
+        const uint32_t count = snapping ? predictor.snapValues(v, d, p.cell[d], cells.data(), values) : 0;
+        if (count > 0 && rc.bit(snap.snap[p.rule][d][snapped])) {
+          uint32_t rank = 0;
+          while (rank + 1 < count && rc.bit(snap.rank[std::min<uint32_t>(rank, 3)])) ++rank;
+          c = values[rank];
+          magnitude = uint64_t(c < p.cell[d] ? p.cell[d] - c : c - p.cell[d]);
+          snapped = 1;
+        } else {
+          const bool negative = rc.bit(m.sign) != 0;
+          magnitude = uint64_t(decodeGamma(rc, m.magnitude)) + 1;  // <= 2^32 - 1: c stays far inside int64
+          c = negative ? c - int64_t(magnitude) : c + int64_t(magnitude);
+        }
       }
       if (c < min_cell || c > max_cell) {
         cells.clear();
@@ -350,14 +429,14 @@ void writePredictedCells(const std::vector<int32_t>& cells, const std::vector<ui
   const bool built = predictor.build(uint32_t(cells.size() / 3), triangles, edges);
   assert(built);
   (void)built;
-  writeWithPredictor(predictor, cells, out);
+  writeSmaller(predictor, cells, out);
 }
 
 void writePredictedCells(const std::vector<int32_t>& cells, const std::vector<Candidate>& candidates,
                          const std::vector<uint32_t>& instances, const EdgeList& edges, std::vector<uint8_t>& out) {
   Predictor predictor;
   predictor.build(uint32_t(cells.size() / 3), candidates, instances, edges);
-  writeWithPredictor(predictor, cells, out);
+  writeSmaller(predictor, cells, out);
 }
 
 Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_count, const std::vector<uint32_t>& triangles,
