@@ -260,7 +260,7 @@ TEST(ParallelogramCodec, encodeMatchesGoldenBytes) {
   const std::vector<uint8_t> bytes = encode(m);
   std::string hex;
   for (uint8_t b : bytes) hex += "0123456789abcdef"[b >> 4], hex += "0123456789abcdef"[b & 15];
-  EXPECT_EQ(hex, "005cae4fd9bf48fe5aed14bb51827b651cd20857230923d61944f9269c985ff35f4e576f2420af2061f82de61234725e58f9358473db5ee237752c3721404f598d3fb0f955e7f1c97ec263aa223625cc51184a3233a962a397e991f64da99624bdd64f6d74de7bc57e59cddc9884bd92a7abfd7c53d905d1868ecb0081be0425f5b8895e272ec1610bf3a28898e5b2dfb49a1a5210bae1926033b80000");
+  EXPECT_EQ(hex, "005cae4fd9bf48fe5aed14bb497287fef9a0ef6928cfb82075507558b4c472d468fd1d482c934a3f9a75174d6c2b2da05beded0b1c328b8b2fac3f421982d7bfd429ea79d9288b1d617edb9002a6ef8cc3dc3381b541728094daaaa19f790baba19d860e2880db8484e03d2445dcb1cdf9769fcb272f4e0b922151656ca321520820ed5de4fc3ce3393b2a0516ae1040ab3821d22efb451e4d97a80000");
 }
 
 // The stream's first decision (spec 9.3.4): snapping on or off.
