@@ -187,7 +187,9 @@ class DamagedEdgeStream : public ::testing::Test {
   wfc::Error decodeError(const std::vector<uint8_t>& b, uint32_t edge_count) {
     EdgeList out;
     wfc::Status st = wfc::readFrontEdges(b.data(), b.size(), n, edge_count, out);
-    if (!st.ok()) EXPECT_TRUE(out.empty());
+    if (!st.ok()) {
+      EXPECT_TRUE(out.empty());
+    }
     return st.code;
   }
   uint32_t n = 0;
@@ -228,7 +230,9 @@ TEST_F(DamagedEdgeStream, flippedBitsGiveAnErrorOrAValidGraph) {
     for (size_t e = 0; e < out.size(); ++e) {
       ASSERT_LT(out[e].first, out[e].second);
       ASSERT_LT(out[e].second, n);
-      if (e > 0) ASSERT_LT(out[e - 1], out[e]);
+      if (e > 0) {
+        ASSERT_LT(out[e - 1], out[e]);
+      }
     }
   }
 }

@@ -27,6 +27,9 @@ int zstdLevelOf(int level) {
   return kZstdLevels[level];
 }
 
+// From this --level on the vertex stream is also tried with snapping (9.3.4).
+constexpr int kSnappingLevel = 5;
+
 Status validateMesh(const Mesh& mesh) {
   if (mesh.positions.size() % 3 != 0)
     return Status::failure(Error::kInvalidMesh, "positions size is not a multiple of 3");
@@ -349,7 +352,8 @@ Status encode(const Mesh& mesh, const EncodeOptions& options, std::vector<uint8_
     writeFloatVertices(p.float_positions, raw[kVertexStream]);
   } else {
     // Predicted over the faces the decoder will have rebuilt (format-spec 9.3).
-    writePredictedCells(p.cells, p.model.candidates, p.instances, p.model.edges, raw[kVertexStream]);
+    const bool try_snapping = options.level >= kSnappingLevel;
+    writePredictedCells(p.cells, p.model.candidates, p.instances, p.model.edges, try_snapping, raw[kVertexStream]);
   }
   st = writeFrontEdges(h.vertex_count, p.model.edges, raw[kEdgeStream]);
   if (!st.ok()) return st;

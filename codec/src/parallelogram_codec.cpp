@@ -353,9 +353,11 @@ void writeWithPredictor(const Predictor& predictor, const std::vector<int32_t>& 
 // The stream's first decision says whether snapping is on (spec 9.3.4):
 // the encoder writes both and keeps the smaller, so meshes without
 // axis-aligned structure pay one bit, not a snap flag per coordinate.
-void writeSmaller(const Predictor& predictor, const std::vector<int32_t>& cells, std::vector<uint8_t>& out) {
+void writeSmaller(const Predictor& predictor, const std::vector<int32_t>& cells, std::vector<uint8_t>& out,
+                  bool try_snapping = true) {
   std::vector<uint8_t> snapped;
   writeWithPredictor(predictor, cells, false, out);
+  if (!try_snapping) return;
   writeWithPredictor(predictor, cells, true, snapped);
   if (snapped.size() < out.size()) out.swap(snapped);
 }
@@ -433,10 +435,11 @@ void writePredictedCells(const std::vector<int32_t>& cells, const std::vector<ui
 }
 
 void writePredictedCells(const std::vector<int32_t>& cells, const std::vector<Candidate>& candidates,
-                         const std::vector<uint32_t>& instances, const EdgeList& edges, std::vector<uint8_t>& out) {
+                         const std::vector<uint32_t>& instances, const EdgeList& edges, bool try_snapping,
+                         std::vector<uint8_t>& out) {
   Predictor predictor;
   predictor.build(uint32_t(cells.size() / 3), candidates, instances, edges);
-  writeSmaller(predictor, cells, out);
+  writeSmaller(predictor, cells, out, try_snapping);
 }
 
 Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_count, const std::vector<uint32_t>& triangles,

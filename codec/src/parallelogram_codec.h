@@ -43,9 +43,11 @@ Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_coun
 // distinct vertices, format-spec 5.2), whose edge ids the candidates carry:
 // no edge search. Encoder and decoder use these; the triangle forms above
 // are the reference the tests compare with.
+// try_snapping: also write the stream with snapping on and keep the
+// smaller (the triangle form always tries both).
 void writePredictedCells(const std::vector<int32_t>& cells, const std::vector<Candidate>& candidates,
                          const std::vector<uint32_t>& instances, const std::vector<std::pair<uint32_t, uint32_t>>& edges,
-                         std::vector<uint8_t>& out);
+                         bool try_snapping, std::vector<uint8_t>& out);
 Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_count,
                           const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
                           const std::vector<std::pair<uint32_t, uint32_t>>& edges, int64_t min_cell, int64_t max_cell,

@@ -77,7 +77,10 @@ struct EncodeOptions {
   bool explicit_grid = false;
   float grid_origin[3] = {0.0f, 0.0f, 0.0f};
   double grid_step = 0.0;
-  // Compression effort, 0 (fastest) to 10 (smallest), like Draco's -cl.
+  // Compression effort, 0 (fastest) to 10 (smallest), like Draco's -cl:
+  // the zstd level of the byte streams, and from level 5 on the vertex
+  // stream is also tried with coordinate snapping (format-spec 9.3.4),
+  // which shrinks CAD meshes and costs a second vertex pass.
   int level = 7;
   // Preserve vertex order, face order and the first corner of each face.
   bool keep_order = false;
