@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 
 #include "byte_io.h"
 #include "crc32.h"
@@ -100,7 +101,10 @@ Status writeContainer(Header header, const RawStreams& streams, int zstd_level, 
     header.raw_size[s] = uint32_t(raw.size());
     header.crc32[s] = crc32(stored[s].data(), stored[s].size());
   }
+  size_t total = headerBytesOf(header.version);
+  for (int s = 0; s < kStreamCount; ++s) total += stored[s].size();
   out.clear();
+  out.reserve(total);  // one allocation (and no GCC 12 -Wstringop-overflow false alarm on the empty vector)
   writeHeaderFields(header, out);
   for (int s = 0; s < kStreamCount; ++s) out.insert(out.end(), stored[s].begin(), stored[s].end());
   return Status::success();
@@ -211,6 +215,13 @@ Status readContainer(const uint8_t* data, size_t size, const DecodeLimits& limit
   st = checkRawSizes(h, limits);
   if (!st.ok()) return st;
   const uint8_t* p = data + headerBytesOf(h.version);
+  // One decompression context for all streams (each would cost ~90 KB and
+  // tens of microseconds to set up: most of a small mesh's decode).
+  struct ContextDeleter {
+    void operator()(ZSTD_DCtx* c) const { ZSTD_freeDCtx(c); }
+  };
+  std::unique_ptr<ZSTD_DCtx, ContextDeleter> dctx(ZSTD_createDCtx());
+  if (!dctx) return Status::failure(Error::kDecompressionFailed, "zstd: cannot create a decompression context");
   for (int s = 0; s < kStreamCount; ++s) {
     const uint32_t n = h.stored_size[s];
     if (crc32(p, n) != h.crc32[s])
@@ -228,7 +239,7 @@ Status readContainer(const uint8_t* data, size_t size, const DecodeLimits& limit
         return Status::failure(Error::kDecompressionFailed,
                                std::string(streamName(s)) + " stream: not exactly one zstd frame");
       streams[s].resize(h.raw_size[s]);
-      size_t got = ZSTD_decompress(streams[s].data(), streams[s].size(), p, n);
+      size_t got = ZSTD_decompressDCtx(dctx.get(), streams[s].data(), streams[s].size(), p, n);
       if (ZSTD_isError(got) || got != h.raw_size[s])
         return Status::failure(Error::kDecompressionFailed,
                                std::string(streamName(s)) + " stream: " +

@@ -164,7 +164,7 @@ Status writeFrontEdges(uint32_t n, const std::vector<std::pair<uint32_t, uint32_
   // Creates v: codes its earlier neighbours (chains, extras; format-spec
   // 10.2.2) when it has a parent f, then its later neighbour count.
   auto createVertex = [&](uint32_t v, bool has_parent, uint32_t f) -> bool {
-    const uint32_t* list = &b.lists[b.offsets[v]];
+    const uint32_t* list = b.lists.data() + b.offsets[v];
     const uint32_t count = b.offsets[v + 1] - b.offsets[v];
     chain.clear();
     if (has_parent) {

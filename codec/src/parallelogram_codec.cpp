@@ -37,14 +37,7 @@ inline int64_t floorDiv(int64_t a, int64_t b) {  // b > 0
   return q;
 }
 
-inline int bitLength(uint64_t v) {
-  int n = 0;
-  while (v != 0) {
-    ++n;
-    v >>= 1;
-  }
-  return n;
-}
+inline int bitLength(uint64_t v) { return v == 0 ? 0 : 64 - __builtin_clzll(v); }
 
 // Median of count (1..16) values, sorted in place; for an even count the
 // rounded-up mean of the two middle values (for 2: the rounded mean).
