@@ -121,6 +121,12 @@ class Front {
   std::vector<uint32_t> chosen_;  // the vertex whose earlier neighbour it was made last
 };
 
+// The model of "the chain goes on" (format-spec 10.2.2), one place for the
+// writer and the reader: [side][end is the focus][end just filled][step].
+BitModel& moreModel(FrontModels& m, const Front& front, Side side, uint32_t end, uint32_t f, uint32_t step) {
+  return m.more[side][end == f][front.open(end) == 0][capped(step, kStepContexts)];
+}
+
 // Earlier neighbours per vertex of a known graph: lists[offsets[v] .. offsets[v+1]) ascending.
 struct EarlierNeighbours {
   std::vector<uint32_t> offsets;
@@ -178,8 +184,7 @@ Status writeFrontEdges(uint32_t n, const std::vector<std::pair<uint32_t, uint32_
           if (c == 0) break;
           uint32_t r = 0;
           while (r < c && in_list[cand[r]] != v) ++r;
-          BitModel& more = m.more[side][end == f][front.open(end) == 0][capped(step, kStepContexts)];
-          rc.bit(more, r < c);
+          rc.bit(moreModel(m, front, side, end, f, step), r < c);
           if (r == c) break;
           encodeUnary(rc, m.rank[side], kRankPositions, r, c - 1);
           end = cand[r];
@@ -254,8 +259,7 @@ Status readFrontEdges(const uint8_t* data, size_t size, uint32_t n, uint32_t edg
         for (uint32_t step = 0;; ++step) {
           const uint32_t c = front.candidates(side, end, f, v, cand);
           if (c == 0) break;
-          BitModel& more = m.more[side][end == f][front.open(end) == 0][capped(step, kStepContexts)];
-          if (rc.bit(more) == 0) break;
+          if (rc.bit(moreModel(m, front, side, end, f, step)) == 0) break;
           end = cand[decodeUnary(rc, m.rank[side], kRankPositions, c - 1)];
           front.choose(end, v);
           chain.push_back(end);
