@@ -148,6 +148,67 @@ bool writeCsv(const std::string& path, const std::vector<MeshResult>& results) {
   return bool(out);
 }
 
+// The targets of the compression issue, read off the summary's geometric
+// means: size of wfc's best level <= 0.85 x Draco cl 10; decode speed of
+// wfc's default >= 4 x Draco cl 7, its encode speed >= Draco cl 7's; and for
+// each Draco level one wfc codec both smaller and faster to decode.
+void writeTargets(std::ostringstream& md, const std::vector<MeshResult>& results, const RunMetadata& meta,
+                  const std::vector<CodecInfo>& wfc_infos, const std::vector<CodecInfo>& draco_infos) {
+  struct Ratios {
+    double size = NAN, decode = NAN, encode = NAN;
+  };
+  auto ratios = [&](const CodecInfo& w, const CodecInfo& d, int bits) {
+    std::string what;
+    GeoMean size, decode, encode;
+    for (const MeshResult* m : summarySet(results, bits, what)) {
+      const CodecResult *wr = find(*m, w.name), *dr = find(*m, d.name);
+      if (!usable(wr) || !usable(dr)) continue;
+      size.add(double(wr->sizes.total) / double(dr->sizes.total));
+      decode.add(dr->medianDecodeSeconds() / wr->medianDecodeSeconds());
+      encode.add(dr->medianEncodeSeconds() / wr->medianEncodeSeconds());
+    }
+    return Ratios{size.value(), decode.value(), encode.value()};
+  };
+  auto verdict = [](bool met) { return met ? "**met**" : "**missed**"; };
+  const CodecInfo *cl7 = nullptr, *cl10 = nullptr, *default_wfc = nullptr;
+  for (const CodecInfo& d : draco_infos) {
+    if (d.level == 7) cl7 = &d;
+    if (d.level == 10) cl10 = &d;
+  }
+  for (const CodecInfo& w : wfc_infos)
+    if (w.is_default) default_wfc = &w;
+  if (!cl7 || !cl10 || !default_wfc) return;
+  md << "Targets (issue 5), from the geometric means above:\n\n";
+  for (int bits : meta.bits) {
+    const CodecInfo* best = nullptr;
+    double best_size = INFINITY;
+    for (const CodecInfo& w : wfc_infos) {
+      const double r = ratios(w, *cl10, bits).size;
+      if (r < best_size) best_size = r, best = &w;
+    }
+    const Ratios def = ratios(*default_wfc, *cl7, bits);
+    md << "- q " << bits << ": size of the best wfc (" << (best ? best->name : "-") << ") / " << cl10->name << " "
+       << fixed(best_size, 3) << ", target <= 0.85: " << verdict(best_size <= 0.85) << "; decode speed "
+       << default_wfc->name << " / " << cl7->name << " " << sig3(def.decode) << "x, target >= 4: "
+       << verdict(def.decode >= 4) << "; encode speed " << sig3(def.encode) << "x, target >= 1: "
+       << verdict(def.encode >= 1) << "; dominating wfc codec (smaller and faster to decode) per Draco level:";
+    for (const CodecInfo& d : draco_infos) {
+      std::string dominating = "none";
+      for (const CodecInfo& w : wfc_infos) {
+        const Ratios r = ratios(w, d, bits);
+        if (r.size < 1 && r.decode > 1) {
+          dominating = w.name;
+          break;
+        }
+      }
+      md << ' ' << d.name << ": " << dominating << ';';
+    }
+    md << "\n";
+  }
+  md << "\nThe per-stream bit budget against Draco, what was tried and the remaining gap: "
+        "[COMPRESSION.md](COMPRESSION.md).\n\n";
+}
+
 bool writeMarkdown(const std::string& path, const std::vector<MeshResult>& results,
                    const std::vector<LoadFailure>& failures, const RunMetadata& meta) {
   std::ostringstream md;
@@ -296,6 +357,7 @@ bool writeMarkdown(const std::string& path, const std::vector<MeshResult>& resul
     }
   }
   md << '\n';
+  writeTargets(md, results, meta, wfc_infos, draco_infos);
 
   // Every codec over the same meshes.
   md << "## All codecs\n\n";
