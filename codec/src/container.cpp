@@ -61,10 +61,13 @@ Status checkRawSizes(const Header& h, const DecodeLimits& limits) {
   } else {
     // Range coded (2.4): a decision costs at most 8 bits (probabilities stay
     // within 31/4096 of 0 and 1). Per cell at most 65 decisions; per vertex
-    // 5 unary ends (children, runs) and per edge one unary step and at most
-    // one 62-decision gap; 5 bytes of coder flush.
+    // Per cell at most 65 decisions (zero, snap, sign, a 62-decision gamma);
+    // per vertex 4 unary ends (later count, two chains, extras), per edge
+    // one later-count step and either a chain step (a continue bit and a
+    // rank of up to 31) or an extra (a count step and a gamma): at most 65;
+    // 5 bytes of coder flush and the snapping decision.
     most[kVertexStream] = (h.flags & kFlagFloatPositions) ? 12 * V : 8 + 3 * 65 * V;
-    most[kEdgeStream] = 8 + 5 * V + 64 * E;
+    most[kEdgeStream] = 8 + 5 * V + 66 * E;
   }
   most[kCorrectionStream] = h.correction_count == 0 ? 0 : 30 + 30 * uint64_t(h.correction_count);  // 3 counts, <= 3 varints per entry
   most[kWindingStream] = 20 + 10 * (E + T);  // version 1: one list of ranks; version 2: twisted edges, flipped components

@@ -799,7 +799,7 @@ int main(int argc, char** argv) {
   // Raw sizes beyond what the header's counts let a stream hold, found
   // before anything is decompressed (the allocation bound). Version 3's
   // range-coded streams have their own bounds (V = 4, E = 6 here): vertex
-  // 8 + 195 V, edge 8 + 5 V + 64 E.
+  // 8 + 195 V, edge 8 + 5 V + 66 E.
   writeMustFail(fail_dir, "corrupt_stream-raw-size-beyond-counts-winding",
                 raw(tet, [](RawContainer& c) { c.raw[kWinding].assign(1000, 0); }));
   writeMustFail(fail_dir, "corrupt_stream-raw-size-beyond-counts-vertex",
@@ -807,7 +807,7 @@ int main(int argc, char** argv) {
   writeMustFail(fail_dir, "corrupt_stream-raw-size-beyond-counts-float-vertex",
                 raw(tet_lossless, [](RawContainer& c) { c.raw[kVertex].assign(12 * 4 + 1, 0); }));
   writeMustFail(fail_dir, "corrupt_stream-raw-size-beyond-counts-edge",
-                raw(tet, [](RawContainer& c) { c.raw[kEdge].assign(8 + 5 * 4 + 64 * 6 + 1, 0); }));
+                raw(tet, [](RawContainer& c) { c.raw[kEdge].assign(8 + 5 * 4 + 66 * 6 + 1, 0); }));
   writeMustFail(fail_dir, "corrupt_stream-raw-size-beyond-counts-correction-without-corrections",
                 raw(tet, [](RawContainer& c) { c.raw[kCorrection] = {0, 0, 1, 0, 0, 0}; }));
   writeMustFail(fail_dir, "limit_exceeded-raw-size-beyond-candidate-limit-hint",
