@@ -248,7 +248,7 @@ CellMesh wheel(uint32_t spokes) {
 }
 
 TEST(ParallelogramCodec, encodeMatchesGoldenBytes) {
-  // Pins the stream format (spec 9.2): any change to a rule, a table, a
+  // Pins the stream format (spec 9.3): any change to a rule, a table, a
   // context or a model must be a deliberate format change.
   CellMesh m = breadthFirst(heightField(4, 10, 100));
   m.cells.insert(m.cells.end(), {1, 2, 3});  // an isolated vertex

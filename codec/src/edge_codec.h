@@ -1,5 +1,8 @@
-// The edge stream (format-spec section 10): the undirected edge set, per
-// vertex a in canonical order, the neighbours b > a ascending.
+// The edge stream of format versions 1 and 2 (format-spec 10.1; version 3 is
+// edge_front_codec.h): the undirected edge set, per
+// vertex a in canonical order, the neighbours b > a ascending. The encoder
+// writes version 3; writeEdges stays beside readEdges as the reference of
+// the version 2 layout (comparisons, tools).
 #pragma once
 
 #include <cstdint>

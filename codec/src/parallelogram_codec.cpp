@@ -12,7 +12,7 @@
 namespace wfc {
 namespace {
 
-// Spec 9.2.2. A vertex takes at most kMaxParallelograms predictions; of the
+// Spec 9.3.2. A vertex takes at most kMaxParallelograms predictions; of the
 // faces on each owned face's opposite edge at most kMaxEdgeFaceScan are
 // looked at (a manifold edge has 2), so an edge shared by k faces costs O(k),
 // not O(k^2), and the whole predictor is O(V + E + T).
@@ -25,7 +25,7 @@ constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
 constexpr uint32_t kSnapScan = 16;
 constexpr uint32_t kMaxSnapValues = 8;
 
-// Prediction rules (spec 9.2.2), also the first context component.
+// Prediction rules (spec 9.3.2), also the first context component.
 enum Rule : int { kRuleParallelograms = 0, kRuleParallelogram = 1, kRuleMidpoint = 2, kRuleNeighbour = 3 };
 constexpr int kRuleCount = 4;
 
@@ -50,7 +50,7 @@ inline int64_t median(int64_t* p, uint32_t count) {
   return count % 2 != 0 ? p[k] : floorDiv(p[k - 1] + p[k] + 1, 2);
 }
 
-// What the residual contexts need from a prediction (spec 9.2.3).
+// What the residual contexts need from a prediction (spec 9.3.3).
 struct Prediction {
   Rule rule;
   int64_t cell[3];
@@ -58,7 +58,7 @@ struct Prediction {
   int64_t scale[3];  // per axis, the size of the predicting shape (rules 0-2)
 };
 
-// The faces and edges in the flat arrays the predictor walks (spec 9.2.1).
+// The faces and edges in the flat arrays the predictor walks (spec 9.3.1).
 // A face is *usable* when its three vertices differ and its three edges are
 // in the edge list; its *owner* is its largest vertex, the one a decoder
 // reaches last.
@@ -163,7 +163,7 @@ class Predictor {
     return count;
   }
 
-  // The prediction of vertex v from the cells of vertices < v (spec 9.2.2).
+  // The prediction of vertex v from the cells of vertices < v (spec 9.3.2).
   void predict(uint32_t v, const int32_t* cells, Prediction& out) const {
     const EdgeList& edges = *edges_;
     const uint32_t owned_begin = owned_offsets_[v], owned_end = owned_offsets_[v + 1];
@@ -251,7 +251,7 @@ class Predictor {
   std::vector<uint32_t> apex_;           // per (edge, face), ascending face index: the face's third vertex
 };
 
-// Residual contexts (spec 9.2.3): rule x axis x size bucket, 72 in all. The
+// Residual contexts (spec 9.3.3): rule x axis x size bucket, 72 in all. The
 // bucket estimates the residual's bit length from three sizes: the shape
 // that predicted (a parallelogram spanning s cells gives residuals ~ s/4),
 // the same axis's residuals at the two reference vertices, and this vertex's

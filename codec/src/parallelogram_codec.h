@@ -1,15 +1,16 @@
 // The version 3 vertex stream for quantized positions (format-spec section
-// 9.2): each vertex's cell is predicted from already decoded vertices, by the
+// 9.3): each vertex's cell is predicted from already decoded vertices, by the
 // per-axis median of up to 16 parallelograms over the decoded faces (falling
 // back to a face midpoint, the breadth-first parent, the previous vertex),
 // and the residuals are range coded (range_coder.h) with contexts from the
 // prediction rule, the axis, the size of the predicting parallelogram and
-// the sizes of nearby residuals.
+// the sizes of nearby residuals; a coordinate may instead name an earlier
+// neighbour's equal value (snapping, 9.3.4).
 //
 // The decoder runs last: it knows vertex_count, the faces and the edge graph,
 // so it runs the encoder's predictor on the same data. Work and memory are
 // linear in V + E + T whatever the faces are (a capped scan per face, spec
-// 9.2.2), so a hostile vertex of huge degree costs no more than its faces.
+// 9.3.2), so a hostile vertex of huge degree costs no more than its faces.
 #pragma once
 
 #include <cstddef>

@@ -1,4 +1,5 @@
-// The vertex stream (format-spec section 9): positions in canonical order.
+// The vertex stream of format versions 1 and 2 (format-spec 9.1), and the
+// float positions of every version (9.2): positions in canonical order.
 #pragma once
 
 #include <cstdint>
