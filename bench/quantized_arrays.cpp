@@ -140,4 +140,17 @@ bool writeTwoFrames(QuantizedHeader header, const void* first, size_t first_size
   return true;
 }
 
+EncodedSizes twoFrameSizes(const std::vector<uint8_t>& bytes, bool first_is_geometry) {
+  EncodedSizes s;
+  s.total = bytes.size();
+  QuantizedHeader h;
+  if (!readHeader(bytes, h)) return s;
+  s.split = true;
+  s.other = kQuantizedHeaderBytes;
+  const uint64_t first = h.first_frame_bytes, second = s.total - s.other - first;
+  s.geometry = first_is_geometry ? first : second;
+  s.connectivity = first_is_geometry ? second : first;
+  return s;
+}
+
 }  // namespace wfc_bench

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cell_grid.h"
+#include "codec.h"
 #include "wfc/wfc.h"
 
 namespace wfc_bench {
@@ -47,6 +48,11 @@ size_t appendZstdFrame(const void* data, size_t size, int level, std::vector<uin
 // and second buffer), first_frame_bytes patched into the header. Replaces out.
 bool writeTwoFrames(QuantizedHeader header, const void* first, size_t first_size, const void* second,
                     size_t second_size, int level, std::vector<uint8_t>& out, std::string& error);
+
+// The sizes of a writeTwoFrames stream: the header is "other", the first
+// frame connectivity or geometry as first_is_geometry says, the second the
+// rest. Unsplit (total only) when the header does not read.
+EncodedSizes twoFrameSizes(const std::vector<uint8_t>& bytes, bool first_is_geometry);
 
 // Decompresses the single frame [p, p + n) into out (resized to its content
 // size); false with a message on any error.

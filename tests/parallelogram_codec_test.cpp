@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "face_model.h"
 #include "parallelogram_codec.h"
 #include "range_coder.h"
 #include "quantization.h"
@@ -291,6 +292,33 @@ TEST(ParallelogramCodec, axisAlignedMeshSnapsToNeighbourCoordinates) {
   CellMesh sphere = quantized(wfc_test::icosphere(3));
   for (int32_t& c : sphere.cells) c += int32_t(rng() % 64);
   EXPECT_FALSE(snappingOn(encode(breadthFirst(sphere))));
+}
+
+// The encoder and decoder build the predictor from the decoded instances'
+// edge ids; the triangle form finds the edges by search. Both must give the
+// same stream, or the golden bytes above would pin a path nobody runs.
+TEST(ParallelogramCodec, instanceFormWritesTheSameBytesAsTheTriangleForm) {
+  for (const CellMesh& m : {breadthFirst(quantized(wfc_test::icosphere(2))), breadthFirst(heightField(12, 0, 100))}) {
+    wfc::FaceModel model;
+    model.edges = m.edges;
+    ASSERT_TRUE(wfc::listCandidates(m.vertexCount(), UINT64_MAX, UINT64_MAX, model).ok());
+    // Every 3-cycle of these meshes is a face: the candidates are the faces.
+    std::vector<uint32_t> instances(model.candidates.size()), triangles;
+    for (uint32_t c = 0; c < instances.size(); ++c) {
+      instances[c] = c;
+      triangles.insert(triangles.end(), model.candidates[c].v, model.candidates[c].v + 3);
+    }
+    ASSERT_EQ(triangles.size(), m.triangles.size());
+    std::vector<uint8_t> by_search, by_ids;
+    wfc::writePredictedCells(m.cells, triangles, m.edges, by_search);
+    wfc::writePredictedCells(m.cells, model.candidates, instances, m.edges, /*try_snapping=*/true, by_ids);
+    EXPECT_EQ(by_ids, by_search);
+    std::vector<int32_t> cells;
+    ASSERT_TRUE(wfc::readPredictedCells(by_ids.data(), by_ids.size(), m.vertexCount(), model.candidates, instances,
+                                        m.edges, kInt32Min, kInt32Max, cells)
+                    .ok());
+    EXPECT_EQ(cells, m.cells);
+  }
 }
 
 TEST(ParallelogramCodec, decodeRejectsEveryTruncation) {

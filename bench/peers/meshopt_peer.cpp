@@ -81,15 +81,7 @@ class MeshoptCodec : public Codec {
   }
 
   EncodedSizes sizesOf(const std::vector<uint8_t>& bytes) const override {
-    EncodedSizes s;
-    s.total = bytes.size();
-    QuantizedHeader h;
-    if (!readHeader(bytes, h)) return s;
-    s.split = true;
-    s.other = kQuantizedHeaderBytes;
-    s.connectivity = h.first_frame_bytes;
-    s.geometry = s.total - s.other - s.connectivity;
-    return s;
+    return twoFrameSizes(bytes, /*first_is_geometry=*/false);  // index buffer first, vertex buffer second
   }
 
   wfc::Status decode(const std::vector<uint8_t>& bytes) override {

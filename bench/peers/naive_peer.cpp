@@ -43,15 +43,7 @@ class NaiveCodec : public Codec {
   }
 
   EncodedSizes sizesOf(const std::vector<uint8_t>& bytes) const override {
-    EncodedSizes s;
-    s.total = bytes.size();
-    QuantizedHeader h;
-    if (!readHeader(bytes, h)) return s;
-    s.split = true;
-    s.other = kQuantizedHeaderBytes;
-    s.geometry = h.first_frame_bytes;
-    s.connectivity = s.total - s.other - s.geometry;
-    return s;
+    return twoFrameSizes(bytes, /*first_is_geometry=*/true);  // positions first, indices second
   }
 
   wfc::Status decode(const std::vector<uint8_t>& bytes) override {

@@ -4,24 +4,6 @@
 
 namespace wfc {
 
-void writeEdges(uint32_t vertex_count, const std::vector<std::pair<uint32_t, uint32_t>>& edges,
-                std::vector<uint8_t>& out) {
-  out.clear();
-  ByteWriter w(out);
-  size_t k = 0;
-  for (uint32_t a = 0; a < vertex_count; ++a) {
-    size_t first = k;
-    while (k < edges.size() && edges[k].first == a) ++k;
-    // Forward degree, then gaps: b0 - a - 1, b(i) - b(i-1) - 1.
-    w.varint(k - first);
-    uint32_t previous = a;
-    for (size_t j = first; j < k; ++j) {
-      w.varint(edges[j].second - previous - 1);
-      previous = edges[j].second;
-    }
-  }
-}
-
 Status readEdges(const uint8_t* data, size_t size, uint32_t vertex_count, uint32_t edge_count,
                  std::vector<std::pair<uint32_t, uint32_t>>& edges) {
   edges.clear();

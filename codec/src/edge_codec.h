@@ -1,8 +1,7 @@
 // The edge stream of format versions 1 and 2 (format-spec 10.1; version 3 is
 // edge_front_codec.h): the undirected edge set, per
-// vertex a in canonical order, the neighbours b > a ascending. The encoder
-// writes version 3; writeEdges stays beside readEdges as the reference of
-// the version 2 layout (comparisons, tools).
+// vertex a in canonical order, the neighbours b > a ascending. Decode only:
+// the encoder writes version 3.
 #pragma once
 
 #include <cstdint>
@@ -13,9 +12,6 @@
 
 namespace wfc {
 
-// edges: (a, b), a < b, sorted, unique.
-void writeEdges(uint32_t vertex_count, const std::vector<std::pair<uint32_t, uint32_t>>& edges,
-                std::vector<uint8_t>& out);
 Status readEdges(const uint8_t* data, size_t size, uint32_t vertex_count, uint32_t edge_count,
                  std::vector<std::pair<uint32_t, uint32_t>>& edges);
 

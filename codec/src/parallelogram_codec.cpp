@@ -112,11 +112,6 @@ class Predictor {
   // that no per-face edge ids are kept.
   template <typename ForEachFace>
   void buildTables(uint32_t n, const EdgeList& edges, ForEachFace forEachFace) {
-    // The BFS parent: the smallest neighbour below v. Edges ascend by their
-    // first endpoint, so the first edge (a, v) seen has the smallest a.
-    parent_.assign(n, kNone);
-    for (const auto& e : edges)
-      if (parent_[e.second] == kNone) parent_[e.second] = e.first;
     // Earlier neighbours per vertex, descending (spec 9.3.4, the snap values).
     earlier_offsets_.assign(size_t(n) + 1, 0);
     for (const auto& e : edges) ++earlier_offsets_[e.second + 1];
@@ -201,7 +196,10 @@ class Predictor {
       }
       out.rule = kRuleMidpoint;
     } else {
-      const uint32_t p = parent_[v] != kNone ? parent_[v] : (v > 0 ? v - 1 : kNone);
+      // The BFS parent, v's smallest earlier neighbour: the last of its descending list.
+      const uint32_t p = earlier_offsets_[v] != earlier_offsets_[v + 1] ? earlier_[earlier_offsets_[v + 1] - 1]
+                         : v > 0                                      ? v - 1
+                                                                      : kNone;
       for (int d = 0; d < 3; ++d) out.cell[d] = p != kNone ? cells[3 * size_t(p) + d] : 0;
       out.rule = kRuleNeighbour;
       out.ref[0] = out.ref[1] = p;
@@ -242,7 +240,6 @@ class Predictor {
 
   const EdgeList* edges_ = nullptr;
   std::vector<uint32_t> lower_offsets_;  // n + 1: edges with smaller endpoint v
-  std::vector<uint32_t> parent_;         // smallest neighbour below v, or kNone
   std::vector<uint32_t> earlier_offsets_;  // n + 1
   std::vector<uint32_t> earlier_;          // per vertex its neighbours below it, descending
   std::vector<uint32_t> owned_offsets_;  // n + 1: usable faces owned by v
