@@ -34,19 +34,15 @@ std::vector<uint32_t> mortonVertexOrder(const std::vector<uint32_t>& keys) {
   return order;
 }
 
-std::vector<std::pair<uint32_t, uint32_t>> faceEdges(const Mesh& mesh, const std::vector<uint32_t>& id_of_vertex) {
-  // Bucketed by the smaller end, then each (short) bucket sorted: linear
-  // where one sort of all 3F pairs was the encoder's largest cost.
-  const size_t n = id_of_vertex.size();
+namespace {
+
+// (a, b) pairs, a < b, sorted and unique, from forEachEdge(visit), which
+// calls visit(a, b) with a < b and is run twice: bucketed by the smaller end,
+// then each (short) bucket sorted, linear where one sort of all pairs was the
+// encoder's largest cost.
+template <typename ForEachEdge>
+std::vector<std::pair<uint32_t, uint32_t>> sortedUniqueEdges(size_t n, ForEachEdge forEachEdge) {
   std::vector<uint32_t> start(n + 1, 0);
-  auto forEachEdge = [&](auto&& visit) {
-    for (size_t k = 0; k < mesh.triangleCount(); ++k) {
-      const uint32_t t[3] = {id_of_vertex[mesh.triangles[3 * k]], id_of_vertex[mesh.triangles[3 * k + 1]],
-                             id_of_vertex[mesh.triangles[3 * k + 2]]};
-      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
-      for (int j = 0; j < 3; ++j) visit(std::min(t[j], t[(j + 1) % 3]), std::max(t[j], t[(j + 1) % 3]));
-    }
-  };
   forEachEdge([&](uint32_t a, uint32_t) { ++start[a + 1]; });
   for (size_t v = 0; v < n; ++v) start[v + 1] += start[v];
   std::vector<uint32_t> upper(start[n]);
@@ -64,12 +60,39 @@ std::vector<std::pair<uint32_t, uint32_t>> faceEdges(const Mesh& mesh, const std
   return edges;
 }
 
-std::vector<uint32_t> canonicalVertexOrder(const Mesh& mesh, const std::vector<uint32_t>& keys) {
+}  // namespace
+
+std::vector<std::pair<uint32_t, uint32_t>> faceEdges(const Mesh& mesh, const std::vector<uint32_t>& id_of_vertex) {
+  return sortedUniqueEdges(id_of_vertex.size(), [&](auto&& visit) {
+    for (size_t k = 0; k < mesh.triangleCount(); ++k) {
+      const uint32_t t[3] = {id_of_vertex[mesh.triangles[3 * k]], id_of_vertex[mesh.triangles[3 * k + 1]],
+                             id_of_vertex[mesh.triangles[3 * k + 2]]};
+      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+      for (int j = 0; j < 3; ++j) visit(std::min(t[j], t[(j + 1) % 3]), std::max(t[j], t[(j + 1) % 3]));
+    }
+  });
+}
+
+std::vector<uint32_t> canonicalVertexOrder(const Mesh& mesh, const std::vector<uint32_t>& keys,
+                                           std::vector<std::pair<uint32_t, uint32_t>>* canonical_edges) {
   const std::vector<uint32_t> vertex_of_rank = mortonVertexOrder(keys);
   const uint32_t n = uint32_t(vertex_of_rank.size());
   std::vector<uint32_t> rank_of_vertex(n);
   for (uint32_t i = 0; i < n; ++i) rank_of_vertex[vertex_of_rank[i]] = i;
-  std::vector<uint32_t> order = traversalOrder(n, faceEdges(mesh, rank_of_vertex));
+  const std::vector<std::pair<uint32_t, uint32_t>> rank_edges = faceEdges(mesh, rank_of_vertex);
+  std::vector<uint32_t> order = traversalOrder(n, rank_edges);
+  if (canonical_edges) {
+    // The same edges renumbered (rank -> position in the order): half the
+    // pairs that listing the faces' edges again would visit.
+    std::vector<uint32_t> position_of_rank(n);
+    for (uint32_t t = 0; t < n; ++t) position_of_rank[order[t]] = t;
+    *canonical_edges = sortedUniqueEdges(n, [&](auto&& visit) {
+      for (const auto& e : rank_edges) {
+        const uint32_t a = position_of_rank[e.first], b = position_of_rank[e.second];
+        visit(std::min(a, b), std::max(a, b));
+      }
+    });
+  }
   for (uint32_t& v : order) v = vertex_of_rank[v];
   return order;
 }

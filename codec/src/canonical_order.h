@@ -19,7 +19,10 @@ std::vector<uint32_t> mortonVertexOrder(const std::vector<uint32_t>& keys);
 // breadth-first traversal of the mesh's edge graph (traversal_order.h), ties
 // and component starts by Morton rank. Returns, for each canonical position,
 // the input vertex index.
-std::vector<uint32_t> canonicalVertexOrder(const Mesh& mesh, const std::vector<uint32_t>& keys);
+// canonical_edges, if given, receives faceEdges in canonical ids (the
+// encoder's edge list), renumbered from the traversal's own edges.
+std::vector<uint32_t> canonicalVertexOrder(const Mesh& mesh, const std::vector<uint32_t>& keys,
+                                           std::vector<std::pair<uint32_t, uint32_t>>* canonical_edges = nullptr);
 
 // The edges of the faces with three distinct corners, as (a, b), a < b,
 // sorted and unique, in the ids id_of_vertex gives (format-spec 6.1).

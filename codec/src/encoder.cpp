@@ -151,7 +151,7 @@ Status prepare(const Mesh& mesh, const EncodeOptions& options, Prepared& p) {
     if (!st.ok()) return st;
     for (size_t i = 0; i < keys.size(); ++i) keys[i] = orderKeyOfCell(input_cells[i]);
   }
-  p.vertex_of_canonical = canonicalVertexOrder(mesh, keys);
+  p.vertex_of_canonical = canonicalVertexOrder(mesh, keys, &p.model.edges);
   std::vector<uint32_t> canonical_of_vertex(n);
   for (uint32_t i = 0; i < n; ++i) canonical_of_vertex[p.vertex_of_canonical[i]] = i;
   if (options.lossless_positions) {
@@ -177,7 +177,6 @@ Status prepare(const Mesh& mesh, const EncodeOptions& options, Prepared& p) {
       explicit_faces.push_back({t[r], t[(r + 1) % 3], t[(r + 2) % 3]});
     }
   }
-  p.model.edges = faceEdges(mesh, canonical_of_vertex);
   if (p.model.edges.size() > UINT32_MAX) return Status::failure(Error::kUnrepresentable, "more than 2^32 - 1 edges");
 
   // The decoder's candidate listing, under the decoder's default limit, so
