@@ -205,7 +205,56 @@ void writeTargets(std::ostringstream& md, const std::vector<MeshResult>& results
     }
     md << "\n";
   }
-  md << "\nThe per-stream bit budget against Draco, what was tried and the remaining gap: "
+  md << "\n";
+}
+
+// Issue 5's fallback when a target is missed: where the bits go, wfc's
+// streams against Draco's, on the summary's meshes. Draco's split is its
+// connectivity step's byte range (bench/peers/draco_peer.cpp); a mean is
+// shown only where every mesh of the set was split.
+void writeBitBudget(std::ostringstream& md, const std::vector<MeshResult>& results, const RunMetadata& meta,
+                    const std::vector<CodecInfo>& wfc_infos, const std::vector<CodecInfo>& draco_infos) {
+  std::vector<const CodecInfo*> rows;
+  for (const CodecInfo& w : wfc_infos)
+    if (w.is_default) rows.push_back(&w);
+  for (const CodecInfo& d : draco_infos)
+    if (d.level == 7 || d.level == 10) rows.push_back(&d);
+  if (rows.size() < 2) return;
+  md << "### Bit budget against Draco\n\n";
+  md << "Bits per vertex, arithmetic means over the summary's meshes (the parts add up to the total). wfc: "
+        "connectivity = edge + winding + order streams, geometry = vertex stream, corrections = correction + hint "
+        "streams, header = the 120-byte header and the zstd frames. Draco: connectivity = the bytes its "
+        "EncodeConnectivity step writes (edgebreaker symbols and their entropy coding), geometry = everything after "
+        "it (the position attribute with its prediction scheme), header = everything before it; the split is taken "
+        "from a second, untimed encoding through Draco's own encoder classes and used only when that encoding is "
+        "byte for byte the measured stream.\n\n";
+  md << "| q | codec | n | header | connectivity | geometry | corrections | total |\n"
+        "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: |\n";
+  for (int bits : meta.bits) {
+    std::string what;
+    const std::vector<const MeshResult*> set = summarySet(results, bits, what);
+    for (const CodecInfo* info : rows) {
+      double parts[5] = {0, 0, 0, 0, 0};
+      int n = 0, n_split = 0;
+      for (const MeshResult* m : set) {
+        const CodecResult* c = find(*m, info->name);
+        if (!usable(c)) continue;
+        ++n;
+        parts[4] += bitsPerVertex(c->sizes.total, m->vertices);
+        if (!c->sizes.split) continue;
+        ++n_split;
+        parts[0] += bitsPerVertex(c->sizes.other, m->vertices);
+        parts[1] += bitsPerVertex(c->sizes.connectivity, m->vertices);
+        parts[2] += bitsPerVertex(c->sizes.geometry, m->vertices);
+        parts[3] += bitsPerVertex(c->sizes.corrections, m->vertices);
+      }
+      if (!n) continue;
+      md << "| " << bits << " | " << info->name << " | " << n;
+      for (int k = 0; k < 4; ++k) md << " | " << (n_split == n ? fixed(parts[k] / n, 2) : std::string("-"));
+      md << " | " << fixed(parts[4] / n, 2) << " |\n";
+    }
+  }
+  md << "\nWhat was tried on each stream, with its measured effect, and the remaining gap: "
         "[COMPRESSION.md](COMPRESSION.md).\n\n";
 }
 
@@ -358,14 +407,15 @@ bool writeMarkdown(const std::string& path, const std::vector<MeshResult>& resul
   }
   md << '\n';
   writeTargets(md, results, meta, wfc_infos, draco_infos);
+  writeBitBudget(md, results, meta, wfc_infos, draco_infos);
 
   // Every codec over the same meshes.
   md << "## All codecs\n\n";
   md << "Over the same meshes as the summary. Bits per vertex are arithmetic means over the meshes (so that the "
         "parts add up to the total; connectivity, geometry and corrections only where the codec's stream can be "
         "split honestly: wfc's vertex stream = geometry, edge + winding + order = connectivity, correction + "
-        "hint = corrections; meshopt index vs vertex buffer; naive index vs position array; Draco total only; "
-        "headers make up the rest). Speeds and memory per face are geometric means. Worst error / step: the largest "
+        "hint = corrections; meshopt index vs vertex buffer; naive index vs position array; Draco its "
+        "connectivity step vs the attribute data after it, as in the bit budget above; headers make up the rest). Speeds and memory per face are geometric means. Worst error / step: the largest "
         "|decoded - input| coordinate over all these meshes in grid steps (0.5 is exact rounding to the grid; a "
         "little more is float32 rounding of the decoded value, which verifyDecoded allows).\n\n";
   md << "| codec | q | n | bits/vertex | connectivity | geometry | corrections | decode Mtri/s | encode Mtri/s | "

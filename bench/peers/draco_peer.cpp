@@ -10,10 +10,16 @@
 // changes -- split non-manifold vertices, dropped degenerate faces, dropped
 // unreferenced vertices -- shows in the comparison of the decoded mesh.
 //
-// Sizes: total only; Draco has no honest public split of its stream into
-// connectivity and geometry.
+// Sizes: Draco's public API gives the total only. sizesOf encodes once more,
+// untimed, through Draco's own mesh encoder classes with the connectivity
+// step wrapped (SplitRecording below), which reads off where in the buffer
+// the connectivity starts and ends. That split is reported only when the
+// instrumented encoding is byte for byte the stream the timed encode wrote.
 #include <draco/compression/decode.h>
 #include <draco/compression/encode.h>
+#include <draco/compression/expert_encode.h>
+#include <draco/compression/mesh/mesh_edgebreaker_encoder.h>
+#include <draco/compression/mesh/mesh_sequential_encoder.h>
 #include <draco/core/draco_version.h>
 #include <draco/mesh/mesh.h>
 
@@ -23,6 +29,25 @@
 
 namespace wfc_bench {
 namespace {
+
+// Draco's PointCloudEncoder::Encode writes, in order: header and metadata,
+// the encoder's own data, the geometry data (for a mesh: EncodeConnectivity),
+// then the point attributes. Wrapping EncodeConnectivity of the encoder
+// class ExpertEncoder::EncodeMeshToBuffer would pick (sequential at speed 10,
+// else edgebreaker) marks the connectivity's byte range.
+template <class DracoMeshEncoder>
+class SplitRecording : public DracoMeshEncoder {
+ public:
+  size_t connectivity_begin = 0, connectivity_end = 0;
+
+ protected:
+  draco::Status EncodeConnectivity() override {
+    connectivity_begin = this->buffer()->size();
+    draco::Status st = DracoMeshEncoder::EncodeConnectivity();
+    connectivity_end = this->buffer()->size();
+    return st;
+  }
+};
 
 class DracoCodec : public Codec {
  public:
@@ -72,6 +97,36 @@ class DracoCodec : public Codec {
   EncodedSizes sizesOf(const std::vector<uint8_t>& bytes) const override {
     EncodedSizes s;
     s.total = bytes.size();
+    // The options draco::Encoder hands its ExpertEncoder: position
+    // quantization (the only attribute, id 0) and the speeds.
+    draco::ExpertEncoder expert(*mesh_);
+    expert.SetAttributeQuantization(0, bits_);
+    expert.SetSpeedOptions(10 - level_, 10 - level_);
+    draco::EncoderBuffer buffer;
+    size_t begin = 0, end = 0;
+    auto run = [&](auto& encoder) {
+      encoder.SetMesh(*mesh_);
+      const bool ok = encoder.Encode(expert.options(), &buffer).ok();
+      begin = encoder.connectivity_begin;
+      end = encoder.connectivity_end;
+      return ok;
+    };
+    bool ok;
+    if (expert.options().GetSpeed() == 10) {
+      SplitRecording<draco::MeshSequentialEncoder> encoder;
+      ok = run(encoder);
+    } else {
+      SplitRecording<draco::MeshEdgebreakerEncoder> encoder;
+      ok = run(encoder);
+    }
+    // Only a split of the very stream that was measured is reported.
+    if (!ok || buffer.size() != bytes.size() || std::memcmp(buffer.data(), bytes.data(), bytes.size()) != 0 ||
+        begin > end || end > bytes.size())
+      return s;
+    s.split = true;
+    s.other = begin;                 // header, metadata, encoder data
+    s.connectivity = end - begin;    // EncodeConnectivity
+    s.geometry = bytes.size() - end; // the position attribute, with its encoder's identifiers
     return s;
   }
 
