@@ -97,15 +97,15 @@ int main(int argc, char** argv) {
       auto t0 = Clock::now();
       model.graph = wfc::buildEdgeGraph(n, model.edges);
       auto t1 = Clock::now();
-      wfc::enumerateTriangles(model.graph, UINT64_MAX, model.candidates);
+      wfc::enumerateTriangles(model.graph, UINT64_MAX, model.candidates, UINT64_MAX, &model.edge_share);
       auto t2 = Clock::now();
       std::vector<uint32_t> need = wfc::edgeFaceNeeds(model.graph.edge_count, {});
       std::vector<uint32_t> all(model.candidates.size(), 1);
       wfc::RecordingDecisions decisions(all);
-      wfc::reconstructFaces(wfc::Reconstruction::kPaper, model.graph, model.candidates, need, decisions, model.accepted,
+      wfc::reconstructFaces(wfc::Reconstruction::kPaper, model.graph, model.candidates, model.edge_share, need, decisions, model.accepted,
                             model.stats);
       auto t3 = Clock::now();
-      wfc::reconstructFaces(wfc::Reconstruction::kPropagate, model.graph, model.candidates, need, decisions,
+      wfc::reconstructFaces(wfc::Reconstruction::kPropagate, model.graph, model.candidates, model.edge_share, need, decisions,
                             model.accepted, model.stats);
       auto t4 = Clock::now();
       wfc::Mesh out;

@@ -1,5 +1,6 @@
 #include "edge_graph.h"
 
+#include <algorithm>
 #include <cstddef>
 
 namespace wfc {
@@ -16,22 +17,31 @@ EdgeGraph buildEdgeGraph(uint32_t vertex_count, const std::vector<std::pair<uint
   auto ranksBelow = [&](uint32_t a, uint32_t b) {
     return g.degree[a] < g.degree[b] || (g.degree[a] == g.degree[b] && a < b);
   };
+  // Counting sort by owner. out_offsets[v + 1] first counts v's out-edges,
+  // then becomes the end of v's range; the fill below runs over the edges
+  // backwards, decrementing each owner's end until it is the owner's start
+  // (no separate fill array: one vertex-sized array less on large meshes).
   g.out_offsets.assign(size_t(vertex_count) + 1, 0);
   for (const auto& e : edges) ++g.out_offsets[(ranksBelow(e.first, e.second) ? e.first : e.second) + 1];
   for (uint32_t v = 0; v < vertex_count; ++v) g.out_offsets[v + 1] += g.out_offsets[v];
   g.out_vertex.resize(edges.size());
   g.out_edge.resize(edges.size());
-  std::vector<uint32_t> fill(g.out_offsets.begin(), g.out_offsets.end() - 1);
-  // Edges arrive sorted by (a, b): an owner receives its lower neighbours
-  // (as second endpoints of earlier edges) before its higher ones, so every
-  // out-list comes out ascending without a sort.
-  for (uint32_t id = 0; id < g.edge_count; ++id) {
-    uint32_t a = edges[id].first, b = edges[id].second;
-    bool a_owns = ranksBelow(a, b);
-    uint32_t owner = a_owns ? a : b;
-    g.out_vertex[fill[owner]] = a_owns ? b : a;
-    g.out_edge[fill[owner]++] = id;
+  uint32_t* end = g.out_offsets.data() + 1;  // end[v]: one past v's next free slot, from the top
+  // Edges arrive sorted by (a, b) and are placed from the last one down, so
+  // each owner's list is filled from its top: it comes out ascending (lower
+  // neighbours, as second endpoints of earlier edges, before higher ones)
+  // without a sort.
+  for (uint32_t id = g.edge_count; id-- > 0;) {
+    const uint32_t a = edges[id].first, b = edges[id].second;
+    const bool a_owns = ranksBelow(a, b);
+    const uint32_t slot = --end[a_owns ? a : b];
+    g.out_vertex[slot] = a_owns ? b : a;
+    g.out_edge[slot] = id;
   }
+  // end[v] = out_offsets[v + 1] is now v's start: shift the starts down one
+  // place and close the last range.
+  std::copy(g.out_offsets.begin() + 1, g.out_offsets.end(), g.out_offsets.begin());
+  g.out_offsets[vertex_count] = g.edge_count;
   return g;
 }
 

@@ -10,15 +10,17 @@
 #include <utility>
 #include <vector>
 
+#include "default_init_allocator.h"
+
 namespace wfc {
 
 struct EdgeGraph {
   uint32_t vertex_count = 0;
   uint32_t edge_count = 0;
-  std::vector<uint32_t> degree;       // per vertex
-  std::vector<uint32_t> out_offsets;  // vertex_count + 1 entries into out_vertex / out_edge
-  std::vector<uint32_t> out_vertex;   // out-neighbours, ascending per vertex
-  std::vector<uint32_t> out_edge;     // their edge ids
+  std::vector<uint32_t> degree;                // per vertex
+  std::vector<uint32_t> out_offsets;           // vertex_count + 1 entries into out_vertex / out_edge
+  UninitializedVector<uint32_t> out_vertex;    // out-neighbours, ascending per vertex
+  UninitializedVector<uint32_t> out_edge;      // their edge ids
 };
 
 // Edges given as (a, b) with a < b, sorted and unique.

@@ -98,7 +98,7 @@ Status chooseHints(const EncodeOptions& options, const std::vector<uint32_t>& wa
     std::vector<uint8_t> accepted;
     ReconstructionStats stats;
     auto start = std::chrono::steady_clock::now();
-    Status st = reconstructFaces(options.reconstruction, p.model.graph, p.model.candidates,
+    Status st = reconstructFaces(options.reconstruction, p.model.graph, p.model.candidates, p.model.edge_share,
                                  edgeFaceNeeds(p.model.graph.edge_count, hints.edge_face_counts), decisions, accepted,
                                  stats, defaultWorkLimit(p.model.graph.edge_count));
     if (!st.ok()) return Status::failure(Error::kUnrepresentable, st.message);

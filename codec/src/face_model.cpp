@@ -17,7 +17,7 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 Status listCandidates(uint32_t vertex_count, uint64_t max_candidates, uint64_t max_work, FaceModel& model) {
   auto start = std::chrono::steady_clock::now();
   model.graph = buildEdgeGraph(vertex_count, model.edges);
-  Status st = enumerateTriangles(model.graph, max_candidates, model.candidates, max_work);
+  Status st = enumerateTriangles(model.graph, max_candidates, model.candidates, max_work, &model.edge_share);
   model.reconstruction_seconds = secondsSince(start);
   return st;
 }
@@ -25,7 +25,7 @@ Status listCandidates(uint32_t vertex_count, uint64_t max_candidates, uint64_t m
 Status reconstructModel(Reconstruction method, const std::vector<uint32_t>& edge_faces, DecisionSource& decisions,
                         uint64_t max_work, FaceModel& model) {
   auto start = std::chrono::steady_clock::now();
-  Status st = reconstructFaces(method, model.graph, model.candidates, edge_faces, decisions, model.accepted,
+  Status st = reconstructFaces(method, model.graph, model.candidates, model.edge_share, edge_faces, decisions, model.accepted,
                                model.stats, max_work);
   model.reconstruction_seconds += secondsSince(start);
   return st;

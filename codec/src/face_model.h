@@ -21,6 +21,7 @@ struct FaceModel {
   std::vector<std::pair<uint32_t, uint32_t>> edges;  // (a, b), a < b, sorted unique
   EdgeGraph graph;
   std::vector<Candidate> candidates;
+  std::vector<uint32_t> edge_share;  // candidates per edge id, counted by the listing
   std::vector<uint8_t> accepted;
   ReconstructionStats stats;
   double reconstruction_seconds = 0;  // listing + reconstruction

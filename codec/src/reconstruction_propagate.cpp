@@ -18,9 +18,12 @@
 // a triangular hole, an unlisted non-manifold edge or vertex) the encoder's
 // corrections repair it.
 //
-// Speed: phase 1 settles, in two passes over the candidates, everything on
-// an edge with at most need[e] candidates (nearly the whole of a real mesh);
-// only the rest enters the queue, with indexes built for it alone.
+// Speed: phase 1 settles, in one pass over the candidates, everything on an
+// edge with at most need[e] candidates (nearly the whole of a real mesh),
+// reading the per-edge candidate counts the listing took (edge_share). Only
+// the rest enters the queue, with indexes and live counters built for its
+// edges and vertices alone: on a mesh that phase 1 settles whole, no
+// per-edge array is written at all.
 #include <algorithm>
 
 #include "reconstruction.h"
@@ -38,9 +41,11 @@ constexpr uint32_t kNone = UINT32_MAX;
 
 class Propagation {
  public:
-  Propagation(const EdgeGraph& g, const std::vector<Candidate>& cands, const std::vector<uint32_t>& need,
-              ReconstructionStats& stats, uint64_t max_work)
-      : g_(g), cands_(cands), need_(need), stats_(stats), work_left_(max_work) {}
+  // state: the caller's output array, used as the candidates' state.
+  Propagation(const EdgeGraph& g, const std::vector<Candidate>& cands, const std::vector<uint32_t>& share,
+              const std::vector<uint32_t>& need, std::vector<uint8_t>& state, ReconstructionStats& stats,
+              uint64_t max_work)
+      : g_(g), cands_(cands), share_(share), need_(need), state_(state), stats_(stats), work_left_(max_work) {}
 
   // False when the link rule ran out of work (hostile input).
   bool run(DecisionSource& decisions) {
@@ -68,9 +73,9 @@ class Propagation {
     return true;
   }
 
-  void result(std::vector<uint8_t>& accepted) const {
-    accepted.resize(cands_.size());
-    for (size_t i = 0; i < cands_.size(); ++i) accepted[i] = state_[i] == kAccepted;
+  // The state array becomes the accepted flags, in place.
+  void finish() {
+    for (uint8_t& s : state_) s = s == kAccepted;
   }
 
  private:
@@ -79,11 +84,7 @@ class Propagation {
   // stay pending for phase 2.
   void settleEasyCandidates() {
     const size_t n = cands_.size();
-    alive_.assign(g_.edge_count, 0);
-    for (const Candidate& c : cands_)
-      for (uint32_t e : c.e) ++alive_[e];
-    state_.assign(n, kPending);
-    faces_.assign(g_.edge_count, 0);
+    state_.resize(n);
     // Without listed edges every need is 2: the common case, kept free of
     // the need_ lookups.
     if (need_.empty()) settle(n, [](uint32_t) { return 2u; });
@@ -93,18 +94,26 @@ class Propagation {
 
   template <class Need>
   void settle(size_t n, Need need) {
+    const uint32_t* share = share_.data();
     for (uint32_t t = 0; t < uint32_t(n); ++t) {
       const Candidate& c = cands_[t];
-      if (alive_[c.e[0]] <= need(c.e[0]) || alive_[c.e[1]] <= need(c.e[1]) || alive_[c.e[2]] <= need(c.e[2])) {
+      if (share[c.e[0]] <= need(c.e[0]) || share[c.e[1]] <= need(c.e[1]) || share[c.e[2]] <= need(c.e[2])) {
         state_[t] = kAccepted;
-        for (uint32_t e : c.e) ++faces_[e];
       } else {
+        state_[t] = kPending;
         pending_.push_back(t);
       }
     }
   }
 
   uint32_t needOf(uint32_t e) const { return need_.empty() ? 2 : need_[e]; }
+
+  // Accepted faces on edge e. An edge of no pending candidate (no slot)
+  // had all its candidates accepted by phase 1.
+  uint32_t facesOn(uint32_t e) const {
+    const uint32_t slot = edge_slot_[e];
+    return slot == kNone ? share_[e] : faces_[slot];
+  }
 
   // Phase 2 indexes, for the pending candidates only: their edges (each with
   // its pending candidates) and their vertices (each with every candidate on
@@ -149,6 +158,15 @@ class Propagation {
     for (uint32_t t = 0; t < uint32_t(cands_.size()); ++t)
       for (uint32_t v : cands_[t].v)
         if (vertex_slot_[v] != kNone) vertex_cands_[fill[vertex_slot_[v]]++] = t;
+    // Live and accepted counts of the queue's edges: after phase 1 each of
+    // an edge's candidates is accepted or pending, and the pending ones are
+    // the edge's list above.
+    alive_.resize(hard_edges_.size());
+    faces_.resize(hard_edges_.size());
+    for (size_t i = 0; i < hard_edges_.size(); ++i) {
+      alive_[i] = share_[hard_edges_[i]];
+      faces_[i] = alive_[i] - (edge_offsets_[i + 1] - edge_offsets_[i]);
+    }
     pending_at_vertex_.assign(hard_vertices_.size(), 0);
     for (uint32_t t : pending_)
       for (uint32_t v : cands_[t].v) ++pending_at_vertex_[vertex_slot_[v]];
@@ -181,15 +199,16 @@ class Propagation {
     }
   }
 
+  // Only pending candidates are decided here, and all their edges have slots.
   void accept(uint32_t t) {
     state_[t] = kAccepted;
-    for (uint32_t e : cands_[t].e) ++faces_[e];
+    for (uint32_t e : cands_[t].e) ++faces_[edge_slot_[e]];
     touch(t);
   }
 
   void reject(uint32_t t) {
     state_[t] = kRejected;
-    for (uint32_t e : cands_[t].e) --alive_[e];
+    for (uint32_t e : cands_[t].e) --alive_[edge_slot_[e]];
     touch(t);
   }
 
@@ -197,9 +216,9 @@ class Propagation {
   // candidates number at most its need keeps them all.
   void edgeRule(uint32_t e) {
     const uint32_t need = needOf(e);
-    if (faces_[e] < need && alive_[e] > need) return;
-    const bool closed = faces_[e] >= need;
     const uint32_t slot = edge_slot_[e];
+    if (faces_[slot] < need && alive_[slot] > need) return;
+    const bool closed = faces_[slot] >= need;
     for (uint32_t k = edge_offsets_[slot]; k < edge_offsets_[slot + 1]; ++k) {
       uint32_t t = edge_cands_[k];
       if (state_[t] != kPending) continue;
@@ -243,7 +262,7 @@ class Propagation {
       uint32_t x, y, e_vx, e_vy;
       otherTwo(c, v, x, y, e_vx, e_vy);
       // A border or non-manifold edge at v: its link is no single cycle.
-      if (needOf(e_vx) != 2 || needOf(e_vy) != 2 || faces_[e_vx] > 2 || faces_[e_vy] > 2) return;
+      if (needOf(e_vx) != 2 || needOf(e_vy) != 2 || facesOn(e_vx) > 2 || facesOn(e_vy) > 2) return;
       uint32_t sx = local(x), sy = local(y);
       if (state_[vertex_cands_[k]] == kAccepted) {
         partner[sx][link_degree[sx]++] = sy;
@@ -298,10 +317,11 @@ class Propagation {
 
   const EdgeGraph& g_;
   const std::vector<Candidate>& cands_;
+  const std::vector<uint32_t>& share_;  // candidates per edge id
   const std::vector<uint32_t>& need_;
+  std::vector<uint8_t>& state_;
   ReconstructionStats& stats_;
-  std::vector<uint8_t> state_;
-  std::vector<uint32_t> alive_, faces_;
+  std::vector<uint32_t> alive_, faces_;  // per queue edge slot: live candidates, accepted faces
   std::vector<uint32_t> pending_;  // phase-2 candidates, ascending
   std::vector<uint32_t> hard_edges_, hard_vertices_, edge_slot_, vertex_slot_;
   std::vector<uint32_t> edge_offsets_, edge_cands_, vertex_offsets_, vertex_cands_, pending_at_vertex_;
@@ -315,13 +335,20 @@ class Propagation {
 }  // namespace
 
 Status reconstructPropagate(const EdgeGraph& graph, const std::vector<Candidate>& candidates,
-                            const std::vector<uint32_t>& edge_faces, DecisionSource& decisions,
-                            std::vector<uint8_t>& accepted, ReconstructionStats& stats, uint64_t max_work) {
-  Propagation p(graph, candidates, edge_faces, stats, max_work);
+                            const std::vector<uint32_t>& edge_share, const std::vector<uint32_t>& edge_faces,
+                            DecisionSource& decisions, std::vector<uint8_t>& accepted, ReconstructionStats& stats,
+                            uint64_t max_work) {
+  std::vector<uint32_t> counted;
+  if (edge_share.size() != graph.edge_count) {
+    counted.assign(graph.edge_count, 0);
+    for (const Candidate& c : candidates)
+      for (uint32_t e : c.e) ++counted[e];
+  }
+  Propagation p(graph, candidates, counted.empty() ? edge_share : counted, edge_faces, accepted, stats, max_work);
   if (!p.run(decisions))
     return Status::failure(Error::kLimitExceeded, "the link rule takes more than " + std::to_string(max_work) +
                                                       " steps (decode limit)");
-  p.result(accepted);
+  p.finish();
   return Status::success();
 }
 

@@ -5,8 +5,13 @@
 namespace wfc {
 
 Status enumerateTriangles(const EdgeGraph& g, uint64_t max_candidates, std::vector<Candidate>& out,
-                          uint64_t max_work) {
+                          uint64_t max_work, std::vector<uint32_t>* edge_share) {
   out.clear();
+  uint32_t* share_of = nullptr;
+  if (edge_share) {
+    edge_share->assign(g.edge_count, 0);
+    share_of = edge_share->data();
+  }
   const uint32_t n = g.vertex_count;
   // A mesh has about as many triangles as 2/3 of its edges.
   out.reserve(std::min<uint64_t>(max_candidates, g.edge_count));
@@ -42,6 +47,11 @@ Status enumerateTriangles(const EdgeGraph& g, uint64_t max_candidates, std::vect
         if (vs[1] > vs[2]) std::swap(vs[1], vs[2]), std::swap(opposite[1], opposite[2]);
         if (vs[0] > vs[1]) std::swap(vs[0], vs[1]), std::swap(opposite[0], opposite[1]);
         out.push_back(Candidate{{vs[0], vs[1], vs[2]}, {opposite[2], opposite[0], opposite[1]}});
+        if (share_of) {
+          ++share_of[out_edge[j]];
+          ++share_of[e_uw_plus_one - 1];
+          ++share_of[e_uv];
+        }
       }
     }
     for (uint32_t k = begin; k < end; ++k) mark[out_vertex[k]] = 0;

@@ -22,7 +22,10 @@ struct Candidate {
 // max_candidates, or past max_work steps of the inner loop (a graph with
 // few triangles can still cost O(E^1.5) to list: a real mesh takes a few
 // steps per edge, a hostile stream is cut off).
+// edge_share, when given, receives per edge id the number of candidates on
+// that edge: the reconstructions' first count, taken here while each
+// candidate's edges are at hand rather than in one more pass over them all.
 Status enumerateTriangles(const EdgeGraph& graph, uint64_t max_candidates, std::vector<Candidate>& out,
-                          uint64_t max_work = UINT64_MAX);
+                          uint64_t max_work = UINT64_MAX, std::vector<uint32_t>* edge_share = nullptr);
 
 }  // namespace wfc
