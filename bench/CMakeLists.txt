@@ -46,6 +46,11 @@ endif()
 # too makes `ctest --test-dir <build>/bench` work when the tests are off.
 enable_testing()
 add_test(NAME bench_quick COMMAND wfc_bench --quick --out ${CMAKE_CURRENT_BINARY_DIR}/quick)
+set_tests_properties(bench_quick PROPERTIES FIXTURES_SETUP bench_quick_results)
+add_test(NAME bench_quick_draco_split
+         COMMAND ${CMAKE_COMMAND} -DCSV=${CMAKE_CURRENT_BINARY_DIR}/quick/results.csv
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_draco_split.cmake)
+set_tests_properties(bench_quick_draco_split PROPERTIES FIXTURES_REQUIRED bench_quick_results)
 
 # Reconstruction throughput against mesh size (RECONSTRUCTION.md). It times
 # the decoder's internal phases, so it sees codec/src.
