@@ -20,6 +20,7 @@ add_library(wfc_codec STATIC
   src/vertex_codec.cpp
   src/parallelogram_codec.cpp
   src/edge_codec.cpp
+  src/prediction_order.cpp
   src/traversal_order.cpp
   src/edge_front_codec.cpp
   src/order_codec.cpp

@@ -25,11 +25,11 @@ target_compile_options(wfc_tests PRIVATE -Wall -Wextra)
 include(GoogleTest)
 gtest_discover_tests(wfc_tests)
 
-# Writes tests/golden/must-decode/v3 (streams of the current format version
-# with their meshes) and tests/golden/must-fail/v3; the v1 and v2 folders are
+# Writes tests/golden/must-decode/v4 (streams of the current format version
+# with their meshes) and tests/golden/must-fail/v4; the v1 to v3 folders are
 # frozen. Not run by ctest: the committed files are the test.
 #   build/tests/wfc_make_golden tests/golden
-#   build/tests/wfc_make_golden --spec-vectors format-spec/test-vectors/v3
+#   build/tests/wfc_make_golden --spec-vectors format-spec/test-vectors/v4
 add_executable(wfc_make_golden golden/make_golden.cpp fuzz/raw_container.cpp)
 target_include_directories(wfc_make_golden PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz ${PROJECT_SOURCE_DIR}/codec/src)
 target_link_libraries(wfc_make_golden PRIVATE wfc_codec zstd::libzstd_shared)

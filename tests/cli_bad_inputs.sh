@@ -158,8 +158,8 @@ for f in "$golden"/must-fail/v*/*.wfc; do
   rc=$?
   [ "$rc" -eq 0 ] || [ "$rc" -eq "${code_of[$name]}" ] || fail "wfc info -i $f: exit $rc, want 0 or ${code_of[$name]}"
 done
-[ "$n_must_fail" -ge 170 ] || fail "only $n_must_fail must-fail streams in $golden/must-fail/v*"
-for v in v2 v3; do
+[ "$n_must_fail" -ge 260 ] || fail "only $n_must_fail must-fail streams in $golden/must-fail/v*"
+for v in v2 v3 v4; do
   compgen -G "$golden/must-fail/$v/*.wfc" >/dev/null || fail "no must-fail streams in $golden/must-fail/$v"
 done
 expect io_error missing.wfc out.ply -- decode -i missing.wfc -o out.ply

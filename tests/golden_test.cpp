@@ -109,10 +109,10 @@ void expectDecodesToExpectedMesh(const fs::path& stream_path, uint32_t version) 
   EXPECT_EQ(decoded.triangles, expected.triangles) << "faces, their order or their first corners differ";
 }
 
-// The folders of each format version, oldest first: v1 and v2 are frozen
-// (their streams must decode, and fail, forever), v3 is what
+// The folders of each format version, oldest first: v1 to v3 are frozen
+// (their streams must decode, and fail, forever), v4 is what
 // wfc_make_golden writes.
-const char* const kVersionFolders[] = {"v1", "v2", "v3"};
+const char* const kVersionFolders[] = {"v1", "v2", "v3", "v4"};
 
 TEST(Golden, everyVersion1StreamDecodesToItsExpectedMesh) {
   std::vector<fs::path> files = filesIn(kGolden / "must-decode" / "v1", ".wfc");
@@ -130,6 +130,12 @@ TEST(Golden, everyVersion3StreamDecodesToItsExpectedMesh) {
   std::vector<fs::path> files = filesIn(kGolden / "must-decode" / "v3", ".wfc");
   EXPECT_GE(files.size(), 40u);
   for (const fs::path& f : files) expectDecodesToExpectedMesh(f, 3);
+}
+
+TEST(Golden, everyVersion4StreamDecodesToItsExpectedMesh) {
+  std::vector<fs::path> files = filesIn(kGolden / "must-decode" / "v4", ".wfc");
+  EXPECT_GE(files.size(), 40u);
+  for (const fs::path& f : files) expectDecodesToExpectedMesh(f, 4);
 }
 
 TEST(Golden, everyExpectedMeshHasItsStream) {
@@ -183,8 +189,8 @@ TEST(Golden, everyVersion2MustFailStreamGivesTheErrorItIsNamedFor) {
   for (const std::string& name : kStreamErrors) EXPECT_GT(seen[name], 0) << "no v2 must-fail file for " << name;
 }
 
-// Version 3 streams (what wfc_make_golden writes): every stream error name
-// has at least one file here too.
+// Version 3 streams (frozen) and version 4 streams (what wfc_make_golden
+// writes): every stream error name has at least one file in each.
 TEST(Golden, everyVersion3MustFailStreamGivesTheErrorItIsNamedFor) {
   const fs::path dir = kGolden / "must-fail" / "v3";
   EXPECT_GE(filesIn(dir, ".wfc").size(), 90u);
@@ -192,23 +198,31 @@ TEST(Golden, everyVersion3MustFailStreamGivesTheErrorItIsNamedFor) {
   for (const std::string& name : kStreamErrors) EXPECT_GT(seen[name], 0) << "no v3 must-fail file for " << name;
 }
 
-// The must-fail streams of version 3 that are valid containers (all but the
-// header, checksum and frame cases) are version 3 streams: the damage is
-// meant for the version 3 decoder path.
-TEST(Golden, version3MustFailStreamsAreVersion3) {
-  for (const fs::path& f : filesIn(kGolden / "must-fail" / "v3", ".wfc")) {
-    const std::vector<uint8_t> bytes = readBytes(f);
-    wfc::StreamInfo info;
-    if (wfc::readInfo(bytes.data(), bytes.size(), info).ok()) {
-      EXPECT_EQ(info.format_version, 3u) << f.filename();
+TEST(Golden, everyVersion4MustFailStreamGivesTheErrorItIsNamedFor) {
+  const fs::path dir = kGolden / "must-fail" / "v4";
+  EXPECT_GE(filesIn(dir, ".wfc").size(), 90u);
+  std::map<std::string, int> seen = expectEveryMustFailStreamGivesItsError(dir);
+  for (const std::string& name : kStreamErrors) EXPECT_GT(seen[name], 0) << "no v4 must-fail file for " << name;
+}
+
+// The must-fail streams of a version that are valid containers (all but the
+// header, checksum and frame cases) are streams of that version: the damage
+// is meant for that version's decoder path.
+TEST(Golden, mustFailStreamsAreOfTheirFoldersVersion) {
+  for (uint32_t version : {3u, 4u})
+    for (const fs::path& f : filesIn(kGolden / "must-fail" / ("v" + std::to_string(version)), ".wfc")) {
+      const std::vector<uint8_t> bytes = readBytes(f);
+      wfc::StreamInfo info;
+      if (wfc::readInfo(bytes.data(), bytes.size(), info).ok()) {
+        EXPECT_EQ(info.format_version, version) << f.filename();
+      }
     }
-  }
 }
 
 // readInfo stops after the header: the header errors are its errors too.
 TEST(Golden, readInfoRejectsEveryMustFailHeader) {
   size_t files = 0;
-  for (const char* version : {"v2", "v3"})
+  for (const char* version : {"v2", "v3", "v4"})
     for (const fs::path& f : filesIn(kGolden / "must-fail" / version, ".wfc")) {
       ++files;
       const std::string stem = f.stem().string();

@@ -1,5 +1,6 @@
-// The version 3 quantized vertex stream (parallelogram_codec.h, format-spec
-// 9.2): round trips that must restore the exact cells on every mesh shape
+// The quantized vertex stream of versions 3 and 4 (parallelogram_codec.h,
+// format-spec 9.3 and 9.4, and prediction_order.h): round trips in both
+// prediction orders that must restore the exact cells on every mesh shape
 // the predictor has a rule for, and the strict decoder's rejections.
 #include <gtest/gtest.h>
 
@@ -14,6 +15,7 @@
 
 #include "face_model.h"
 #include "parallelogram_codec.h"
+#include "prediction_order.h"
 #include "range_coder.h"
 #include "quantization.h"
 #include "test_meshes.h"
@@ -23,6 +25,24 @@
 namespace {
 
 using wfc::Error;
+using wfc::VertexStreamOptions;
+using wfc::VertexStreamVersion;
+
+// The three streams a decoder must read: version 3, and version 4 in each
+// of its two orders.
+enum class Stream { kVersion3, kVersion4IdOrder, kVersion4PredictionOrder };
+constexpr Stream kAllStreams[] = {Stream::kVersion3, Stream::kVersion4IdOrder, Stream::kVersion4PredictionOrder};
+const char* nameOf(Stream s) {
+  return s == Stream::kVersion3 ? "version 3" : s == Stream::kVersion4IdOrder ? "version 4, id order" : "version 4, prediction order";
+}
+VertexStreamOptions optionsOf(Stream s) {
+  VertexStreamOptions o;
+  o.version = s == Stream::kVersion3 ? VertexStreamVersion::k3 : VertexStreamVersion::k4;
+  o.id_order = s != Stream::kVersion4PredictionOrder;
+  o.prediction_order = s == Stream::kVersion4PredictionOrder;
+  return o;
+}
+VertexStreamVersion versionOf(Stream s) { return optionsOf(s).version; }
 using Edges = std::vector<std::pair<uint32_t, uint32_t>>;
 constexpr int64_t kInt32Min = std::numeric_limits<int32_t>::min();
 constexpr int64_t kInt32Max = std::numeric_limits<int32_t>::max();
@@ -117,26 +137,32 @@ CellMesh heightField(uint32_t n, int32_t origin, int32_t step) {
   return out;
 }
 
-std::vector<uint8_t> encode(const CellMesh& m) {
+// Version 4 in prediction order by default: what the smallest levels write.
+std::vector<uint8_t> encode(const CellMesh& m, Stream stream = Stream::kVersion4PredictionOrder) {
   std::vector<uint8_t> bytes;
-  wfc::writePredictedCells(m.cells, m.triangles, m.edges, bytes);
+  wfc::writePredictedCells(m.cells, m.triangles, m.edges, optionsOf(stream), bytes);
   return bytes;
 }
 
 // Decodes from an exact-size heap copy, so that ASan sees any overread.
 wfc::Status decode(const std::vector<uint8_t>& bytes, size_t size, const CellMesh& m, int64_t min_cell,
-                   int64_t max_cell, std::vector<int32_t>& cells) {
+                   int64_t max_cell, std::vector<int32_t>& cells,
+                   VertexStreamVersion version = VertexStreamVersion::k4) {
   std::unique_ptr<uint8_t[]> copy(new uint8_t[std::max<size_t>(size, 1)]);
   std::copy(bytes.begin(), bytes.begin() + size, copy.get());
-  return wfc::readPredictedCells(copy.get(), size, m.vertexCount(), m.triangles, m.edges, min_cell, max_cell, cells);
+  return wfc::readPredictedCells(copy.get(), size, m.vertexCount(), m.triangles, m.edges, version, min_cell, max_cell,
+                                 cells);
 }
 
+// Every stream kind: version 3 streams must still decode.
 void expectRoundTrip(const CellMesh& m, int64_t min_cell = kInt32Min, int64_t max_cell = kInt32Max) {
-  const std::vector<uint8_t> bytes = encode(m);
-  std::vector<int32_t> cells;
-  const wfc::Status status = decode(bytes, bytes.size(), m, min_cell, max_cell, cells);
-  ASSERT_TRUE(status.ok()) << status.message;
-  EXPECT_EQ(cells, m.cells);
+  for (Stream stream : kAllStreams) {
+    const std::vector<uint8_t> bytes = encode(m, stream);
+    std::vector<int32_t> cells;
+    const wfc::Status status = decode(bytes, bytes.size(), m, min_cell, max_cell, cells, versionOf(stream));
+    ASSERT_TRUE(status.ok()) << nameOf(stream) << ": " << status.message;
+    EXPECT_EQ(cells, m.cells) << nameOf(stream);
+  }
 }
 
 TEST(ParallelogramCodec, roundtripRestoresGridCells) {
@@ -248,9 +274,8 @@ CellMesh wheel(uint32_t spokes) {
   return out;
 }
 
-TEST(ParallelogramCodec, encodeMatchesGoldenBytes) {
-  // Pins the stream format (spec 9.3): any change to a rule, a table, a
-  // context or a model must be a deliberate format change.
+// A height field, an isolated vertex and a wheel: every prediction rule.
+CellMesh goldenMesh() {
   CellMesh m = breadthFirst(heightField(4, 10, 100));
   m.cells.insert(m.cells.end(), {1, 2, 3});  // an isolated vertex
   const CellMesh hub = wheel(20);
@@ -258,17 +283,117 @@ TEST(ParallelogramCodec, encodeMatchesGoldenBytes) {
   m.cells.insert(m.cells.end(), hub.cells.begin(), hub.cells.end());
   for (uint32_t id : hub.triangles) m.triangles.push_back(offset + id);
   m.edges = edgeGraph(m.triangles);
-  const std::vector<uint8_t> bytes = encode(m);
+  return m;
+}
+
+std::string hexOf(const std::vector<uint8_t>& bytes) {
   std::string hex;
   for (uint8_t b : bytes) hex += "0123456789abcdef"[b >> 4], hex += "0123456789abcdef"[b & 15];
+  return hex;
+}
+
+// The faces of each edge as apexes, in face order (spec 9.3.1), for faces
+// with three distinct vertices.
+void apexTables(const CellMesh& m, std::vector<uint32_t>& offsets, std::vector<uint32_t>& apex) {
+  auto id = [&](uint32_t a, uint32_t b) {
+    const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+    return uint32_t(std::lower_bound(m.edges.begin(), m.edges.end(), key) - m.edges.begin());
+  };
+  std::vector<std::vector<uint32_t>> lists(m.edges.size());
+  for (size_t f = 0; f + 2 < m.triangles.size(); f += 3) {
+    const uint32_t* t = &m.triangles[f];
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+    for (int i = 0; i < 3; ++i) lists[id(t[i], t[(i + 1) % 3])].push_back(t[(i + 2) % 3]);
+  }
+  offsets.assign(1, 0);
+  apex.clear();
+  for (const auto& l : lists) {
+    apex.insert(apex.end(), l.begin(), l.end());
+    offsets.push_back(uint32_t(apex.size()));
+  }
+}
+
+std::vector<uint32_t> predictionOrderOf(const CellMesh& m) {
+  std::vector<uint32_t> offsets, apex;
+  apexTables(m, offsets, apex);
+  return wfc::predictionOrder(m.vertexCount(), m.edges, offsets, apex);
+}
+
+TEST(PredictionOrder, followsTheReadiestVertexLatestFirst) {
+  // Two triangles (0,1,2), (1,3,2), worked through spec 9.4.1 by hand:
+  // 0 first; 1 and 2 wait at level 0, 2 pushed last; 2 makes face (0,1,2)
+  // ready for 1 (level 1); 1 makes face (1,3,2) ready for 3.
+  CellMesh m;
+  m.cells.assign(12, 0);
+  m.triangles = {0, 1, 2, 1, 3, 2};
+  m.edges = edgeGraph(m.triangles);
+  EXPECT_EQ(predictionOrderOf(m), (std::vector<uint32_t>{0, 2, 1, 3}));
+}
+
+TEST(PredictionOrder, visitsEveryVertexOnceAcrossComponentsWiresAndIsolatedVertices) {
+  CellMesh m = breadthFirst(quantized(wfc_test::icosphere(1)));
+  const uint32_t base = m.vertexCount();
+  m.cells.insert(m.cells.end(), {0, 0, 0, 5, 5, 5, 9, 9, 9, 1, 1, 1});  // a wire 0-(base) and two isolated ones
+  m.triangles.insert(m.triangles.end(), {base + 1, base + 2, base + 2});  // a face with a repeated vertex
+  m.edges = edgeGraph(m.triangles, {{0, base}});
+  std::vector<uint32_t> order = predictionOrderOf(m);
+  ASSERT_EQ(order.size(), m.vertexCount());
+  EXPECT_EQ(order[0], 0u);
+  std::sort(order.begin(), order.end());
+  for (uint32_t i = 0; i < order.size(); ++i) ASSERT_EQ(order[i], i);
+}
+
+TEST(PredictionOrder, predictionOrderIsSmallerThanIdOrderOnSmoothMeshes) {
+  // The point of the order (spec 9.4): more vertices predicted from two or
+  // more parallelograms.
+  for (const CellMesh& m : {breadthFirst(quantized(wfc_test::icosphere(3))), breadthFirst(heightField(24, 7, 400))})
+    EXPECT_LT(encode(m, Stream::kVersion4PredictionOrder).size(), encode(m, Stream::kVersion4IdOrder).size());
+}
+
+TEST(PredictionOrder, theFirstDecisionOfAVersion4StreamNamesItsOrder) {
+  // Both orders allowed: the writer keeps the smaller stream, which decodes
+  // without being told its order. The two single-order streams differ from
+  // the first decision on, and each decodes as version 4.
+  const CellMesh m = breadthFirst(quantized(wfc_test::icosphere(3)));
+  VertexStreamOptions both;
+  std::vector<uint8_t> smallest;
+  wfc::writePredictedCells(m.cells, m.triangles, m.edges, both, smallest);
+  const std::vector<uint8_t> id = encode(m, Stream::kVersion4IdOrder), pred = encode(m, Stream::kVersion4PredictionOrder);
+  EXPECT_EQ(smallest.size(), std::min(id.size(), pred.size()));
+  EXPECT_NE(id, pred);
+  for (const std::vector<uint8_t>* s : std::vector<const std::vector<uint8_t>*>{&smallest, &id, &pred}) {
+    std::vector<int32_t> cells;
+    ASSERT_TRUE(decode(*s, s->size(), m, kInt32Min, kInt32Max, cells).ok());
+    EXPECT_EQ(cells, m.cells);
+  }
+  // Read as version 3 (no order decision), the prediction-order stream is
+  // misread: rejected or other cells, never these.
+  std::vector<int32_t> cells;
+  if (decode(pred, pred.size(), m, kInt32Min, kInt32Max, cells, VertexStreamVersion::k3).ok()) {
+    EXPECT_NE(cells, m.cells);
+  }
+}
+
+TEST(ParallelogramCodec, encodeMatchesGoldenBytesOfVersion4) {
+  // Pins the stream format (spec 9.3, 9.4): any change to the order, a rule,
+  // a table, a context or a model must be a deliberate format change.
+  EXPECT_EQ(hexOf(encode(goldenMesh(), Stream::kVersion4IdOrder)), "002e5723ecdfa47f2d768a5da4c4b7ff7cd077b4914b111048f430025a62396a4a0a2266c047d87229eb9d14764006d5559d0376877f7d5abc63c0e50cfca720cd11451f4c3b458190ad6d80b63df29c81d76405c67beeb50a8f9af125dba3859cfc85f0b60652168700fb07173ac7f37fc8b17e35ea505d761639f5aaf42bae7bde66aa5a6bd51cb523e3b349d0165615a2489eeba26e8f2cbc000000");
+  EXPECT_EQ(hexOf(encode(goldenMesh(), Stream::kVersion4PredictionOrder)), "00ae5723ecdfa4bf49faffa57d2fdc5f9341b21c059ffbd58e749d4eb976d9507e4f559402bed4d1c55123f594e7dc14dd1d13c0efe0dc2ed1ef5f6c8c8d1159103b02289b49cea5dee3efcad8e2eeb53dbfd091c6efeddb20d330151f39f149f360b31c3c2a743695d722ebfe2a03236f5103719a846fb3bf6ab14336803164e8bea3f478adfb5a0c5c60e4cfdbcacc7351b000");
+}
+
+TEST(ParallelogramCodec, encodeMatchesGoldenBytesOfVersion3) {
+  // Version 3 streams exist: their bytes are frozen (spec 9.3).
+  const std::string hex = hexOf(encode(goldenMesh(), Stream::kVersion3));
   EXPECT_EQ(hex, "005cae4fd9bf48fe5aed14bb497287fef9a0ef6928cfb82075507558b4c472d468fd1d482c934a3f9a75174d6c2b2da05beded0b1c328b8b2fac3f421982d7bfd429ea79d9288b1d617edb9002a6ef8cc3dc3381b541728094daaaa19f790baba19d860e2880db8484e03d2445dcb1cdf9769fcb272f4e0b922151656ca321520820ed5de4fc3ce3393b2a0516ae1040ab3821d22efb451e4d97a80000");
 }
 
-// The stream's first decision (spec 9.3.4): snapping on or off.
-bool snappingOn(const std::vector<uint8_t>& bytes) {
+// The snapping decision (spec 9.3.4): the first of a version 3 stream, the
+// second of a version 4 stream (after the order, 9.4).
+bool snappingOn(const std::vector<uint8_t>& bytes, VertexStreamVersion version = VertexStreamVersion::k4) {
   wfc::RangeDecoder rc(bytes.data(), bytes.size());
-  wfc::BitModel first;
-  return rc.bit(first) == 1;
+  wfc::BitModel order, snapping;
+  if (version == VertexStreamVersion::k4) rc.bit(order);
+  return rc.bit(snapping) == 1;
 }
 
 TEST(ParallelogramCodec, axisAlignedMeshSnapsToNeighbourCoordinates) {
@@ -284,21 +409,22 @@ TEST(ParallelogramCodec, axisAlignedMeshSnapsToNeighbourCoordinates) {
     m.cells[3 * v + 2] = (m.cells[3 * v] / 600) * 50;
   }
   m = breadthFirst(m);
-  const std::vector<uint8_t> bytes = encode(m);
-  EXPECT_TRUE(snappingOn(bytes));
+  for (Stream stream : kAllStreams) EXPECT_TRUE(snappingOn(encode(m, stream), versionOf(stream))) << nameOf(stream);
   expectRoundTrip(m, 0, 1 << 14);
   // A scanned-like surface (no symmetry, no shared coordinates) gains
   // nothing from snapping: it stays off.
   CellMesh sphere = quantized(wfc_test::icosphere(3));
   for (int32_t& c : sphere.cells) c += int32_t(rng() % 64);
-  EXPECT_FALSE(snappingOn(encode(breadthFirst(sphere))));
+  for (Stream stream : kAllStreams)
+    EXPECT_FALSE(snappingOn(encode(breadthFirst(sphere), stream), versionOf(stream))) << nameOf(stream);
 }
 
 // The encoder and decoder build the predictor from the decoded instances'
 // edge ids; the triangle form finds the edges by search. Both must give the
 // same stream, or the golden bytes above would pin a path nobody runs.
 TEST(ParallelogramCodec, instanceFormWritesTheSameBytesAsTheTriangleForm) {
-  for (const CellMesh& m : {breadthFirst(quantized(wfc_test::icosphere(2))), breadthFirst(heightField(12, 0, 100))}) {
+  for (const CellMesh& m : {breadthFirst(quantized(wfc_test::icosphere(2))), breadthFirst(heightField(12, 0, 100))})
+    for (Stream stream : kAllStreams) {
     wfc::FaceModel model;
     model.edges = m.edges;
     ASSERT_TRUE(wfc::listCandidates(m.vertexCount(), UINT64_MAX, UINT64_MAX, model).ok());
@@ -310,12 +436,12 @@ TEST(ParallelogramCodec, instanceFormWritesTheSameBytesAsTheTriangleForm) {
     }
     ASSERT_EQ(triangles.size(), m.triangles.size());
     std::vector<uint8_t> by_search, by_ids;
-    wfc::writePredictedCells(m.cells, triangles, m.edges, by_search);
-    wfc::writePredictedCells(m.cells, model.candidates, instances, m.edges, /*try_snapping=*/true, by_ids);
+    wfc::writePredictedCells(m.cells, triangles, m.edges, optionsOf(stream), by_search);
+    wfc::writePredictedCells(m.cells, model.candidates, instances, m.edges, optionsOf(stream), by_ids);
     EXPECT_EQ(by_ids, by_search);
     std::vector<int32_t> cells;
     ASSERT_TRUE(wfc::readPredictedCells(by_ids.data(), by_ids.size(), m.vertexCount(), model.candidates, instances,
-                                        m.edges, kInt32Min, kInt32Max, cells)
+                                        m.edges, versionOf(stream), kInt32Min, kInt32Max, cells)
                     .ok());
     EXPECT_EQ(cells, m.cells);
   }

@@ -39,15 +39,16 @@ std::vector<uint8_t> readBytes(const fs::path& path) {
 
 std::vector<fs::path> goldenStreams() {
   std::vector<fs::path> files;
-  for (const char* v : {"v1", "v2", "v3"})
+  for (const char* v : {"v1", "v2", "v3", "v4"})
     for (const auto& e : fs::directory_iterator(kGolden / "must-decode" / v))
       if (e.path().extension() == ".wfc") files.push_back(e.path());
   std::sort(files.begin(), files.end());
   return files;
 }
 
-// A spread of small valid streams: all three versions (each has its own
-// decoder path: version 3 its own edge and quantized vertex streams), every
+// A spread of small valid streams: all four versions (each has its own
+// decoder path: version 3 its own edge and quantized vertex streams, version
+// 4 its prediction order), every
 // stream kind in use (corrections, winding, order, hint decisions and listed
 // edges), both position kinds and both reconstructions.
 std::vector<std::pair<std::string, std::vector<uint8_t>>> sampleStreams() {
@@ -58,11 +59,13 @@ std::vector<std::pair<std::string, std::vector<uint8_t>>> sampleStreams() {
                            "v2/csaszar-torus-lossless-keep-order", "v3/corrections-q14-keep-order",
                            "v3/corrections-lossless", "v3/csaszar-torus-q14", "v3/crafted-listed-edge-face-counts",
                            "v3/crafted-unused-edge", "v3/two-tetrahedra-q14-paper",
-                           "v3/pages-on-a-strip-q3-explicit-grid", "v3/csaszar-torus-lossless-keep-order"}) {
+                           "v3/pages-on-a-strip-q3-explicit-grid", "v3/csaszar-torus-lossless-keep-order",
+                           "v4/corrections-q14-keep-order", "v4/csaszar-torus-q14", "v4/crafted-listed-edge-face-counts",
+                           "v4/crafted-unused-edge", "v4/pages-on-a-strip-q3-explicit-grid"}) {
     out.emplace_back(name, readBytes(kGolden / "must-decode" / (std::string(name) + ".wfc")));
     EXPECT_FALSE(out.back().second.empty()) << name << ": missing golden stream";
   }
-  // Generated here too (version 3, the encoder's): a Moebius strip (twisted
+  // Generated here too (version 4, the encoder's): a Moebius strip (twisted
   // edges), faces with a repeated vertex, duplicate faces.
   for (const char* name : {"mobius_strip", "repeated_vertex_faces", "duplicate_faces", "ring_triangular_profile"}) {
     wfc::EncodeOptions options;
@@ -150,7 +153,7 @@ TEST(StreamForgery, packingAnUnpackedStreamDecodesToTheSameMesh) {
 
 TEST(StreamForgery, everyPrefixOfEveryGoldenStreamIsTruncated) {
   const std::vector<fs::path> files = goldenStreams();
-  ASSERT_GE(files.size(), 90u);  // v1 12, v2 41, v3 42
+  ASSERT_GE(files.size(), 130u);  // v1 12, v2 41, v3 42, v4 42
   for (const fs::path& f : files) {
     const std::vector<uint8_t> s = readBytes(f);
     for (size_t n = 0; n < s.size(); ++n) {
@@ -266,7 +269,7 @@ TEST(StreamForgery, streamsSwappedBetweenMeshesGiveAnErrorOrAValidMesh) {
 // declares 1 GiB but holds one block only, so a decoder that allocated and
 // decompressed first would report decompression_failed, after the gigabyte.
 TEST(StreamForgery, rawSizeBeyondTheHeaderCountsIsRejectedBeforeDecompressing) {
-  for (const char* version : {"v2", "v3"}) {
+  for (const char* version : {"v2", "v3", "v4"}) {
     SCOPED_TRACE(version);
     const std::vector<uint8_t> base = readBytes(kGolden / "must-decode" / version / "tetrahedron-q14.wfc");
     RawContainer c = unpackOrFail(base);

@@ -17,10 +17,10 @@ namespace {
 
 using wfc::Error;
 
-// Format version 3 (the encoder's), as version 2: 44 fixed bytes, six
+// Format version 4 (the encoder's), as version 2: 44 fixed bytes, six
 // 12-byte stream entries, a checksum.
 constexpr size_t kHeaderBytes = 120;
-constexpr uint8_t kEncoderVersion = 3;
+constexpr uint8_t kEncoderVersion = 4;
 
 std::vector<uint8_t> encodeOrDie(const wfc::Mesh& mesh, const wfc::EncodeOptions& options = {}) {
   std::vector<uint8_t> stream;
@@ -108,7 +108,7 @@ TEST(StreamRobustness, decodeRejectsBadMagic) {
   EXPECT_EQ(decodeCopy(s.data(), s.size(), out), Error::kBadMagic);
 }
 
-TEST(StreamRobustness, encoderWritesFormatVersion3) {
+TEST(StreamRobustness, encoderWritesFormatVersion4) {
   std::vector<uint8_t> s = encodeOrDie(awkwardMesh());
   ASSERT_GT(s.size(), kHeaderBytes);
   EXPECT_EQ(s[4], kEncoderVersion);
@@ -120,7 +120,7 @@ TEST(StreamRobustness, encoderWritesFormatVersion3) {
 
 TEST(StreamRobustness, decodeRejectsUnknownVersion) {
   const std::vector<uint8_t> base = encodeOrDie(awkwardMesh());
-  for (int version : {0, 4, 5, 255}) {
+  for (int version : {0, 5, 6, 255}) {
     std::vector<uint8_t> s = withHeaderByte(base, 4, uint8_t(version));
     wfc::Mesh out;
     EXPECT_EQ(decodeCopy(s.data(), s.size(), out), Error::kUnsupportedVersion) << "version " << version;

@@ -13,9 +13,10 @@ namespace wfc {
 constexpr uint8_t kMagic[4] = {'W', 'F', 'C', 0x1A};
 // Version 2 added the hint stream and reconstruction 1 (propagate);
 // version 3 the traversal order with its range-coded edge stream and the
-// parallelogram-predicted vertex stream. Versions 1 (five streams, paper
-// reconstruction only) and 2 still decode.
-constexpr uint8_t kFormatVersion = 3;
+// parallelogram-predicted vertex stream; version 4 the vertex stream's
+// prediction order (format-spec 9.4). Versions 1 (five streams, paper
+// reconstruction only), 2 and 3 still decode.
+constexpr uint8_t kFormatVersion = 4;
 constexpr int kStreamCount = StreamInfo::kStreamCount;
 enum StreamId {
   kVertexStream = 0,

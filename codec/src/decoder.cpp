@@ -20,10 +20,10 @@
 namespace wfc {
 namespace {
 
-// Versions 1 and 2 code positions on their own (format-spec 9.1); version 3
-// predicts quantized cells over the decoded faces and edges (9.2), so its
-// vertex stream is read last.
-// faces: the decoded face instances (version 3 only; their candidates carry the edge ids).
+// Versions 1 and 2 code positions on their own (format-spec 9.1); versions
+// 3 and 4 predict quantized cells over the decoded faces and edges (9.3,
+// 9.4), so their vertex stream is read last.
+// faces: the decoded face instances (versions 3 and 4; their candidates carry the edge ids).
 struct DecodedFaces {
   const std::vector<Candidate>* candidates = nullptr;
   const std::vector<uint32_t>* instances = nullptr;
@@ -37,8 +37,10 @@ Status decodePositions(const Header& h, const RawStreams& raw, const DecodedFace
   int64_t min_cell = 0, max_cell = (int64_t(1) << h.quantization_bits) - 1;
   if (h.flags & kFlagExplicitGrid) min_cell = INT32_MIN, max_cell = INT32_MAX;
   std::vector<int32_t> cells;
+  // A version 4 stream names its prediction order (format-spec 9.4); version 3 uses vertex id order.
+  const VertexStreamVersion version = h.version >= 4 ? VertexStreamVersion::k4 : VertexStreamVersion::k3;
   Status st = h.version >= 3 ? readPredictedCells(s.data(), s.size(), h.vertex_count, *faces.candidates,
-                                                  *faces.instances, *faces.edges, min_cell, max_cell, cells)
+                                                  *faces.instances, *faces.edges, version, min_cell, max_cell, cells)
                              : readQuantizedVertices(s.data(), s.size(), h.vertex_count, min_cell, max_cell, cells);
   if (!st.ok()) return st;
   positions.resize(cells.size());

@@ -29,6 +29,12 @@ int zstdLevelOf(int level) {
 
 // From this --level on the vertex stream is also tried with snapping (9.3.4).
 constexpr int kSnappingLevel = 5;
+// From this --level on the vertex stream predicts in the prediction order
+// (9.4): about 3% fewer vertex-stream bits, about a quarter more decode time
+// (bench/COMPRESSION.md); from kBothOrdersLevel on both orders are written
+// and the smaller kept (the id order wins on regular grids).
+constexpr int kPredictionOrderLevel = 8;
+constexpr int kBothOrdersLevel = 10;
 
 Status validateMesh(const Mesh& mesh) {
   if (mesh.positions.size() % 3 != 0)
@@ -350,9 +356,12 @@ Status encode(const Mesh& mesh, const EncodeOptions& options, std::vector<uint8_
   if (options.lossless_positions) {
     writeFloatVertices(p.float_positions, raw[kVertexStream]);
   } else {
-    // Predicted over the faces the decoder will have rebuilt (format-spec 9.3).
-    const bool try_snapping = options.level >= kSnappingLevel;
-    writePredictedCells(p.cells, p.model.candidates, p.instances, p.model.edges, try_snapping, raw[kVertexStream]);
+    // Predicted over the faces the decoder will have rebuilt (format-spec 9.3, 9.4).
+    VertexStreamOptions vertex_options;
+    vertex_options.try_snapping = options.level >= kSnappingLevel;
+    vertex_options.prediction_order = options.level >= kPredictionOrderLevel;
+    vertex_options.id_order = options.level < kPredictionOrderLevel || options.level >= kBothOrdersLevel;
+    writePredictedCells(p.cells, p.model.candidates, p.instances, p.model.edges, vertex_options, raw[kVertexStream]);
   }
   st = writeFrontEdges(h.vertex_count, p.model.edges, raw[kEdgeStream]);
   if (!st.ok()) return st;

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cassert>
 #include <cstdlib>
+#include <functional>
 #include <limits>
 #include <string>
 
+#include "prediction_order.h"
 #include "range_coder.h"
 #include "triangle_enumeration.h"
 
@@ -60,13 +62,18 @@ struct Prediction {
 
 // The faces and edges in the flat arrays the predictor walks (spec 9.3.1).
 // A face is *usable* when its three vertices differ and its three edges are
-// in the edge list; its *owner* is its largest vertex, the one a decoder
-// reaches last.
+// in the edge list; its *owner* is the vertex of it predicted last. Vertices
+// are predicted in vertex id order (version 3) or in prediction order
+// (version 4, spec 9.4). Every table is kept in *places* (a vertex's index
+// in that order) rather than vertex ids, so that the predictor runs over
+// places 0, 1, 2, ... exactly as version 3 runs over ids, with the cells
+// stored by place: "earlier" is then "smaller", and the memory walks stay
+// as local as in version 3. In vertex id order place and id coincide.
 class Predictor {
  public:
   // Returns false when an id is out of range or edges are not (a < b),
   // strictly ascending. Finds each face's edges by search.
-  bool build(uint32_t n, const std::vector<uint32_t>& triangles, const EdgeList& edges) {
+  bool build(uint32_t n, const std::vector<uint32_t>& triangles, const EdgeList& edges, VertexPredictionOrder order) {
     for (size_t i = 0; i < edges.size(); ++i) {
       if (edges[i].first >= edges[i].second || edges[i].second >= n) return false;
       if (i > 0 && edges[i - 1] >= edges[i]) return false;
@@ -80,7 +87,7 @@ class Predictor {
     for (const auto& e : edges) ++lower_offsets_[e.first + 1];
     for (uint32_t v = 0; v < n; ++v) lower_offsets_[v + 1] += lower_offsets_[v];
     const size_t face_count = triangles.size() / 3;
-    buildTables(n, edges, [&](auto&& visit) {
+    buildTables(n, edges, order, [&](auto&& visit) {
       uint32_t ids[3];
       for (size_t f = 0; f < face_count; ++f) {
         const uint32_t* t = &triangles[3 * f];
@@ -95,9 +102,9 @@ class Predictor {
   // exactly the instances, in order (the explicit faces after them have a
   // repeated vertex). Orientation does not matter to the tables.
   void build(uint32_t n, const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
-             const EdgeList& edges) {
+             const EdgeList& edges, VertexPredictionOrder order) {
     edges_ = &edges;
-    buildTables(n, edges, [&](auto&& visit) {
+    buildTables(n, edges, order, [&](auto&& visit) {
       for (uint32_t c : instances) {
         const Candidate& cand = candidates[c];
         // Edges (v0,v1), (v1,v2), (v2,v0): e[0], e[1], e[2].
@@ -106,49 +113,17 @@ class Predictor {
     });
   }
 
- private:
-  // forEachFace(visit) calls visit(t, ids) for every usable face in list
-  // order, ids[i] the edge (t[i], t[i+1]); it is run twice (count, fill) so
-  // that no per-face edge ids are kept.
-  template <typename ForEachFace>
-  void buildTables(uint32_t n, const EdgeList& edges, ForEachFace forEachFace) {
-    // Earlier neighbours per vertex, descending (spec 9.3.4, the snap values).
-    earlier_offsets_.assign(size_t(n) + 1, 0);
-    for (const auto& e : edges) ++earlier_offsets_[e.second + 1];
-    for (uint32_t v = 0; v < n; ++v) earlier_offsets_[v + 1] += earlier_offsets_[v];
-    earlier_.resize(edges.size());
-    {
-      std::vector<uint32_t> fill(earlier_offsets_.begin() + 1, earlier_offsets_.end());
-      for (const auto& e : edges) earlier_[--fill[e.second]] = e.first;  // edges ascend: filled from the top down
-    }
-    owned_offsets_.assign(size_t(n) + 1, 0);
-    edge_offsets_.assign(edges.size() + 1, 0);
-    forEachFace([&](const uint32_t* t, const uint32_t* ids) {
-      ++owned_offsets_[std::max({t[0], t[1], t[2]}) + 1];
-      for (int i = 0; i < 3; ++i) ++edge_offsets_[ids[i] + 1];
-    });
-    for (uint32_t v = 0; v < n; ++v) owned_offsets_[v + 1] += owned_offsets_[v];
-    for (size_t e = 0; e < edges.size(); ++e) edge_offsets_[e + 1] += edge_offsets_[e];
-    owned_edge_.resize(owned_offsets_[n]);
-    apex_.resize(edge_offsets_[edges.size()]);
-    std::vector<uint32_t> owned_fill(owned_offsets_.begin(), owned_offsets_.end() - 1);
-    std::vector<uint32_t> edge_fill(edge_offsets_.begin(), edge_offsets_.end() - 1);
-    forEachFace([&](const uint32_t* t, const uint32_t* ids) {
-      // ids[i] is the edge (t[i], t[i+1]); its apex is t[i+2].
-      for (int i = 0; i < 3; ++i) apex_[edge_fill[ids[i]]++] = t[(i + 2) % 3];
-      const int owner = t[0] > t[1] ? (t[0] > t[2] ? 0 : 2) : (t[1] > t[2] ? 1 : 2);
-      owned_edge_[owned_fill[t[owner]]++] = ids[(owner + 1) % 3];
-    });
-  }
+  // The vertex at place p.
+  uint32_t vertexAt(uint32_t p) const { return order_.empty() ? p : order_[p]; }
+  bool inIdOrder() const { return order_.empty(); }
 
- public:
   // The distinct values of axis d among the first kSnapScan earlier
-  // neighbours of v (descending index) other than prediction, at most
-  // kMaxSnapValues, in that order (spec 9.3.4). Returns how many.
-  uint32_t snapValues(uint32_t v, int d, int64_t prediction, const int32_t* cells, int32_t* out) const {
+  // neighbours of place p (latest first) other than prediction, at most
+  // kMaxSnapValues, in that order (spec 9.3.4). cells by place. Returns how many.
+  uint32_t snapValues(uint32_t p, int d, int64_t prediction, const int32_t* cells, int32_t* out) const {
     uint32_t count = 0;
-    const uint32_t end = std::min(earlier_offsets_[v + 1], earlier_offsets_[v] + kSnapScan);
-    for (uint32_t k = earlier_offsets_[v]; k < end && count < kMaxSnapValues; ++k) {
+    const uint32_t end = std::min(earlier_offsets_[p + 1], earlier_offsets_[p] + kSnapScan);
+    for (uint32_t k = earlier_offsets_[p]; k < end && count < kMaxSnapValues; ++k) {
       const int32_t value = cells[3 * size_t(earlier_[k]) + d];
       if (value == prediction) continue;
       bool seen = false;
@@ -158,21 +133,22 @@ class Predictor {
     return count;
   }
 
-  // The prediction of vertex v from the cells of vertices < v (spec 9.3.2).
-  void predict(uint32_t v, const int32_t* cells, Prediction& out) const {
-    const EdgeList& edges = *edges_;
-    const uint32_t owned_begin = owned_offsets_[v], owned_end = owned_offsets_[v + 1];
+  // The prediction of place p from the cells (by place) of the places
+  // before it (spec 9.3.2); out.ref holds places.
+  void predict(uint32_t p, const int32_t* cells, Prediction& out) const {
+    const std::pair<uint32_t, uint32_t>* ends = ends_;
+    const uint32_t owned_begin = owned_offsets_[p], owned_end = owned_offsets_[p + 1];
     int64_t candidates[3][kMaxParallelograms];
     uint32_t count = 0;
     for (uint32_t i = owned_begin; i < owned_end && count < kMaxParallelograms; ++i) {
       const uint32_t e = owned_edge_[i];
-      const int32_t* a = cells + 3 * size_t(edges[e].first);
-      const int32_t* b = cells + 3 * size_t(edges[e].second);
+      const int32_t* a = cells + 3 * size_t(ends[e].first);
+      const int32_t* b = cells + 3 * size_t(ends[e].second);
       const uint32_t scan_end = std::min(edge_offsets_[e + 1], edge_offsets_[e] + kMaxEdgeFaceScan);
       for (uint32_t j = edge_offsets_[e]; j < scan_end && count < kMaxParallelograms; ++j) {
-        const uint32_t c_id = apex_[j];
-        if (c_id >= v) continue;
-        const int32_t* c = cells + 3 * size_t(c_id);
+        const uint32_t c_place = apex_[j];
+        if (c_place >= p) continue;
+        const int32_t* c = cells + 3 * size_t(c_place);
         for (int d = 0; d < 3; ++d) {
           if (count == 0) out.scale[d] = std::abs(int64_t(a[d]) - c[d]) + std::abs(int64_t(b[d]) - c[d]);
           candidates[d][count] = int64_t(a[d]) + int64_t(b[d]) - int64_t(c[d]);
@@ -187,7 +163,7 @@ class Predictor {
         out.cell[d] = std::clamp<int64_t>(median(candidates[d], count), std::numeric_limits<int32_t>::min(),
                                           std::numeric_limits<int32_t>::max());
     } else if (owned_begin < owned_end) {
-      const auto& e = edges[owned_edge_[owned_begin]];
+      const auto& e = ends[owned_edge_[owned_begin]];
       const int32_t* a = cells + 3 * size_t(e.first);
       const int32_t* b = cells + 3 * size_t(e.second);
       for (int d = 0; d < 3; ++d) {
@@ -196,22 +172,94 @@ class Predictor {
       }
       out.rule = kRuleMidpoint;
     } else {
-      // The BFS parent, v's smallest earlier neighbour: the last of its descending list.
-      const uint32_t p = earlier_offsets_[v] != earlier_offsets_[v + 1] ? earlier_[earlier_offsets_[v + 1] - 1]
-                         : v > 0                                      ? v - 1
-                                                                      : kNone;
-      for (int d = 0; d < 3; ++d) out.cell[d] = p != kNone ? cells[3 * size_t(p) + d] : 0;
+      // p's first predicted earlier neighbour (in vertex id order: the BFS
+      // parent), the last of its list; else the place just before.
+      const uint32_t q = earlier_offsets_[p] != earlier_offsets_[p + 1] ? earlier_[earlier_offsets_[p + 1] - 1]
+                         : p > 0                                       ? p - 1
+                                                                       : kNone;
+      for (int d = 0; d < 3; ++d) out.cell[d] = q != kNone ? cells[3 * size_t(q) + d] : 0;
       out.rule = kRuleNeighbour;
-      out.ref[0] = out.ref[1] = p;
+      out.ref[0] = out.ref[1] = q;
       return;
     }
-    // Rules 0-2: the ends of the edge opposite v in v's first usable face.
-    const auto& e = edges[owned_edge_[owned_begin]];
+    // Rules 0-2: the ends of the edge opposite p in p's first usable face.
+    const auto& e = ends[owned_edge_[owned_begin]];
     out.ref[0] = e.first;
     out.ref[1] = e.second;
   }
 
  private:
+  // forEachFace(visit) calls visit(t, ids) for every usable face in list
+  // order, ids[i] the edge (t[i], t[i+1]); it is run four times (count and
+  // fill the faces per edge, then the faces per owner, which the order
+  // decides) so that no per-face edge ids are kept.
+  template <typename ForEachFace>
+  void buildTables(uint32_t n, const EdgeList& edges, VertexPredictionOrder order, ForEachFace forEachFace) {
+    // The faces of each edge, as their apexes (spec 9.3.1), first as vertex ids.
+    edge_offsets_.assign(edges.size() + 1, 0);
+    forEachFace([&](const uint32_t*, const uint32_t* ids) {
+      for (int i = 0; i < 3; ++i) ++edge_offsets_[ids[i] + 1];
+    });
+    for (size_t e = 0; e < edges.size(); ++e) edge_offsets_[e + 1] += edge_offsets_[e];
+    apex_.resize(edge_offsets_[edges.size()]);
+    {
+      std::vector<uint32_t> edge_fill(edge_offsets_.begin(), edge_offsets_.end() - 1);
+      forEachFace([&](const uint32_t* t, const uint32_t* ids) {
+        // ids[i] is the edge (t[i], t[i+1]); its apex is t[i+2].
+        for (int i = 0; i < 3; ++i) apex_[edge_fill[ids[i]]++] = t[(i + 2) % 3];
+      });
+    }
+    // The order (spec 9.4.1), then everything in places.
+    ends_ = edges.data();
+    if (order == VertexPredictionOrder::kPredictionDegree) {
+      order_ = predictionOrder(n, edges, edge_offsets_, apex_);
+      rank_.resize(n);
+      for (uint32_t i = 0; i < n; ++i) rank_[order_[i]] = i;
+      for (uint32_t& x : apex_) x = rank_[x];
+      place_edges_.resize(edges.size());
+      for (size_t e = 0; e < edges.size(); ++e) place_edges_[e] = {rank_[edges[e].first], rank_[edges[e].second]};
+      ends_ = place_edges_.data();
+    }
+    // Earlier neighbours per place, latest first (spec 9.3.4, the snap values).
+    earlier_offsets_.assign(size_t(n) + 1, 0);
+    for (size_t e = 0; e < edges.size(); ++e) ++earlier_offsets_[std::max(ends_[e].first, ends_[e].second) + 1];
+    for (uint32_t v = 0; v < n; ++v) earlier_offsets_[v + 1] += earlier_offsets_[v];
+    earlier_.resize(edges.size());
+    {
+      std::vector<uint32_t> fill(earlier_offsets_.begin() + 1, earlier_offsets_.end());
+      for (size_t e = 0; e < edges.size(); ++e) {
+        const uint32_t a = ends_[e].first, b = ends_[e].second;
+        earlier_[--fill[std::max(a, b)]] = std::min(a, b);
+      }
+    }
+    // Edges ascend, so in vertex id order the lists filled from the top are
+    // already descending; in prediction order each is sorted.
+    if (!order_.empty())
+      for (uint32_t v = 0; v < n; ++v)
+        std::sort(earlier_.begin() + earlier_offsets_[v], earlier_.begin() + earlier_offsets_[v + 1],
+                  std::greater<uint32_t>());
+    // The faces each place owns, as the edges opposite it.
+    auto placesOf = [&](const uint32_t* t, uint32_t* out) {
+      for (int i = 0; i < 3; ++i) out[i] = order_.empty() ? t[i] : rank_[t[i]];
+    };
+    auto ownerOf = [](const uint32_t* q) { return q[0] > q[1] ? (q[0] > q[2] ? 0 : 2) : (q[1] > q[2] ? 1 : 2); };
+    owned_offsets_.assign(size_t(n) + 1, 0);
+    forEachFace([&](const uint32_t* t, const uint32_t*) {
+      uint32_t q[3];
+      placesOf(t, q);
+      ++owned_offsets_[q[ownerOf(q)] + 1];
+    });
+    for (uint32_t v = 0; v < n; ++v) owned_offsets_[v + 1] += owned_offsets_[v];
+    owned_edge_.resize(owned_offsets_[n]);
+    std::vector<uint32_t> owned_fill(owned_offsets_.begin(), owned_offsets_.end() - 1);
+    forEachFace([&](const uint32_t* t, const uint32_t* ids) {
+      uint32_t q[3];
+      placesOf(t, q);
+      const int owner = ownerOf(q);
+      owned_edge_[owned_fill[q[owner]]++] = ids[(owner + 1) % 3];
+    });
+  }
+
   uint32_t findEdge(uint32_t a, uint32_t b) const {
     if (a > b) std::swap(a, b);
     const EdgeList& edges = *edges_;
@@ -239,13 +287,17 @@ class Predictor {
   }
 
   const EdgeList* edges_ = nullptr;
-  std::vector<uint32_t> lower_offsets_;  // n + 1: edges with smaller endpoint v
-  std::vector<uint32_t> earlier_offsets_;  // n + 1
-  std::vector<uint32_t> earlier_;          // per vertex its neighbours below it, descending
-  std::vector<uint32_t> owned_offsets_;  // n + 1: usable faces owned by v
-  std::vector<uint32_t> owned_edge_;     // per owned face, ascending face index: the edge opposite the owner
-  std::vector<uint32_t> edge_offsets_;   // E + 1: usable faces of edge e
-  std::vector<uint32_t> apex_;           // per (edge, face), ascending face index: the face's third vertex
+  std::vector<uint32_t> lower_offsets_;    // n + 1: edges with smaller endpoint v (vertex ids; the search)
+  std::vector<uint32_t> order_;            // version 4: the vertex at each place (empty: place = id)
+  std::vector<uint32_t> rank_;             // version 4: the place of each vertex
+  EdgeList place_edges_;                   // version 4: each edge's ends as places
+  const std::pair<uint32_t, uint32_t>* ends_ = nullptr;  // each edge's ends as places
+  std::vector<uint32_t> earlier_offsets_;  // n + 1, by place
+  std::vector<uint32_t> earlier_;          // per place its earlier neighbours' places, descending
+  std::vector<uint32_t> owned_offsets_;    // n + 1, by place: usable faces owned
+  std::vector<uint32_t> owned_edge_;       // per owned face, ascending face index: the edge opposite the owner
+  std::vector<uint32_t> edge_offsets_;     // E + 1: usable faces of edge e
+  std::vector<uint32_t> apex_;             // per (edge, face), ascending face index: the third vertex's place
 };
 
 // Residual contexts (spec 9.3.3): rule x axis x size bucket, 72 in all. The
@@ -300,16 +352,33 @@ class Contexts {
 
 namespace {
 
+// The cells by place (spec 9.4): a copy in prediction order, the cells
+// themselves in vertex id order.
+const std::vector<int32_t>& cellsByPlace(const Predictor& predictor, const std::vector<int32_t>& cells,
+                                         std::vector<int32_t>& copy) {
+  if (predictor.inIdOrder()) return cells;
+  copy.resize(cells.size());
+  for (size_t p = 0; p < cells.size() / 3; ++p)
+    for (int d = 0; d < 3; ++d) copy[3 * p + d] = cells[3 * size_t(predictor.vertexAt(uint32_t(p))) + d];
+  return copy;
+}
+
+// One stream: the order decision (version 4, spec 9.4; order_decision < 0:
+// none, version 3), the snapping decision, the cells. cells: by place.
 void writeWithPredictor(const Predictor& predictor, const std::vector<int32_t>& cells, bool snapping,
-                        std::vector<uint8_t>& out) {
+                        int order_decision, std::vector<uint8_t>& out) {
   out.clear();
   const uint32_t n = uint32_t(cells.size() / 3);
   Contexts contexts(n);
   SnapModels snap;
   RangeEncoder rc(out);
+  if (order_decision >= 0) {
+    BitModel order_model;
+    rc.bit(order_model, order_decision != 0);
+  }
   BitModel snapping_model;
   rc.bit(snapping_model, snapping);
-  for (uint32_t v = 0; v < n; ++v) {
+  for (uint32_t v = 0; v < n; ++v) {  // v: a place
     Prediction p;
     predictor.predict(v, cells.data(), p);
     int current_bits[3] = {0, 0, 0};
@@ -340,27 +409,50 @@ void writeWithPredictor(const Predictor& predictor, const std::vector<int32_t>& 
   rc.finish();
 }
 
-// The stream's first decision says whether snapping is on (spec 9.3.4):
-// the encoder writes both and keeps the smaller, so meshes without
-// axis-aligned structure pay one bit, not a snap flag per coordinate.
-void writeSmaller(const Predictor& predictor, const std::vector<int32_t>& cells, std::vector<uint8_t>& out,
-                  bool try_snapping = true) {
+// A decision says whether snapping is on (spec 9.3.4): the encoder writes
+// both and keeps the smaller, so meshes without axis-aligned structure pay
+// one bit, not a snap flag per coordinate.
+void writeSmaller(const Predictor& predictor, const std::vector<int32_t>& cells_by_id, int order_decision,
+                  bool try_snapping, std::vector<uint8_t>& out) {
+  std::vector<int32_t> copy;
+  const std::vector<int32_t>& cells = cellsByPlace(predictor, cells_by_id, copy);
   std::vector<uint8_t> snapped;
-  writeWithPredictor(predictor, cells, false, out);
+  writeWithPredictor(predictor, cells, false, order_decision, out);
   if (!try_snapping) return;
-  writeWithPredictor(predictor, cells, true, snapped);
+  writeWithPredictor(predictor, cells, true, order_decision, snapped);
   if (snapped.size() < out.size()) out.swap(snapped);
 }
 
-Status readWithPredictor(const Predictor& predictor, const uint8_t* data, size_t size, uint32_t vertex_count,
-                         int64_t min_cell, int64_t max_cell, std::vector<int32_t>& cells) {
+// Every order the options allow (version 3: vertex id order only), each
+// through writeSmaller; the smallest stream is kept, the earlier on a tie.
+// build(predictor, order) fills the predictor's tables.
+template <typename Build>
+void writeSmallest(const std::vector<int32_t>& cells, const VertexStreamOptions& options, Build build,
+                   std::vector<uint8_t>& out) {
+  const bool version4 = options.version == VertexStreamVersion::k4;
+  bool written = false;
+  for (VertexPredictionOrder order : {VertexPredictionOrder::kVertexIds, VertexPredictionOrder::kPredictionDegree}) {
+    const bool prediction = order == VertexPredictionOrder::kPredictionDegree;
+    if (prediction ? !(version4 && options.prediction_order) : !(options.id_order || !version4)) continue;
+    Predictor predictor;
+    build(predictor, order);
+    std::vector<uint8_t> stream;
+    writeSmaller(predictor, cells, version4 ? int(prediction) : -1, options.try_snapping, stream);
+    if (!written || stream.size() < out.size()) out.swap(stream);
+    written = true;
+  }
+  assert(written);  // version 4 with neither order allowed
+}
+
+// rc: positioned after the order decision (version 4).
+Status readWithPredictor(const Predictor& predictor, RangeDecoder& rc, uint32_t vertex_count, int64_t min_cell,
+                         int64_t max_cell, std::vector<int32_t>& cells) {
   Contexts contexts(vertex_count);
   SnapModels snap;
   cells.resize(size_t(vertex_count) * 3);
-  RangeDecoder rc(data, size);
   BitModel snapping_model;
   const bool snapping = rc.bit(snapping_model) != 0;
-  for (uint32_t v = 0; v < vertex_count; ++v) {
+  for (uint32_t v = 0; v < vertex_count; ++v) {  // v: a place; cells by place until the end
     Prediction p;
     predictor.predict(v, cells.data(), p);
     int current_bits[3] = {0, 0, 0};
@@ -387,8 +479,8 @@ Status readWithPredictor(const Predictor& predictor, const uint8_t* data, size_t
       if (c < min_cell || c > max_cell) {
         cells.clear();
         return Status::failure(Error::kCorruptStream, "vertex stream: cell " + std::to_string(c) + " of vertex " +
-                                                          std::to_string(v) + " axis " + std::to_string(d) +
-                                                          " outside the grid");
+                                                          std::to_string(predictor.vertexAt(v)) + " axis " +
+                                                          std::to_string(d) + " outside the grid");
       }
       cells[3 * size_t(v) + d] = int32_t(c);
       current_bits[d] = contexts.record(v, d, magnitude);
@@ -402,6 +494,12 @@ Status readWithPredictor(const Predictor& predictor, const uint8_t* data, size_t
                                                       ? "vertex stream: truncated (range coder read past the end)"
                                                       : "vertex stream: bytes left after the last vertex, or a bad first byte");
   }
+  if (!predictor.inIdOrder()) {
+    std::vector<int32_t> by_id(cells.size());
+    for (uint32_t p = 0; p < vertex_count; ++p)
+      for (int d = 0; d < 3; ++d) by_id[3 * size_t(predictor.vertexAt(p)) + d] = cells[3 * size_t(p) + d];
+    cells.swap(by_id);
+  }
   return Status::success();
 }
 
@@ -412,47 +510,67 @@ Status checkCellRange(int64_t min_cell, int64_t max_cell, uint32_t vertex_count)
   return Status::success();
 }
 
-}  // namespace
-
-void writePredictedCells(const std::vector<int32_t>& cells, const std::vector<uint32_t>& triangles,
-                         const EdgeList& edges, std::vector<uint8_t>& out) {
-  assert(cells.size() % 3 == 0 && cells.size() / 3 < kNone);
-  Predictor predictor;
-  const bool built = predictor.build(uint32_t(cells.size() / 3), triangles, edges);
-  assert(built);
-  (void)built;
-  writeSmaller(predictor, cells, out);
-}
-
-void writePredictedCells(const std::vector<int32_t>& cells, const std::vector<Candidate>& candidates,
-                         const std::vector<uint32_t>& instances, const EdgeList& edges, bool try_snapping,
-                         std::vector<uint8_t>& out) {
-  Predictor predictor;
-  predictor.build(uint32_t(cells.size() / 3), candidates, instances, edges);
-  writeSmaller(predictor, cells, out, try_snapping);
-}
-
-Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_count, const std::vector<uint32_t>& triangles,
-                          const EdgeList& edges, int64_t min_cell, int64_t max_cell, std::vector<int32_t>& cells) {
+// The order decision (version 4), the predictor it names, the rest of the
+// stream. build(predictor, order) returns false on out-of-range input.
+template <typename Build>
+Status readStream(const uint8_t* data, size_t size, uint32_t vertex_count, VertexStreamVersion version,
+                  int64_t min_cell, int64_t max_cell, Build build, std::vector<int32_t>& cells) {
   cells.clear();
   Status st = checkCellRange(min_cell, max_cell, vertex_count);
   if (!st.ok()) return st;
+  RangeDecoder rc(data, size);
+  VertexPredictionOrder order = VertexPredictionOrder::kVertexIds;
+  if (version == VertexStreamVersion::k4) {
+    BitModel order_model;
+    if (rc.bit(order_model)) order = VertexPredictionOrder::kPredictionDegree;
+  }
   Predictor predictor;
-  if (!predictor.build(vertex_count, triangles, edges))
+  if (!build(predictor, order))
     return Status::failure(Error::kInvalidArgument,
                            "vertex stream: faces or edges out of range, or edges not ascending pairs a < b");
-  return readWithPredictor(predictor, data, size, vertex_count, min_cell, max_cell, cells);
+  return readWithPredictor(predictor, rc, vertex_count, min_cell, max_cell, cells);
+}
+
+}  // namespace
+
+void writePredictedCells(const std::vector<int32_t>& cells, const std::vector<uint32_t>& triangles,
+                         const EdgeList& edges, const VertexStreamOptions& options, std::vector<uint8_t>& out) {
+  assert(cells.size() % 3 == 0 && cells.size() / 3 < kNone);
+  writeSmallest(cells, options, [&](Predictor& predictor, VertexPredictionOrder order) {
+    const bool built = predictor.build(uint32_t(cells.size() / 3), triangles, edges, order);
+    assert(built);
+    (void)built;
+  }, out);
+}
+
+void writePredictedCells(const std::vector<int32_t>& cells, const std::vector<Candidate>& candidates,
+                         const std::vector<uint32_t>& instances, const EdgeList& edges,
+                         const VertexStreamOptions& options, std::vector<uint8_t>& out) {
+  writeSmallest(cells, options, [&](Predictor& predictor, VertexPredictionOrder order) {
+    predictor.build(uint32_t(cells.size() / 3), candidates, instances, edges, order);
+  }, out);
+}
+
+Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_count, const std::vector<uint32_t>& triangles,
+                          const EdgeList& edges, VertexStreamVersion version, int64_t min_cell, int64_t max_cell,
+                          std::vector<int32_t>& cells) {
+  return readStream(data, size, vertex_count, version, min_cell, max_cell,
+                    [&](Predictor& predictor, VertexPredictionOrder order) {
+                      return predictor.build(vertex_count, triangles, edges, order);
+                    },
+                    cells);
 }
 
 Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_count,
                           const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
-                          const EdgeList& edges, int64_t min_cell, int64_t max_cell, std::vector<int32_t>& cells) {
-  cells.clear();
-  Status st = checkCellRange(min_cell, max_cell, vertex_count);
-  if (!st.ok()) return st;
-  Predictor predictor;
-  predictor.build(vertex_count, candidates, instances, edges);
-  return readWithPredictor(predictor, data, size, vertex_count, min_cell, max_cell, cells);
+                          const EdgeList& edges, VertexStreamVersion version, int64_t min_cell, int64_t max_cell,
+                          std::vector<int32_t>& cells) {
+  return readStream(data, size, vertex_count, version, min_cell, max_cell,
+                    [&](Predictor& predictor, VertexPredictionOrder order) {
+                      predictor.build(vertex_count, candidates, instances, edges, order);
+                      return true;
+                    },
+                    cells);
 }
 
 }  // namespace wfc

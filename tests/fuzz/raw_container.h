@@ -7,7 +7,7 @@
 // Serialized layout (the input of the fuzz_decode_raw target):
 //   44 bytes   the header's fixed fields, as in format-spec 3.1 (magic to
 //              grid_step); the magic is rewritten by pack()
-//   per stream of the version (5 in version 1, 6 in versions 2 and 3):
+//   per stream of the version (5 in version 1, 6 in versions 2 to 4):
 //     u32      raw length n (little-endian; clamped to the bytes left)
 //     n bytes  the raw stream
 // Bytes after the last stream are ignored.
@@ -31,13 +31,13 @@ struct RawContainer {
   int streamCount() const { return version() == 1 ? 5 : 6; }
 };
 
-// Versions with a container layout these functions know: 1, and 2 and 3
-// (version 3 changed what is inside the edge and vertex streams, not the
-// container). A version added to the codec must be added here too.
-constexpr uint8_t kMaxKnownVersion = 3;
+// Versions with a container layout these functions know: 1, and 2 to 4
+// (versions 3 and 4 changed what is inside the edge and vertex streams, not
+// the container). A version added to the codec must be added here too.
+constexpr uint8_t kMaxKnownVersion = 4;
 inline bool knownVersion(uint8_t version) { return version >= 1 && version <= kMaxKnownVersion; }
 
-// A valid wfc stream (version 1, 2 or 3) -> its raw container. False when the
+// A valid wfc stream (version 1 to 4) -> its raw container. False when the
 // stream is not a well-formed container (its streams must decompress).
 bool unpackStream(const uint8_t* data, size_t size, RawContainer& out);
 

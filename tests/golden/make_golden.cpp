@@ -1,19 +1,19 @@
-// Writes the golden streams of the current format version, 3, into
+// Writes the golden streams of the current format version, 4, into
 // tests/golden (README there):
-//   must-decode/v3/NAME.wfc + NAME.off   streams of the current encoder and
+//   must-decode/v4/NAME.wfc + NAME.off   streams of the current encoder and
 //                                        the meshes they decode to
-//   must-fail/v3/ERROR-WHAT.wfc          version 3 streams that must fail with
+//   must-fail/v4/ERROR-WHAT.wfc          version 4 streams that must fail with
 //                                        wfc::errorName ERROR, each crafted so
 //                                        that exactly the intended check fires
 //                                        (every CRC correct unless the CRC is
 //                                        the point)
 // It never touches the folders of older versions: must-decode/v1 is copied
-// from format-spec/test-vectors, and must-decode/v2 and must-fail/v2 were
-// written by this program while version 2 was current and are frozen
-// regression files now (version 2 streams must decode forever).
+// from format-spec/test-vectors, and the v2 and v3 folders were written by
+// this program while those versions were current and are frozen regression
+// files now (their streams must decode forever).
 //
 //   wfc_make_golden tests/golden
-//   wfc_make_golden --spec-vectors format-spec/test-vectors/v3   (README there)
+//   wfc_make_golden --spec-vectors format-spec/test-vectors/v4   (README there)
 //
 // Every file is checked as it is written: a must-decode stream must decode to
 // a mesh equal to its input (wfc::verifyDecoded; bit for bit in lossless +
@@ -48,6 +48,10 @@ using wfc_test::RawContainer;
 using Bytes = std::vector<uint8_t>;
 
 namespace {
+
+// The format version this program writes goldens for, and its folder.
+constexpr uint8_t kCurrentVersion = 4;
+const char* const kCurrentFolder = "v4";
 
 int failures = 0;
 
@@ -160,7 +164,7 @@ struct Mode {
 };
 
 std::vector<Mode> modes() {
-  std::vector<Mode> m(6);
+  std::vector<Mode> m(7);
   m[0].suffix = "q14";
   m[1].suffix = "lossless";
   m[1].options.lossless_positions = true;
@@ -177,6 +181,8 @@ std::vector<Mode> modes() {
   m[5].options.grid_origin[1] = -2;
   m[5].options.grid_origin[2] = -2;
   m[5].options.grid_step = 0.125;
+  m[6].suffix = "q14-level9";  // the vertex stream in prediction order (format-spec 9.4)
+  m[6].options.level = 9;
   return m;
 }
 
@@ -422,12 +428,11 @@ bool searchByteChange(const Bytes& base, int k, wfc::Error error, const std::str
 
 
 // ---------------------------------------------------------------------------
-// The specification's test vectors (format-spec section 15), version 3:
+// The specification's test vectors (format-spec section 15), version 4:
 // the inputs, modes and reconstructions of ../v2, written by the current
 // encoder, with a README listing each file's header, raw streams and decoded
-// mesh. The version 1 and 2 sets were made the same way by the encoder of
-// their time (no generator was committed then; this is it from version 3
-// on) and are frozen.
+// mesh. The version 1 to 3 sets were made the same way by the encoder of
+// their time (this generator from version 3 on) and are frozen.
 
 uint32_t rotr(uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
 
@@ -532,25 +537,28 @@ int writeSpecVectors(const fs::path& dir) {
        tetrahedraAroundEdge(), false},
       {"moebius5", "The 5-vertex Moebius strip, faces (i, i+1, i+2) mod 5 (as ../v2).", moebius5(), false}};
   std::string md =
-      "# wfc test vectors, format version 3\n\n"
+      "# wfc test vectors, format version 4\n\n"
       "Streams written by the reference encoder (`wfc::encode`) from the inputs below, by\n"
-      "`wfc_make_golden --spec-vectors format-spec/test-vectors/v3` (tests/golden/make_golden.cpp). A\n"
+      "`wfc_make_golden --spec-vectors format-spec/test-vectors/v4` (tests/golden/make_golden.cpp). A\n"
       "conforming decoder MUST decode each file to exactly the mesh listed: the same coordinates (float32,\n"
       "9 significant digits) and the same faces in the same order with the same first corner.\n\n"
-      "Version 3 has the container of version 2 (120-byte header, six streams); the canonical vertex\n"
+      "Version 4 has the container of version 2 (120-byte header, six streams); the canonical vertex\n"
       "order is the breadth-first traversal, the edge stream and the quantized vertex stream are range\n"
-      "coded. File names and modes as in `../v2/README.md`: `INPUT-MODE-RECONSTRUCTION.wfc`.\n"
+      "coded as in version 3, and the quantized vertex stream codes the vertices in prediction order\n"
+      "(format-spec 9.4). File names and modes as in `../v2/README.md`: `INPUT-MODE-RECONSTRUCTION.wfc`.\n"
       "The raw streams (after zstd decompression) are canonical; the `.wfc` files also depend on the\n"
       "zstd version and level.\n";
-  const char* mode_names[] = {"q14", "lossless", "q14-keep-order"};
+  // Mode 3, level 9: the vertex stream in the prediction order of 9.4.
+  const char* mode_names[] = {"q14", "lossless", "q14-keep-order", "q14-level9"};
   int files = 0;
   for (const Input& in : inputs) {
     md += std::string("\n## Input `") + in.name + "`\n\n" + in.about + "\n\n" + meshTable(in.mesh);
-    for (int mode = 0; mode < (in.all_modes ? 3 : 1); ++mode)
+    for (int mode : in.all_modes ? std::vector<int>{0, 1, 2, 3} : std::vector<int>{0, 3})
       for (wfc::Reconstruction r : {wfc::Reconstruction::kPropagate, wfc::Reconstruction::kPaper}) {
         wfc::EncodeOptions o;
         o.lossless_positions = mode == 1;
         o.keep_order = mode == 2;
+        if (mode == 3) o.level = 9;
         o.reconstruction = r;
         const std::string name = std::string(in.name) + "-" + mode_names[mode] + "-" +
                                  (r == wfc::Reconstruction::kPaper ? "paper" : "propagate");
@@ -558,7 +566,7 @@ int writeSpecVectors(const fs::path& dir) {
         wfc::Mesh decoded;
         wfc::Status st = wfc::decode(s.data(), s.size(), wfc::DecodeLimits{}, decoded);
         std::string why;
-        check(st.ok() && s[4] == 3, name + ": " + st.message);
+        check(st.ok() && s[4] == kCurrentVersion, name + ": " + st.message);
         check(sameMeshUpToNumbering(in.mesh, o, decoded, why), name + ": decodes to another mesh: " + why);
         for (size_t n = 0; n < s.size(); ++n)
           if (wfc::decode(s.data(), n, wfc::DecodeLimits{}, decoded).code != wfc::Error::kTruncated) {
@@ -573,12 +581,12 @@ int writeSpecVectors(const fs::path& dir) {
         char flags[8];
         std::snprintf(flags, sizeof flags, "0x%02x", unsigned(s[5]));
         md += "\n### `" + name + ".wfc`\n\n";
-        md += std::string("Encoded with `EncodeOptions{}` (level 7") +
+        md += std::string("Encoded with `EncodeOptions{}` (level ") + (mode == 3 ? "9" : "7") +
               (o.lossless_positions ? ") with `lossless_positions = true`" : ", 14 bits, default grid)") +
               (o.keep_order ? " with `keep_order = true`" : "") +
               (r == wfc::Reconstruction::kPaper ? ", `reconstruction = kPaper`" : ", `reconstruction = kPropagate` (the default)") +
               ": " + std::to_string(s.size()) + " bytes, SHA-256 `" + sha256Hex(s) + "`.\n\n";
-        md += "Header: version 3, flags " + std::string(flags) + ", quantization_bits " +
+        md += "Header: version " + std::to_string(kCurrentVersion) + ", flags " + std::string(flags) + ", quantization_bits " +
               std::to_string(info.quantization_bits) + ", reconstruction " + std::to_string(int(info.reconstruction)) +
               ", vertex_count " + std::to_string(info.vertex_count) + ", triangle_count " +
               std::to_string(info.triangle_count) + ", edge_count " + std::to_string(info.edge_count) +
@@ -613,14 +621,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path root = argv[1];
-  // Version 3 only: the folders of versions 1 and 2 are frozen.
-  const fs::path v3 = root / "must-decode" / "v3", fail_dir = root / "must-fail" / "v3";
+  // The current version only: the folders of versions 1 to 3 are frozen.
+  const fs::path v3 = root / "must-decode" / kCurrentFolder, fail_dir = root / "must-fail" / kCurrentFolder;
   fs::create_directories(v3);
   fs::create_directories(fail_dir);
   for (const fs::path& d : {v3, fail_dir})
     for (const auto& e : fs::directory_iterator(d)) fs::remove(e.path());
 
-  // ---- must-decode, version 3 ----
+  // ---- must-decode, the current version ----
   struct Input {
     const char* name;
     wfc::Mesh mesh;
@@ -631,7 +639,8 @@ int main(int argc, char** argv) {
   for (const Input& in : inputs)
     for (const Mode& m : modes()) {
       Bytes s = encodeOrDie(in.mesh, m.options);
-      check(s.size() > 4 && s[4] == 3, std::string(in.name) + "-" + m.suffix + ": the encoder did not write version 3");
+      check(s.size() > 4 && s[4] == kCurrentVersion,
+            std::string(in.name) + "-" + m.suffix + ": the encoder did not write the current version");
       writeMustDecode(v3, std::string(in.name) + "-" + m.suffix, s, &in.mesh, m.options);
     }
   wfc::EncodeOptions plain;
@@ -659,11 +668,12 @@ int main(int argc, char** argv) {
     check(wfc::decode(base.data(), base.size(), wfc::DecodeLimits{}, canonical).ok(), "unused-edge: base");
     std::vector<int32_t> cells;
     const Bytes& vs = c.raw[kVertex];
-    wfc::Status st = wfc::readPredictedCells(vs.data(), vs.size(), 4, canonical.triangles, edges, 0, (1 << 14) - 1, cells);
+    wfc::Status st = wfc::readPredictedCells(vs.data(), vs.size(), 4, canonical.triangles, edges,
+                                             wfc::VertexStreamVersion::k4, 0, (1 << 14) - 1, cells);
     check(st.ok(), "unused-edge: base cells: " + st.message);
     edges.emplace_back(2, 3);
     c.raw[kEdge] = frontEdges(4, edges);
-    wfc::writePredictedCells(cells, canonical.triangles, edges, c.raw[kVertex]);
+    wfc::writePredictedCells(cells, canonical.triangles, edges, wfc::VertexStreamOptions{}, c.raw[kVertex]);
     putU32(c.fixed + 16, 4);  // edge_count
     Bytes crafted = pack(c);
     wfc::Mesh got;
@@ -727,7 +737,7 @@ int main(int argc, char** argv) {
     writeMustDecode(v3, "crafted-listed-edge-face-counts", crafted, &mesh, plain);
   }
 
-  // ---- must-fail, version 3 ----
+  // ---- must-fail, the current version ----
   std::printf("must-fail:\n");
   const Bytes tet = encodeOrDie(tetrahedron(), plain);                 // no correction, no winding
   wfc::EncodeOptions keep;
@@ -742,7 +752,7 @@ int main(int argc, char** argv) {
   const Bytes two_tet = encodeOrDie(twoTetrahedra(), plain);
   const Bytes empty = encodeOrDie(wfc::Mesh{}, plain);
   for (const Bytes* s : {&tet, &corr_keep, &tet_lossless, &torus, &strip, &mobius, &two_tet, &empty})
-    check((*s)[4] == 3, "a must-fail base stream is not version 3");
+    check((*s)[4] == kCurrentVersion, "a must-fail base stream is not of the current version");
 
   auto header = [](Bytes s, size_t at, std::initializer_list<uint8_t> bytes) {
     for (uint8_t b : bytes) s[at++] = b;
@@ -766,7 +776,7 @@ int main(int argc, char** argv) {
   writeMustFail(fail_dir, "bad_magic", header(tet, 0, {'W', 'F', 'D'}));
   writeMustFail(fail_dir, "bad_magic-ply-file", Bytes{'p', 'l', 'y', '\n', 'f', 'o', 'r', 'm', 'a', 't'});
   writeMustFail(fail_dir, "unsupported_version-0", header(tet, 4, {0}));
-  writeMustFail(fail_dir, "unsupported_version-4", header(tet, 4, {4}));
+  writeMustFail(fail_dir, "unsupported_version-5", header(tet, 4, {5}));
   writeMustFail(fail_dir, "unsupported_version-255", header(tet, 4, {255}));
   writeMustFail(fail_dir, "unsupported_version-reconstruction-2", header(tet, 7, {2}));
   writeMustFail(fail_dir, "checksum_mismatch-header", [&] {
@@ -797,8 +807,8 @@ int main(int argc, char** argv) {
   writeMustFail(fail_dir, "limit_exceeded-triangles", headerU32(tet, 12, (1u << 29) + 1));
   writeMustFail(fail_dir, "limit_exceeded-edges", headerU32(tet, 16, (1u << 29) + 1));
   // Raw sizes beyond what the header's counts let a stream hold, found
-  // before anything is decompressed (the allocation bound). Version 3's
-  // range-coded streams have their own bounds (V = 4, E = 6 here): vertex
+  // before anything is decompressed (the allocation bound). The range-coded
+  // streams of versions 3 and 4 have their own bounds (V = 4, E = 6 here): vertex
   // 8 + 195 V, edge 8 + 5 V + 66 E.
   writeMustFail(fail_dir, "corrupt_stream-raw-size-beyond-counts-winding",
                 raw(tet, [](RawContainer& c) { c.raw[kWinding].assign(1000, 0); }));
@@ -864,7 +874,7 @@ int main(int argc, char** argv) {
   }());
 
   // Streams, forged through raw containers so every CRC and frame is right.
-  // The edge stream of version 3 (format-spec 10.2): range coded, so damage
+  // The edge stream of versions 3 and 4 (format-spec 10.2): range coded, so damage
   // is found by the coder's exact-length rule and the first-byte rule, or
   // by the counts the symbols add up to.
   writeMustFail(fail_dir, "corrupt_stream-edge-stream-cut-short", raw(tet, [](RawContainer& c) { c.raw[kEdge].pop_back(); }));
@@ -893,13 +903,13 @@ int main(int argc, char** argv) {
   }
   writeMustFail(fail_dir, "limit_exceeded-candidates-complete-graph-30", raw(tet_lossless, [](RawContainer& c) {
     // K30: 4060 3-cycles, above the default 4 x 435 + 1024 (found before
-    // the positions, which version 3 reads last).
+    // the positions, which versions 3 and 4 read last).
     c.raw[kVertex].assign(12 * 30, 0);
     c.raw[kEdge] = frontEdges(30, completeGraph(30));
     putU32(c.fixed + 8, 30);
     putU32(c.fixed + 16, 435);
   }));
-  // The quantized vertex stream of version 3 (format-spec 9.2), read last.
+  // The quantized vertex stream of version 4 (format-spec 9.3, 9.4), read last.
   writeMustFail(fail_dir, "corrupt_stream-vertex-stream-cut-short", raw(tet, [](RawContainer& c) { c.raw[kVertex].pop_back(); }));
   writeMustFail(fail_dir, "corrupt_stream-vertex-stream-trailing-byte",
                 raw(tet, [](RawContainer& c) { c.raw[kVertex].push_back(0); }));
@@ -934,12 +944,14 @@ int main(int argc, char** argv) {
     c.raw[kVertex] = unpack(tet_lossless).raw[kVertex];
   }));
   {
-    // A frozen version 2 stream relabelled version 3: the version 2 edge
-    // and vertex bytes are not what the version 3 codecs read.
+    // A frozen version 2 stream relabelled with the current version: the
+    // version 2 edge and vertex bytes are not what the current codecs read.
     std::ifstream in(root / "must-decode" / "v2" / "tetrahedron-q14.wfc", std::ios::binary);
     Bytes v2((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     check(v2.size() > 120 && v2[4] == 2, "must-decode/v2/tetrahedron-q14.wfc is missing");
-    if (v2.size() > 120) writeMustFail(fail_dir, "corrupt_stream-version-2-streams-labelled-version-3", header(v2, 4, {3}));
+    if (v2.size() > 120)
+      writeMustFail(fail_dir, "corrupt_stream-version-2-streams-labelled-version-" + std::to_string(kCurrentVersion),
+                    header(v2, 4, {kCurrentVersion}));
   }
   // Corrections (unchanged from version 2; candidates listed as version 2 does).
   writeMustFail(fail_dir, "truncated-correction-varint", raw(tet, [](RawContainer& c) {

@@ -78,9 +78,11 @@ struct EncodeOptions {
   float grid_origin[3] = {0.0f, 0.0f, 0.0f};
   double grid_step = 0.0;
   // Compression effort, 0 (fastest) to 10 (smallest), like Draco's -cl:
-  // the zstd level of the byte streams, and from level 5 on the vertex
-  // stream is also tried with coordinate snapping (format-spec 9.3.4),
-  // which shrinks CAD meshes and costs a second vertex pass.
+  // the zstd level of the byte streams; from level 5 on the vertex stream
+  // is also tried with coordinate snapping (format-spec 9.3.4), which
+  // shrinks CAD meshes and costs a second vertex pass; from level 8 on it
+  // predicts the vertices in prediction order (9.4), about 3% smaller and
+  // slower to decode; level 10 tries both orders and keeps the smaller.
   int level = 7;
   // Preserve vertex order, face order and the first corner of each face.
   bool keep_order = false;
