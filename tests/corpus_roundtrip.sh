@@ -2,7 +2,9 @@
 # Round-trips every mesh of a corpus directory through the wfc CLI and checks
 # the decoded file against the original with `wfc compare`:
 #   tests/corpus_roundtrip.sh CORPUS_DIR [WFC_BINARY] > report.tsv
-# Modes: q=14 canonical, q=11 canonical, lossless + keep-order. Also checks that
+# Modes: q=14 canonical, q=11 canonical, q=14 at --level 10 (the vertex stream
+# in prediction order where that is smaller, format-spec 9.4), lossless +
+# keep-order. Also checks that
 # decoding and re-encoding gives the identical stream (canonical streams).
 # Not a ctest: a user's clone has no corpus.
 set -uo pipefail
@@ -15,10 +17,11 @@ printf 'file\tmode\tresult\tvertices\ttriangles\tbytes\tcorrections\tbpv_vertex\
 for f in "$corpus"/*.{ply,obj,off,stl}; do
   [ -e "$f" ] || continue
   name=$(basename "$f")
-  for mode in q14 q11 lossless-keep-order; do
+  for mode in q14 q11 q14-level10 lossless-keep-order; do
     case $mode in
       q14) opts=(-q 14) ;;
       q11) opts=(-q 11) ;;
+      q14-level10) opts=(-q 14 --level 10) ;;
       lossless-keep-order) opts=(--lossless --keep-order) ;;
     esac
     result=ok
