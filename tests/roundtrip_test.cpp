@@ -27,6 +27,7 @@ struct CodecConfig {
   bool lossless;
   bool keep_order;
   wfc::Reconstruction reconstruction;
+  int level = 7;  // 10: the vertex stream in prediction order where smaller (format-spec 9.4)
 };
 
 constexpr wfc::Reconstruction kPropagate = wfc::Reconstruction::kPropagate;
@@ -37,6 +38,7 @@ const CodecConfig kConfigs[] = {
     {"lossless", 14, true, false, kPropagate},      {"lossless_keep_order", 14, true, true, kPropagate},
     {"q14_paper", 14, false, false, kPaper},        {"q14_keep_order_paper", 14, false, true, kPaper},
     {"lossless_paper", 14, true, false, kPaper},    {"lossless_keep_order_paper", 14, true, true, kPaper},
+    {"q14_level10", 14, false, false, kPropagate, 10}, {"q11_keep_order_level10", 11, false, true, kPropagate, 10},
 };
 constexpr size_t kConfigCount = sizeof(kConfigs) / sizeof(kConfigs[0]);
 
@@ -46,6 +48,7 @@ wfc::EncodeOptions optionsFor(const CodecConfig& config) {
   options.lossless_positions = config.lossless;
   options.keep_order = config.keep_order;
   options.reconstruction = config.reconstruction;
+  options.level = config.level;
   return options;
 }
 

@@ -73,7 +73,8 @@ class Predictor {
  public:
   // Returns false when an id is out of range or edges are not (a < b),
   // strictly ascending. Finds each face's edges by search.
-  bool build(uint32_t n, const std::vector<uint32_t>& triangles, const EdgeList& edges, VertexPredictionOrder order) {
+  bool build(uint32_t n, const std::vector<uint32_t>& triangles, const EdgeList& edges, VertexStreamVersion version,
+             VertexPredictionOrder order) {
     for (size_t i = 0; i < edges.size(); ++i) {
       if (edges[i].first >= edges[i].second || edges[i].second >= n) return false;
       if (i > 0 && edges[i - 1] >= edges[i]) return false;
@@ -82,6 +83,7 @@ class Predictor {
     for (uint32_t id : triangles)
       if (id >= n) return false;
     edges_ = &edges;
+    version_ = version;
     // Edges by their smaller endpoint (edges are sorted, so contiguous).
     lower_offsets_.assign(size_t(n) + 1, 0);
     for (const auto& e : edges) ++lower_offsets_[e.first + 1];
@@ -102,8 +104,9 @@ class Predictor {
   // exactly the instances, in order (the explicit faces after them have a
   // repeated vertex). Orientation does not matter to the tables.
   void build(uint32_t n, const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
-             const EdgeList& edges, VertexPredictionOrder order) {
+             const EdgeList& edges, VertexStreamVersion version, VertexPredictionOrder order) {
     edges_ = &edges;
+    version_ = version;
     buildTables(n, edges, order, [&](auto&& visit) {
       for (uint32_t c : instances) {
         const Candidate& cand = candidates[c];
@@ -112,6 +115,9 @@ class Predictor {
       }
     });
   }
+
+  // Version 4 sizes the contexts of rule 0 by the parallelograms' spread (9.4).
+  bool spreadContexts() const { return version_ == VertexStreamVersion::k4; }
 
   // The vertex at place p.
   uint32_t vertexAt(uint32_t p) const { return order_.empty() ? p : order_[p]; }
@@ -158,6 +164,14 @@ class Predictor {
     }
     if (count > 0) {
       out.rule = count >= 2 ? kRuleParallelograms : kRuleParallelogram;
+      // Version 4 (spec 9.4): with two or more parallelograms, how far they
+      // disagree says more about the residual than the first one's size.
+      if (count >= 2 && spreadContexts())
+        for (int d = 0; d < 3; ++d) {
+          int64_t lo = candidates[d][0], hi = lo;
+          for (uint32_t k = 1; k < count; ++k) lo = std::min(lo, candidates[d][k]), hi = std::max(hi, candidates[d][k]);
+          out.scale[d] = 4 * (hi - lo);
+        }
       // A parallelogram can leave int32 (a + b - c); the clamp keeps |residual| < 2^32.
       for (int d = 0; d < 3; ++d)
         out.cell[d] = std::clamp<int64_t>(median(candidates[d], count), std::numeric_limits<int32_t>::min(),
@@ -287,6 +301,7 @@ class Predictor {
   }
 
   const EdgeList* edges_ = nullptr;
+  VertexStreamVersion version_ = VertexStreamVersion::k4;
   std::vector<uint32_t> lower_offsets_;    // n + 1: edges with smaller endpoint v (vertex ids; the search)
   std::vector<uint32_t> order_;            // version 4: the vertex at each place (empty: place = id)
   std::vector<uint32_t> rank_;             // version 4: the place of each vertex
@@ -324,7 +339,8 @@ struct SnapModels {
 
 class Contexts {
  public:
-  explicit Contexts(uint32_t n) : bits_(size_t(n) * 3, 0), models_(kRuleCount * 3 * kBuckets) {}
+  // spread: the version 4 bucket of rule 0 (spec 9.4).
+  Contexts(uint32_t n, bool spread) : spread_(spread), bits_(size_t(n) * 3, 0), models_(kRuleCount * 3 * kBuckets) {}
 
   ResidualModel& model(const Prediction& p, int axis, const int current_bits[3]) const {
     int neighbours = 0;
@@ -333,7 +349,9 @@ class Contexts {
     int bucket = neighbours;
     if (p.rule != kRuleNeighbour) {
       const int previous = axis > 0 ? current_bits[axis - 1] : neighbours;
-      bucket = std::max(0, bitLength(uint64_t(p.scale[axis])) + neighbours + previous - 1) / 3;
+      bucket = spread_ && p.rule == kRuleParallelograms
+                   ? std::max(0, 4 * bitLength(uint64_t(p.scale[axis])) + neighbours + previous - 4) / 6
+                   : std::max(0, bitLength(uint64_t(p.scale[axis])) + neighbours + previous - 1) / 3;
     }
     bucket = std::min(bucket, kBuckets - 1);
     return models_[(p.rule * 3 + axis) * kBuckets + bucket];
@@ -344,6 +362,7 @@ class Contexts {
   }
 
  private:
+  bool spread_;
   std::vector<uint8_t> bits_;  // per vertex and axis: bit length of |residual|
   mutable std::vector<ResidualModel> models_;
 };
@@ -369,7 +388,7 @@ void writeWithPredictor(const Predictor& predictor, const std::vector<int32_t>& 
                         int order_decision, std::vector<uint8_t>& out) {
   out.clear();
   const uint32_t n = uint32_t(cells.size() / 3);
-  Contexts contexts(n);
+  Contexts contexts(n, predictor.spreadContexts());
   SnapModels snap;
   RangeEncoder rc(out);
   if (order_decision >= 0) {
@@ -447,7 +466,7 @@ void writeSmallest(const std::vector<int32_t>& cells, const VertexStreamOptions&
 // rc: positioned after the order decision (version 4).
 Status readWithPredictor(const Predictor& predictor, RangeDecoder& rc, uint32_t vertex_count, int64_t min_cell,
                          int64_t max_cell, std::vector<int32_t>& cells) {
-  Contexts contexts(vertex_count);
+  Contexts contexts(vertex_count, predictor.spreadContexts());
   SnapModels snap;
   cells.resize(size_t(vertex_count) * 3);
   BitModel snapping_model;
@@ -537,7 +556,7 @@ void writePredictedCells(const std::vector<int32_t>& cells, const std::vector<ui
                          const EdgeList& edges, const VertexStreamOptions& options, std::vector<uint8_t>& out) {
   assert(cells.size() % 3 == 0 && cells.size() / 3 < kNone);
   writeSmallest(cells, options, [&](Predictor& predictor, VertexPredictionOrder order) {
-    const bool built = predictor.build(uint32_t(cells.size() / 3), triangles, edges, order);
+    const bool built = predictor.build(uint32_t(cells.size() / 3), triangles, edges, options.version, order);
     assert(built);
     (void)built;
   }, out);
@@ -547,7 +566,7 @@ void writePredictedCells(const std::vector<int32_t>& cells, const std::vector<Ca
                          const std::vector<uint32_t>& instances, const EdgeList& edges,
                          const VertexStreamOptions& options, std::vector<uint8_t>& out) {
   writeSmallest(cells, options, [&](Predictor& predictor, VertexPredictionOrder order) {
-    predictor.build(uint32_t(cells.size() / 3), candidates, instances, edges, order);
+    predictor.build(uint32_t(cells.size() / 3), candidates, instances, edges, options.version, order);
   }, out);
 }
 
@@ -556,7 +575,7 @@ Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_coun
                           std::vector<int32_t>& cells) {
   return readStream(data, size, vertex_count, version, min_cell, max_cell,
                     [&](Predictor& predictor, VertexPredictionOrder order) {
-                      return predictor.build(vertex_count, triangles, edges, order);
+                      return predictor.build(vertex_count, triangles, edges, version, order);
                     },
                     cells);
 }
@@ -567,7 +586,7 @@ Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_coun
                           std::vector<int32_t>& cells) {
   return readStream(data, size, vertex_count, version, min_cell, max_cell,
                     [&](Predictor& predictor, VertexPredictionOrder order) {
-                      predictor.build(vertex_count, candidates, instances, edges, order);
+                      predictor.build(vertex_count, candidates, instances, edges, version, order);
                       return true;
                     },
                     cells);
