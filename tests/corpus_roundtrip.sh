@@ -24,12 +24,15 @@ for f in "$corpus"/*.{ply,obj,off,stl}; do
       q14-level10) opts=(-q 14 --level 10) ;;
       lossless-keep-order) opts=(--lossless --keep-order) ;;
     esac
+    # compare takes what defines the decoded mesh, not the effort level.
+    compare_opts=("${opts[@]}")
+    [ "$mode" = q14-level10 ] && compare_opts=(-q 14)
     result=ok
     if ! "$wfc" encode -i "$f" -o "$tmp/a.wfc" "${opts[@]}" --quiet 2>"$tmp/err"; then
       result="encode-failed: $(head -c 200 "$tmp/err")"
     elif ! "$wfc" decode -i "$tmp/a.wfc" -o "$tmp/b.ply" 2>"$tmp/err"; then
       result="decode-failed: $(head -c 200 "$tmp/err")"
-    elif ! "$wfc" compare -i "$f" -d "$tmp/b.ply" "${opts[@]}" >/dev/null 2>"$tmp/err"; then
+    elif ! "$wfc" compare -i "$f" -d "$tmp/b.ply" "${compare_opts[@]}" >/dev/null 2>"$tmp/err"; then
       result="differs: $(head -c 200 "$tmp/err")"
     elif [ "$mode" != lossless-keep-order ]; then
       # decode -> encode must give the identical stream (format-spec 5).
