@@ -516,6 +516,31 @@ wfc::Mesh moebius5() {
   return m;
 }
 
+// A 6 x 6 grid of vertices (two triangles per square, coordinates on a
+// 1/16 lattice: exact float32) with one face listed twice, and a vertex
+// joined only by faces with a repeated vertex to grid vertices 5 and 30.
+// In the prediction order of format-spec 9.4.1 the duplicate face counts
+// twice towards its apex's readiness, which changes the order; the wire
+// vertex is predicted by rule 3.
+wfc::Mesh gridWithDuplicateFace() {
+  const uint32_t n = 6;
+  wfc::Mesh m;
+  for (uint32_t y = 0; y < n; ++y)
+    for (uint32_t x = 0; x < n; ++x)
+      m.positions.insert(m.positions.end(), {float(x) + float((x * 7 + y * 3) % 5) / 16, float(y) + float((x * 3 + y * 5) % 7) / 16,
+                                             float((x * x + y) % 4) / 8});
+  for (uint32_t y = 0; y + 1 < n; ++y)
+    for (uint32_t x = 0; x + 1 < n; ++x) {
+      const uint32_t p = y * n + x;
+      m.triangles.insert(m.triangles.end(), {p, p + 1, p + n + 1, p, p + n + 1, p + n});
+    }
+  m.triangles.insert(m.triangles.end(), m.triangles.begin() + 36, m.triangles.begin() + 39);  // face 12 again
+  const uint32_t w = n * n;
+  m.positions.insert(m.positions.end(), {2.5f, 7, 1});
+  m.triangles.insert(m.triangles.end(), {5, w, w, 30, w, w});
+  return m;
+}
+
 int writeSpecVectors(const fs::path& dir) {
   fs::create_directories(dir);
   for (const auto& e : fs::directory_iterator(dir)) fs::remove(e.path());
@@ -535,7 +560,11 @@ int writeSpecVectors(const fs::path& dir) {
       {"k7-torus", "Csaszar's 7-vertex torus: its edge graph is K7 (as ../v2).", k7Torus(), false},
       {"tetrahedra-around-edge", "Three tetrahedra around the edge 0-1, inner faces included (as ../v2).",
        tetrahedraAroundEdge(), false},
-      {"moebius5", "The 5-vertex Moebius strip, faces (i, i+1, i+2) mod 5 (as ../v2).", moebius5(), false}};
+      {"moebius5", "The 5-vertex Moebius strip, faces (i, i+1, i+2) mod 5 (as ../v2).", moebius5(), false},
+      {"grid-duplicate-face",
+       "A 6 x 6 grid with one face listed twice and a vertex joined by faces with a repeated vertex only; "
+       "in its q14-level9 files the duplicate face counts twice in the prediction order (format-spec 9.4.1).",
+       gridWithDuplicateFace(), false}};
   std::string md =
       "# wfc test vectors, format version 4\n\n"
       "Streams written by the reference encoder (`wfc::encode`) from the inputs below, by\n"
@@ -544,8 +573,10 @@ int writeSpecVectors(const fs::path& dir) {
       "9 significant digits) and the same faces in the same order with the same first corner.\n\n"
       "Version 4 has the container of version 2 (120-byte header, six streams); the canonical vertex\n"
       "order is the breadth-first traversal, the edge stream and the quantized vertex stream are range\n"
-      "coded as in version 3, and the quantized vertex stream codes the vertices in prediction order\n"
-      "(format-spec 9.4). File names and modes as in `../v2/README.md`: `INPUT-MODE-RECONSTRUCTION.wfc`.\n"
+      "coded as in version 3, and the quantized vertex stream starts with a decision naming its order:\n"
+      "vertex id order in the files of level 7, the prediction order of format-spec 9.4 in the\n"
+      "`q14-level9` files. File names and modes as in `../v2/README.md`, plus `q14-level9`:\n"
+      "`INPUT-MODE-RECONSTRUCTION.wfc`.\n"
       "The raw streams (after zstd decompression) are canonical; the `.wfc` files also depend on the\n"
       "zstd version and level.\n";
   // Mode 3, level 9: the vertex stream in the prediction order of 9.4.
