@@ -330,6 +330,36 @@ TEST(PredictionOrder, followsTheReadiestVertexLatestFirst) {
   EXPECT_EQ(predictionOrderOf(m), (std::vector<uint32_t>{0, 2, 1, 3}));
 }
 
+TEST(PredictionOrder, aVertexWithoutFacesIsPredictedFromItsEarliestPlacedNeighbour) {
+  // The two triangles above, order 0 2 1 3, and vertex 4 on wires to 1 and
+  // 2 only (rule 3). Version 4 predicts it from the earlier neighbour with
+  // the smallest place, 2 (spec 9.4); version 3 from the smallest id, 1
+  // (9.3.1). A cell equal to the neighbour it is predicted from costs a
+  // zero residual, so each version's stream is smaller for its own choice.
+  CellMesh m;
+  m.triangles = {0, 1, 2, 1, 3, 2};
+  m.edges = edgeGraph(m.triangles, {{1, 4}, {2, 4}});
+  // Far apart, so that a residual between them takes bytes, not bits.
+  const std::vector<int32_t> base = {0, 0, 0, 2000000, 0, 0, 0, 3000000, 0, 2000000, 3000000, 0};
+  CellMesh like1 = m, like2 = m;
+  like1.cells = base, like2.cells = base;
+  like1.cells.insert(like1.cells.end(), {2000000, 0, 0});
+  like2.cells.insert(like2.cells.end(), {0, 3000000, 0});
+  EXPECT_EQ(predictionOrderOf(like2), (std::vector<uint32_t>{0, 2, 1, 3, 4}));
+  // Without snapping, which could name either neighbour's value instead.
+  auto bytes = [](const CellMesh& c, Stream stream) {
+    VertexStreamOptions o = optionsOf(stream);
+    o.try_snapping = false;
+    std::vector<uint8_t> out;
+    wfc::writePredictedCells(c.cells, c.triangles, c.edges, o, out);
+    return out.size();
+  };
+  EXPECT_LT(bytes(like2, Stream::kVersion4PredictionOrder), bytes(like1, Stream::kVersion4PredictionOrder));
+  EXPECT_LT(bytes(like1, Stream::kVersion3), bytes(like2, Stream::kVersion3));
+  expectRoundTrip(like1);
+  expectRoundTrip(like2);
+}
+
 TEST(PredictionOrder, visitsEveryVertexOnceAcrossComponentsWiresAndIsolatedVertices) {
   CellMesh m = breadthFirst(quantized(wfc_test::icosphere(1)));
   const uint32_t base = m.vertexCount();
