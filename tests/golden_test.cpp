@@ -180,30 +180,20 @@ std::map<std::string, int> expectEveryMustFailStreamGivesItsError(const fs::path
   return seen;
 }
 
-// Version 2 streams through the version 2 decoder path (frozen files).
-// Every stream error name (format-spec 13) has at least one file.
-TEST(Golden, everyVersion2MustFailStreamGivesTheErrorItIsNamedFor) {
-  const fs::path dir = kGolden / "must-fail" / "v2";
-  EXPECT_GE(filesIn(dir, ".wfc").size(), 80u);
+// Every must-fail file of a version folder gives the error its name says,
+// and every stream error name (format-spec 13) has at least one file there.
+void expectMustFailFolderCoversEveryError(const char* version, size_t at_least) {
+  const fs::path dir = kGolden / "must-fail" / version;
+  EXPECT_GE(filesIn(dir, ".wfc").size(), at_least);
   std::map<std::string, int> seen = expectEveryMustFailStreamGivesItsError(dir);
-  for (const std::string& name : kStreamErrors) EXPECT_GT(seen[name], 0) << "no v2 must-fail file for " << name;
+  for (const std::string& name : kStreamErrors) EXPECT_GT(seen[name], 0) << "no " << version << " must-fail file for " << name;
 }
 
-// Version 3 streams (frozen) and version 4 streams (what wfc_make_golden
-// writes): every stream error name has at least one file in each.
-TEST(Golden, everyVersion3MustFailStreamGivesTheErrorItIsNamedFor) {
-  const fs::path dir = kGolden / "must-fail" / "v3";
-  EXPECT_GE(filesIn(dir, ".wfc").size(), 90u);
-  std::map<std::string, int> seen = expectEveryMustFailStreamGivesItsError(dir);
-  for (const std::string& name : kStreamErrors) EXPECT_GT(seen[name], 0) << "no v3 must-fail file for " << name;
-}
-
-TEST(Golden, everyVersion4MustFailStreamGivesTheErrorItIsNamedFor) {
-  const fs::path dir = kGolden / "must-fail" / "v4";
-  EXPECT_GE(filesIn(dir, ".wfc").size(), 90u);
-  std::map<std::string, int> seen = expectEveryMustFailStreamGivesItsError(dir);
-  for (const std::string& name : kStreamErrors) EXPECT_GT(seen[name], 0) << "no v4 must-fail file for " << name;
-}
+// Version 2 and 3 streams (frozen files) through their decoder paths, and
+// version 4 streams (what wfc_make_golden writes).
+TEST(Golden, everyVersion2MustFailStreamGivesTheErrorItIsNamedFor) { expectMustFailFolderCoversEveryError("v2", 80); }
+TEST(Golden, everyVersion3MustFailStreamGivesTheErrorItIsNamedFor) { expectMustFailFolderCoversEveryError("v3", 90); }
+TEST(Golden, everyVersion4MustFailStreamGivesTheErrorItIsNamedFor) { expectMustFailFolderCoversEveryError("v4", 90); }
 
 // The must-fail streams of a version that are valid containers (all but the
 // header, checksum and frame cases) are streams of that version: the damage
