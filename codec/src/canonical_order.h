@@ -15,7 +15,7 @@ namespace wfc {
 // versions 1 and 2, and the rank that breaks ties in version 3's.
 std::vector<uint32_t> mortonVertexOrder(const std::vector<uint32_t>& keys);
 
-// The canonical vertex order of format version 3 (format-spec 5.1): the
+// The canonical vertex order of format versions 3 and 4 (format-spec 5.1): the
 // breadth-first traversal of the mesh's edge graph (traversal_order.h), ties
 // and component starts by Morton rank. Returns, for each canonical position,
 // the input vertex index.

@@ -1,7 +1,7 @@
-// The edge stream of format versions 1 and 2 (format-spec 10.1; version 3 is
-// edge_front_codec.h): the undirected edge set, per
+// The edge stream of format versions 1 and 2 (format-spec 10.1; versions 3 and 4
+// use edge_front_codec.h): the undirected edge set, per
 // vertex a in canonical order, the neighbours b > a ascending. Decode only:
-// the encoder writes version 3.
+// the encoder writes version 4.
 #pragma once
 
 #include <cstdint>

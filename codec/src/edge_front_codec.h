@@ -1,4 +1,4 @@
-// The edge stream of format version 3 (format-spec section 10.2): the edge
+// The edge stream of format versions 3 and 4 (format-spec section 10.2): the edge
 // graph coded along its breadth-first traversal (traversal_order.h).
 //
 // The decoder creates vertices in index order. A focus pointer walks the

@@ -1,4 +1,4 @@
-// The adaptive binary range coder of format version 3 (format-spec section
+// The adaptive binary range coder of format versions 3 and 4 (format-spec section
 // 2.4). Every symbol is a sequence of binary decisions, each coded with a
 // 12-bit probability that adapts after use (shift 5), or with probability
 // 1/2 ("direct" bits). Encoder and decoder sit in this one file so that
@@ -159,7 +159,7 @@ class RangeDecoder {
   bool first_byte_ok_ = true;
 };
 
-// Integer binarisations shared by the version 3 streams (format-spec 2.4).
+// Integer binarisations shared by the version 3 and 4 streams (format-spec 2.4).
 //
 // Adaptive Elias-gamma: n + 1 = 2^k + m (0 <= m < 2^k, k <= 31). k is sent
 // in unary with one model per position (no terminating 0 after 31 ones),
