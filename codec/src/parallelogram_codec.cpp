@@ -204,28 +204,48 @@ class Predictor {
 
  private:
   // forEachFace(visit) calls visit(t, ids) for every usable face in list
-  // order, ids[i] the edge (t[i], t[i+1]); it is run four times (count and
-  // fill the faces per edge, then the faces per owner, which the order
-  // decides) so that no per-face edge ids are kept.
+  // order, ids[i] the edge (t[i], t[i+1]); it is run twice in vertex id
+  // order (count, fill) and four times in prediction order (the faces per
+  // owner wait for the order, which needs the faces per edge), so that no
+  // per-face edge ids are kept.
   template <typename ForEachFace>
   void buildTables(uint32_t n, const EdgeList& edges, VertexPredictionOrder order, ForEachFace forEachFace) {
-    // The faces of each edge, as their apexes (spec 9.3.1), first as vertex ids.
+    const bool in_id_order = order == VertexPredictionOrder::kVertexIds;
+    // Which corner of a face (as places) is predicted last: its owner.
+    auto ownerOf = [](const uint32_t* q) { return q[0] > q[1] ? (q[0] > q[2] ? 0 : 2) : (q[1] > q[2] ? 1 : 2); };
+    std::vector<uint32_t> owned_fill;
+    auto sizeOwned = [&] {
+      for (uint32_t v = 0; v < n; ++v) owned_offsets_[v + 1] += owned_offsets_[v];
+      owned_edge_.resize(owned_offsets_[n]);
+      owned_fill.assign(owned_offsets_.begin(), owned_offsets_.end() - 1);
+    };
+    auto fillOwned = [&](const uint32_t* q, const uint32_t* ids) {
+      const int owner = ownerOf(q);
+      owned_edge_[owned_fill[q[owner]]++] = ids[(owner + 1) % 3];
+    };
+    // The faces of each edge, as their apexes (spec 9.3.1), first as vertex
+    // ids; in vertex id order the faces each vertex owns in the same passes.
     edge_offsets_.assign(edges.size() + 1, 0);
-    forEachFace([&](const uint32_t*, const uint32_t* ids) {
+    owned_offsets_.assign(size_t(n) + 1, 0);
+    forEachFace([&](const uint32_t* t, const uint32_t* ids) {
       for (int i = 0; i < 3; ++i) ++edge_offsets_[ids[i] + 1];
+      if (in_id_order) ++owned_offsets_[t[ownerOf(t)] + 1];
     });
     for (size_t e = 0; e < edges.size(); ++e) edge_offsets_[e + 1] += edge_offsets_[e];
     apex_.resize(edge_offsets_[edges.size()]);
+    if (in_id_order) sizeOwned();
     {
       std::vector<uint32_t> edge_fill(edge_offsets_.begin(), edge_offsets_.end() - 1);
       forEachFace([&](const uint32_t* t, const uint32_t* ids) {
         // ids[i] is the edge (t[i], t[i+1]); its apex is t[i+2].
         for (int i = 0; i < 3; ++i) apex_[edge_fill[ids[i]]++] = t[(i + 2) % 3];
+        if (in_id_order) fillOwned(t, ids);
       });
     }
-    // The order (spec 9.4.1), then everything in places.
+    // Prediction order (spec 9.4.1): everything in places, then the faces
+    // each place owns.
     ends_ = edges.data();
-    if (order == VertexPredictionOrder::kPredictionDegree) {
+    if (!in_id_order) {
       order_ = predictionOrder(n, edges, edge_offsets_, apex_);
       rank_.resize(n);
       for (uint32_t i = 0; i < n; ++i) rank_[order_[i]] = i;
@@ -233,6 +253,20 @@ class Predictor {
       place_edges_.resize(edges.size());
       for (size_t e = 0; e < edges.size(); ++e) place_edges_[e] = {rank_[edges[e].first], rank_[edges[e].second]};
       ends_ = place_edges_.data();
+      auto placesOf = [&](const uint32_t* t, uint32_t* q) {
+        for (int i = 0; i < 3; ++i) q[i] = rank_[t[i]];
+      };
+      forEachFace([&](const uint32_t* t, const uint32_t*) {
+        uint32_t q[3];
+        placesOf(t, q);
+        ++owned_offsets_[q[ownerOf(q)] + 1];
+      });
+      sizeOwned();
+      forEachFace([&](const uint32_t* t, const uint32_t* ids) {
+        uint32_t q[3];
+        placesOf(t, q);
+        fillOwned(q, ids);
+      });
     }
     // Earlier neighbours per place, latest first (spec 9.3.4, the snap values).
     earlier_offsets_.assign(size_t(n) + 1, 0);
@@ -248,30 +282,10 @@ class Predictor {
     }
     // Edges ascend, so in vertex id order the lists filled from the top are
     // already descending; in prediction order each is sorted.
-    if (!order_.empty())
+    if (!in_id_order)
       for (uint32_t v = 0; v < n; ++v)
         std::sort(earlier_.begin() + earlier_offsets_[v], earlier_.begin() + earlier_offsets_[v + 1],
                   std::greater<uint32_t>());
-    // The faces each place owns, as the edges opposite it.
-    auto placesOf = [&](const uint32_t* t, uint32_t* out) {
-      for (int i = 0; i < 3; ++i) out[i] = order_.empty() ? t[i] : rank_[t[i]];
-    };
-    auto ownerOf = [](const uint32_t* q) { return q[0] > q[1] ? (q[0] > q[2] ? 0 : 2) : (q[1] > q[2] ? 1 : 2); };
-    owned_offsets_.assign(size_t(n) + 1, 0);
-    forEachFace([&](const uint32_t* t, const uint32_t*) {
-      uint32_t q[3];
-      placesOf(t, q);
-      ++owned_offsets_[q[ownerOf(q)] + 1];
-    });
-    for (uint32_t v = 0; v < n; ++v) owned_offsets_[v + 1] += owned_offsets_[v];
-    owned_edge_.resize(owned_offsets_[n]);
-    std::vector<uint32_t> owned_fill(owned_offsets_.begin(), owned_offsets_.end() - 1);
-    forEachFace([&](const uint32_t* t, const uint32_t* ids) {
-      uint32_t q[3];
-      placesOf(t, q);
-      const int owner = ownerOf(q);
-      owned_edge_[owned_fill[q[owner]]++] = ids[(owner + 1) % 3];
-    });
   }
 
   uint32_t findEdge(uint32_t a, uint32_t b) const {
