@@ -59,13 +59,13 @@ Status checkRawSizes(const Header& h, const DecodeLimits& limits) {
     most[kVertexStream] = (h.flags & kFlagFloatPositions) ? 12 * V : 30 * V;  // 3 f32 or 3 varints per vertex
     most[kEdgeStream] = 10 * (V + E);                                          // a degree per vertex, a gap per edge
   } else {
-    // Range coded (2.4): a decision costs at most 8 bits (probabilities stay
-    // within 31/4096 of 0 and 1). Per cell at most 65 decisions; per vertex
-    // Per cell at most 65 decisions (zero, snap, sign, a 62-decision gamma);
-    // per vertex 4 unary ends (later count, two chains, extras), per edge
-    // one later-count step and either a chain step (a continue bit and a
-    // rank of up to 31) or an extra (a count step and a gamma): at most 65;
-    // 5 bytes of coder flush and the snapping decision.
+    // Range coded (2.4), versions 3 and 4: a decision costs at most 8 bits
+    // (probabilities stay within 31/4096 of 0 and 1). Per cell at most 65
+    // decisions (zero, snap, sign, a 62-decision gamma); per vertex 4 unary
+    // ends (later count, two chains, extras), per edge one later-count step
+    // and either a chain step (a continue bit and a rank of up to 31) or an
+    // extra (a count step and a gamma): at most 65; the 8 bytes cover the
+    // coder's 5-byte flush and the order (version 4) and snapping decisions.
     most[kVertexStream] = (h.flags & kFlagFloatPositions) ? 12 * V : 8 + 3 * 65 * V;
     most[kEdgeStream] = 8 + 5 * V + 66 * E;
   }

@@ -105,7 +105,6 @@ class Predictor {
   // repeated vertex). Orientation does not matter to the tables.
   void build(uint32_t n, const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
              const EdgeList& edges, VertexStreamVersion version, VertexPredictionOrder order) {
-    edges_ = &edges;
     version_ = version;
     buildTables(n, edges, order, [&](auto&& visit) {
       for (uint32_t c : instances) {
@@ -247,14 +246,14 @@ class Predictor {
     ends_ = edges.data();
     if (!in_id_order) {
       order_ = predictionOrder(n, edges, edge_offsets_, apex_);
-      rank_.resize(n);
-      for (uint32_t i = 0; i < n; ++i) rank_[order_[i]] = i;
-      for (uint32_t& x : apex_) x = rank_[x];
+      std::vector<uint32_t> place(n);  // of each vertex; only the tables need it
+      for (uint32_t i = 0; i < n; ++i) place[order_[i]] = i;
+      for (uint32_t& x : apex_) x = place[x];
       place_edges_.resize(edges.size());
-      for (size_t e = 0; e < edges.size(); ++e) place_edges_[e] = {rank_[edges[e].first], rank_[edges[e].second]};
+      for (size_t e = 0; e < edges.size(); ++e) place_edges_[e] = {place[edges[e].first], place[edges[e].second]};
       ends_ = place_edges_.data();
       auto placesOf = [&](const uint32_t* t, uint32_t* q) {
-        for (int i = 0; i < 3; ++i) q[i] = rank_[t[i]];
+        for (int i = 0; i < 3; ++i) q[i] = place[t[i]];
       };
       forEachFace([&](const uint32_t* t, const uint32_t*) {
         uint32_t q[3];
@@ -314,11 +313,10 @@ class Predictor {
     return true;
   }
 
-  const EdgeList* edges_ = nullptr;
+  const EdgeList* edges_ = nullptr;        // the triangle form's edge search only
   VertexStreamVersion version_ = VertexStreamVersion::k4;
   std::vector<uint32_t> lower_offsets_;    // n + 1: edges with smaller endpoint v (vertex ids; the search)
   std::vector<uint32_t> order_;            // version 4: the vertex at each place (empty: place = id)
-  std::vector<uint32_t> rank_;             // version 4: the place of each vertex
   EdgeList place_edges_;                   // version 4: each edge's ends as places
   const std::pair<uint32_t, uint32_t>* ends_ = nullptr;  // each edge's ends as places
   std::vector<uint32_t> earlier_offsets_;  // n + 1, by place

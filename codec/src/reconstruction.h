@@ -39,8 +39,8 @@ class DecisionSource {
 
 // accepted[i] = 1 when candidates[i] is reconstructed as a face.
 // edge_share[e]: candidates on edge e, as the listing counted them
-// (enumerateTriangles); when it is not one count per edge the propagation
-// counts them itself.
+// (enumerateTriangles); when it is not one count per edge they are counted
+// here.
 // edge_faces[e]: faces the propagation assumes on edge e (hint stream;
 // 2 unless the encoder listed e; empty: all 2); the paper's stages ignore it.
 // max_work bounds the link rule's steps (kLimitExceeded past it).
@@ -50,10 +50,12 @@ Status reconstructFaces(Reconstruction method, const EdgeGraph& graph, const std
                         std::vector<uint8_t>& accepted, ReconstructionStats& stats, uint64_t max_work = UINT64_MAX);
 
 // Seed paper section 5, stages 1 to 4 and the border check.
-void reconstructPaper(const std::vector<Candidate>& candidates, uint32_t edge_count, std::vector<uint8_t>& accepted,
-                      ReconstructionStats& stats);
+// edge_share as for reconstructFaces, one count per edge.
+void reconstructPaper(const std::vector<Candidate>& candidates, const std::vector<uint32_t>& edge_share,
+                      std::vector<uint8_t>& accepted, ReconstructionStats& stats);
 
-// Constraint propagation with decisions (reconstruction_propagate.cpp).
+// Constraint propagation with decisions (reconstruction_propagate.cpp);
+// edge_share as for reconstructPaper.
 Status reconstructPropagate(const EdgeGraph& graph, const std::vector<Candidate>& candidates,
                             const std::vector<uint32_t>& edge_share, const std::vector<uint32_t>& edge_faces,
                             DecisionSource& decisions, std::vector<uint8_t>& accepted, ReconstructionStats& stats,

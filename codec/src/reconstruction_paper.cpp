@@ -27,13 +27,12 @@ enum : uint8_t { kPending = 0, kAccepted = 1, kRejected = 2 };
 
 }  // namespace
 
-void reconstructPaper(const std::vector<Candidate>& candidates, uint32_t edge_count, std::vector<uint8_t>& accepted,
-                      ReconstructionStats& stats) {
+void reconstructPaper(const std::vector<Candidate>& candidates, const std::vector<uint32_t>& edge_share,
+                      std::vector<uint8_t>& accepted, ReconstructionStats& stats) {
   const size_t n = candidates.size();
   std::vector<uint8_t> state(n, kPending);
-  std::vector<uint32_t> share(edge_count, 0), faces_on_edge(edge_count, 0);
-  for (const Candidate& c : candidates)
-    for (uint32_t e : c.e) ++share[e];
+  // share falls as candidates are rejected: a copy of the listing's counts.
+  std::vector<uint32_t> share = edge_share, faces_on_edge(edge_share.size(), 0);
 
   auto reject = [&](size_t i) {
     state[i] = kRejected;

@@ -338,13 +338,7 @@ Status reconstructPropagate(const EdgeGraph& graph, const std::vector<Candidate>
                             const std::vector<uint32_t>& edge_share, const std::vector<uint32_t>& edge_faces,
                             DecisionSource& decisions, std::vector<uint8_t>& accepted, ReconstructionStats& stats,
                             uint64_t max_work) {
-  std::vector<uint32_t> counted;
-  if (edge_share.size() != graph.edge_count) {
-    counted.assign(graph.edge_count, 0);
-    for (const Candidate& c : candidates)
-      for (uint32_t e : c.e) ++counted[e];
-  }
-  Propagation p(graph, candidates, counted.empty() ? edge_share : counted, edge_faces, accepted, stats, max_work);
+  Propagation p(graph, candidates, edge_share, edge_faces, accepted, stats, max_work);
   if (!p.run(decisions))
     return Status::failure(Error::kLimitExceeded, "the link rule takes more than " + std::to_string(max_work) +
                                                       " steps (decode limit)");
