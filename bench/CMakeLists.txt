@@ -1,6 +1,8 @@
 # wfc_bench: wfc against Draco, meshoptimizer and a zstd baseline, in one
 # process, on the same meshes, at the same quantization (see README.md).
 find_package(draco CONFIG REQUIRED)
+# OpenMesh: Loop subdivision of the large meshes (subdivision.cpp).
+find_package(OpenMesh CONFIG REQUIRED)
 # meshoptimizer is optional so that a machine without libmeshoptimizer-dev
 # still builds the benchmark (and its ctest); the meshopt peer is then absent
 # and RESULTS.md says so.
@@ -29,7 +31,7 @@ target_compile_options(wfc_bench PRIVATE -Wall -Wextra)
 # OpenMesh 9's PropertyT::push_back trips GCC 12's -Wmaybe-uninitialized when
 # inlined into LoopT; the warning is in OpenMesh's header, not in our code.
 set_source_files_properties(subdivision.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-target_link_libraries(wfc_bench PRIVATE wfc_codec draco::draco zstd::libzstd_shared OpenMeshCore OpenMeshTools)
+target_link_libraries(wfc_bench PRIVATE wfc wfc_io draco::draco zstd::libzstd_shared OpenMeshCore OpenMeshTools)
 if(meshoptimizer_FOUND)
   target_link_libraries(wfc_bench PRIVATE meshoptimizer::meshoptimizer)
   target_compile_definitions(wfc_bench PRIVATE WFC_BENCH_HAVE_MESHOPT=1)
@@ -53,9 +55,9 @@ add_test(NAME bench_quick_draco_split
 set_tests_properties(bench_quick_draco_split PROPERTIES FIXTURES_REQUIRED bench_quick_results)
 
 # Reconstruction throughput against mesh size (RECONSTRUCTION.md). It times
-# the decoder's internal phases, so it sees codec/src.
+# the decoder's internal phases, so it links wfc_internal (codec/src).
 add_executable(wfc_reconstruction_speed reconstruction_speed.cpp subdivision.cpp)
 set_source_files_properties(subdivision.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-target_include_directories(wfc_reconstruction_speed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/codec/src)
+target_include_directories(wfc_reconstruction_speed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(wfc_reconstruction_speed PRIVATE -Wall -Wextra)
-target_link_libraries(wfc_reconstruction_speed PRIVATE wfc_codec OpenMeshCore OpenMeshTools)
+target_link_libraries(wfc_reconstruction_speed PRIVATE wfc_internal wfc_io OpenMeshCore OpenMeshTools)

@@ -15,8 +15,9 @@
 #include <vector>
 
 #include "bench_mesh.h"
-#include "face_model.h"
-#include "hint_codec.h"
+#include "reconstruction/decisions.h"
+#include "reconstruction/face_model.h"
+#include "streams/hint_stream.h"
 #include "wfc/mesh_io.h"
 #include "wfc/verify.h"
 #include "wfc/wfc.h"
@@ -97,7 +98,7 @@ int main(int argc, char** argv) {
       auto t0 = Clock::now();
       model.graph = wfc::buildEdgeGraph(n, model.edges);
       auto t1 = Clock::now();
-      wfc::enumerateTriangles(model.graph, UINT64_MAX, model.candidates, UINT64_MAX, &model.edge_share);
+      wfc::listThreeCycles(model.graph, UINT64_MAX, model.candidates, UINT64_MAX, &model.edge_share);
       auto t2 = Clock::now();
       std::vector<uint32_t> need = wfc::edgeFaceNeeds(model.graph.edge_count, {});
       std::vector<uint32_t> all(model.candidates.size(), 1);

@@ -1,46 +1,128 @@
-# The wfc library: one file per concern (see ../shared STYLE: file -> mesh ->
-# streams -> bytes). Only container.cpp talks to zstd; only mesh_io.cpp talks
-# to OpenMesh.
-add_library(wfc_codec STATIC
-  src/errors.cpp
-  src/byte_io.cpp
-  src/crc32.cpp
-  src/quantization.cpp
-  src/canonical_order.cpp
-  src/edge_graph.cpp
-  src/triangle_enumeration.cpp
-  src/reconstruction.cpp
-  src/reconstruction_paper.cpp
-  src/reconstruction_propagate.cpp
-  src/hint_codec.cpp
-  src/face_model.cpp
-  src/corrections.cpp
-  src/winding.cpp
-  src/winding_v1.cpp
-  src/vertex_codec.cpp
-  src/parallelogram_codec.cpp
-  src/edge_codec.cpp
-  src/prediction_order.cpp
-  src/traversal_order.cpp
-  src/edge_front_codec.cpp
-  src/order_codec.cpp
-  src/container.cpp
+# The codec library wfc::wfc (src/, by stage: common -> prepare ->
+# reconstruction -> streams -> container, with encoder.cpp and decoder.cpp
+# on top), the mesh-file library wfc::io (io/) and the wfc CLI (cli/).
+# Only container/container.cpp talks to zstd; nothing here talks to
+# OpenMesh or Draco.
+include(GNUInstallDirs)
+
+set(wfc_codec_sources
+  src/common/byte_io.cpp
+  src/common/crc32.cpp
+  src/common/errors.cpp
+  src/prepare/quantization.cpp
+  src/prepare/canonical_order.cpp
+  src/prepare/traversal_order.cpp
+  src/reconstruction/edge_graph.cpp
+  src/reconstruction/candidate_listing.cpp
+  src/reconstruction/reconstruction.cpp
+  src/reconstruction/paper_stages.cpp
+  src/reconstruction/propagation.cpp
+  src/reconstruction/face_model.cpp
+  src/reconstruction/corrections.cpp
+  src/reconstruction/orientation.cpp
+  src/streams/vertex_stream.cpp
+  src/streams/vertex_prediction_order.cpp
+  src/streams/edge_stream.cpp
+  src/streams/correction_stream.cpp
+  src/streams/winding_stream.cpp
+  src/streams/order_stream.cpp
+  src/streams/hint_stream.cpp
+  src/container/container.cpp
   src/encoder.cpp
   src/decoder.cpp
-  src/mesh_io.cpp
   src/verify.cpp
   src/default_mesh.cpp
 )
-set_target_properties(wfc_codec PROPERTIES OUTPUT_NAME wfc)
-target_include_directories(wfc_codec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+
+# One compilation of the sources, linked twice: into wfc (static or shared,
+# exporting the public API only) and, for the white-box tests and tools that
+# reach into the stages, into the static wfc_internal, which keeps every
+# symbol.
+add_library(wfc_objects OBJECT ${wfc_codec_sources})
+target_include_directories(wfc_objects PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # -ffp-contract=off: dequantization is two roundings (format-spec 4); a fused
 # multiply-add would decode other floats on FMA targets.
-target_compile_options(wfc_codec PRIVATE -Wall -Wextra -ffp-contract=off)
-# zstd and OpenMesh stay private: the public headers name none of their types.
-target_link_libraries(wfc_codec PRIVATE zstd::libzstd_shared OpenMeshCore)
+target_compile_options(wfc_objects PRIVATE -Wall -Wextra -ffp-contract=off)
+set_target_properties(wfc_objects PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+                                             POSITION_INDEPENDENT_CODE ${BUILD_SHARED_LIBS})
+if(BUILD_SHARED_LIBS)
+  target_compile_definitions(wfc_objects PRIVATE WFC_BUILDING_SHARED)
+endif()
+# zstd's headers for container.cpp; the libraries link it below.
+target_include_directories(wfc_objects PRIVATE $<TARGET_PROPERTY:zstd::libzstd_shared,INTERFACE_INCLUDE_DIRECTORIES>)
 
-add_executable(wfc_cli cli/main.cpp cli/file_io.cpp)
-set_target_properties(wfc_cli PROPERTIES OUTPUT_NAME wfc)
-target_link_libraries(wfc_cli PRIVATE wfc_codec)
-target_compile_options(wfc_cli PRIVATE -Wall -Wextra)
+add_library(wfc $<TARGET_OBJECTS:wfc_objects>)
+add_library(wfc::wfc ALIAS wfc)
+target_include_directories(wfc PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# zstd stays private: the public headers name none of its types.
+target_link_libraries(wfc PRIVATE zstd::libzstd_shared)
+set_target_properties(wfc PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR} EXPORT_NAME wfc)
+
+if(WFC_BUILD_TESTS OR WFC_BUILD_BENCH)
+  add_library(wfc_internal STATIC $<TARGET_OBJECTS:wfc_objects>)
+  target_include_directories(wfc_internal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(wfc_internal PUBLIC zstd::libzstd_shared)
+endif()
+
+include(CMakePackageConfigHelpers)
+set(wfc_install_targets wfc)
+
+if(WFC_BUILD_IO)
+  add_library(wfc_io
+    io/src/text_cursor.cpp
+    io/src/ply_header.cpp
+    io/src/ply_reader.cpp
+    io/src/obj_reader.cpp
+    io/src/off_reader.cpp
+    io/src/stl_reader.cpp
+    io/src/mesh_writers.cpp
+    io/src/mesh_file.cpp
+  )
+  add_library(wfc::io ALIAS wfc_io)
+  target_include_directories(wfc_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+                                    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io/src)
+  target_link_libraries(wfc_io PUBLIC wfc)
+  target_compile_options(wfc_io PRIVATE -Wall -Wextra)
+  set_target_properties(wfc_io PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+                                          VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                                          EXPORT_NAME io)
+  if(BUILD_SHARED_LIBS)
+    target_compile_definitions(wfc_io PRIVATE WFC_BUILDING_SHARED)
+  endif()
+
+  add_executable(wfc_cli cli/main.cpp cli/file_io.cpp)
+  set_target_properties(wfc_cli PROPERTIES OUTPUT_NAME wfc)
+  target_link_libraries(wfc_cli PRIVATE wfc_io wfc)
+  target_compile_options(wfc_cli PRIVATE -Wall -Wextra)
+  list(APPEND wfc_install_targets wfc_io wfc_cli)
+endif()
+
+# cmake --install: headers, libraries, the CLI, a CMake package
+# (find_package(wfc CONFIG) -> wfc::wfc, wfc::io) and pkg-config files.
+install(TARGETS ${wfc_install_targets} EXPORT wfcTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES include/wfc/wfc.h include/wfc/export.h include/wfc/verify.h include/wfc/default_mesh.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/wfc)
+if(WFC_BUILD_IO)
+  install(FILES io/include/wfc/mesh_io.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/wfc)
+endif()
+set(wfc_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/wfc)
+install(EXPORT wfcTargets NAMESPACE wfc:: DESTINATION ${wfc_cmake_dir})
+configure_package_config_file(wfcConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/wfcConfig.cmake
+                              INSTALL_DESTINATION ${wfc_cmake_dir})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/wfcConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/wfcConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/wfcConfigVersion.cmake
+        DESTINATION ${wfc_cmake_dir})
+# A static libwfc needs zstd at link time (Libs.private); a shared one does not.
+configure_file(wfc.pc.in ${CMAKE_CURRENT_BINARY_DIR}/wfc.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/wfc.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+if(WFC_BUILD_IO)
+  configure_file(wfc-io.pc.in ${CMAKE_CURRENT_BINARY_DIR}/wfc-io.pc @ONLY)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/wfc-io.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endif()

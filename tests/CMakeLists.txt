@@ -1,38 +1,62 @@
-# One GoogleTest executable for every suite; ctest lists each test case.
-add_executable(wfc_tests
-  test_meshes.cpp
-  roundtrip_test.cpp
-  mesh_io_test.cpp
-  stream_robustness_test.cpp
-  reconstruction_test.cpp
-  work_limit_test.cpp
+# The test programs, one ctest entry each (not one per case: a process per
+# case cost more than the cases themselves). By what they reach:
+#   wfc_codec_tests   the public API only (wfc::wfc): round trips,
+#                     reconstruction, work limits
+#   wfc_stream_tests  white-box (wfc_internal): each stream's writer and
+#                     reader, the container, golden and forged streams
+#   wfc_io_tests      the mesh-file library, and its readings against
+#                     OpenMesh's readers (the only use of OpenMesh here)
+find_package(GTest CONFIG REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)
+
+add_library(wfc_test_support STATIC test_meshes.cpp)
+target_include_directories(wfc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(wfc_test_support PUBLIC wfc)
+
+add_executable(wfc_codec_tests roundtrip_test.cpp reconstruction_test.cpp work_limit_test.cpp)
+target_link_libraries(wfc_codec_tests PRIVATE wfc_test_support wfc GTest::gtest_main)
+
+add_executable(wfc_stream_tests
   golden_test.cpp
   stream_forgery_test.cpp
-  parallelogram_codec_test.cpp
-  edge_front_codec_test.cpp
+  stream_robustness_test.cpp
+  container_test.cpp
+  correction_stream_test.cpp
+  winding_stream_test.cpp
+  hint_stream_test.cpp
+  vertex_stream_test.cpp
+  edge_stream_test.cpp
+  support/reference_faces.cpp
   fuzz/raw_container.cpp
 )
-# codec/src too: the robustness tests forge headers and need the library's
-# own crc32 to do it (white-box, on purpose). zstd: the forgery tests
-# decompress streams, damage the raw bytes and recompress them.
-target_include_directories(wfc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz
-                                             ${PROJECT_SOURCE_DIR}/codec/src)
-target_compile_definitions(wfc_tests PRIVATE WFC_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
-# wfc_codec brings ${PROJECT_SOURCE_DIR}/codec/include as a PUBLIC include dir.
-target_link_libraries(wfc_tests PRIVATE wfc_codec GTest::gtest_main zstd::libzstd_shared)
-target_compile_options(wfc_tests PRIVATE -Wall -Wextra)
+target_include_directories(wfc_stream_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+target_compile_definitions(wfc_stream_tests PRIVATE WFC_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+target_link_libraries(wfc_stream_tests PRIVATE wfc_internal wfc_test_support GTest::gtest_main)
 
-include(GoogleTest)
-gtest_discover_tests(wfc_tests)
+# openmesh_reference_test reads PLY headers as the reader does (white-box),
+# so it compiles those two sources of wfc::io itself.
+add_executable(wfc_io_tests mesh_io_test.cpp openmesh_reference_test.cpp
+                            ${PROJECT_SOURCE_DIR}/codec/io/src/ply_header.cpp
+                            ${PROJECT_SOURCE_DIR}/codec/io/src/text_cursor.cpp)
+target_include_directories(wfc_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/codec/io/src)
+target_link_libraries(wfc_io_tests PRIVATE wfc_io wfc_test_support GTest::gtest_main OpenMeshCore)
 
-# Writes tests/golden/must-decode/v4 (streams of the current format version
-# with their meshes) and tests/golden/must-fail/v4; the v1 to v3 folders are
-# frozen. Not run by ctest: the committed files are the test.
+foreach(program wfc_codec_tests wfc_stream_tests wfc_io_tests)
+  target_compile_options(${program} PRIVATE -Wall -Wextra)
+  add_test(NAME ${program} COMMAND ${program} --gtest_brief=1)
+endforeach()
+# The longest program, in two halves, so that ctest -j2 keeps both cores busy.
+set_tests_properties(wfc_codec_tests PROPERTIES ENVIRONMENT "GTEST_TOTAL_SHARDS=2;GTEST_SHARD_INDEX=0")
+add_test(NAME wfc_codec_tests_2 COMMAND wfc_codec_tests --gtest_brief=1)
+set_tests_properties(wfc_codec_tests_2 PROPERTIES ENVIRONMENT "GTEST_TOTAL_SHARDS=2;GTEST_SHARD_INDEX=1")
+
+# Writes tests/golden/must-decode and must-fail and the specification's test
+# vectors. Not run by ctest: the committed files are the test.
 #   build/tests/wfc_make_golden tests/golden
-#   build/tests/wfc_make_golden --spec-vectors format-spec/test-vectors/v4
-add_executable(wfc_make_golden golden/make_golden.cpp fuzz/raw_container.cpp)
-target_include_directories(wfc_make_golden PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz ${PROJECT_SOURCE_DIR}/codec/src)
-target_link_libraries(wfc_make_golden PRIVATE wfc_codec zstd::libzstd_shared)
+#   build/tests/wfc_make_golden --spec-vectors format-spec/test-vectors
+add_executable(wfc_make_golden golden/make_golden.cpp support/reference_faces.cpp fuzz/raw_container.cpp)
+target_include_directories(wfc_make_golden PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+target_link_libraries(wfc_make_golden PRIVATE wfc_internal)
 
 # The CLI against bad mesh files and corrupt streams: exit codes, messages
 # naming the file, and no output file (a pre-existing one left untouched).
@@ -40,44 +64,40 @@ add_test(NAME cli_bad_inputs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_inputs.sh $<TARGET_FILE:wfc_cli>
                  ${CMAKE_CURRENT_SOURCE_DIR}/golden)
 
+# A downstream project against an installed tree (find_package(wfc CONFIG)),
+# configured with OpenMesh disabled: it must round-trip a mesh through
+# wfc::wfc alone, and nothing it links may name OpenMesh.
+# (It builds the codec twice more: left out of the sanitizer build.)
+if(NOT WFC_SANITIZE AND NOT WFC_FUZZ)
+  add_test(NAME install_consumer
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.sh ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/install_consumer ${PROJECT_BINARY_DIR})
+  set_tests_properties(install_consumer PROPERTIES TIMEOUT 900)
+endif()
+
 # Fuzz targets (tests/fuzz, README there). In every build, a replay driver
 # runs each target over its committed corpus as an ordinary test; with
-# WFC_FUZZ=ON (clang) the same targets also build as libFuzzer binaries,
-# with the library instrumented for coverage and ASan + UBSan everywhere.
-if(WFC_FUZZ)
-  target_compile_options(wfc_codec PRIVATE -fsanitize=fuzzer-no-link)
-  if(NOT WFC_SANITIZE)
-    target_compile_options(wfc_codec PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                             -fno-sanitize-recover=all)
-    target_link_options(wfc_codec INTERFACE -fsanitize=address,undefined)
-  endif()
-endif()
+# WFC_FUZZ=ON (clang, which instruments everything: see the top level) the
+# same targets also build as libFuzzer binaries.
 foreach(target decode roundtrip decode_raw)
   set(sources fuzz/${target}_fuzzer.cpp)
   if(target STREQUAL "decode_raw")
     list(APPEND sources fuzz/raw_container.cpp)
   endif()
   add_executable(fuzz_replay_${target} ${sources} fuzz/fuzz_replay_main.cpp)
-  target_include_directories(fuzz_replay_${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz
-                                                           ${PROJECT_SOURCE_DIR}/codec/src)
-  target_link_libraries(fuzz_replay_${target} PRIVATE wfc_codec zstd::libzstd_shared)
+  target_include_directories(fuzz_replay_${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+  target_link_libraries(fuzz_replay_${target} PRIVATE wfc_internal)
   add_test(NAME fuzz_replay_${target}
            COMMAND fuzz_replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
   if(WFC_FUZZ)
     add_executable(fuzz_${target} ${sources})
-    target_include_directories(fuzz_${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz
-                                                      ${PROJECT_SOURCE_DIR}/codec/src)
-    target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer
-                                                  -fno-sanitize-recover=all)
-    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_libraries(fuzz_${target} PRIVATE wfc_codec zstd::libzstd_shared)
+    target_include_directories(fuzz_${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+    target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(fuzz_${target} PRIVATE wfc_internal)
   endif()
 endforeach()
 # wfc streams <-> fuzz_decode_raw inputs (seeds, and crash inputs back to .wfc).
 add_executable(fuzz_raw_convert fuzz/raw_convert_main.cpp fuzz/raw_container.cpp)
-target_include_directories(fuzz_raw_convert PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz ${PROJECT_SOURCE_DIR}/codec/src)
-target_link_libraries(fuzz_raw_convert PRIVATE wfc_codec zstd::libzstd_shared)
-# Hostile streams for the allocation bound (tests/fuzz/README.md).
-add_executable(wfc_alloc_probe fuzz/alloc_probe.cpp fuzz/raw_container.cpp)
-target_include_directories(wfc_alloc_probe PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz ${PROJECT_SOURCE_DIR}/codec/src)
-target_link_libraries(wfc_alloc_probe PRIVATE wfc_codec zstd::libzstd_shared)
+target_include_directories(fuzz_raw_convert PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+target_link_libraries(fuzz_raw_convert PRIVATE wfc_internal)

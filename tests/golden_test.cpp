@@ -1,5 +1,5 @@
-// Golden streams (tests/golden, README there): every must-decode stream of
-// each format version decodes to exactly its expected mesh (.off beside it:
+// Golden streams (tests/golden, README there): every must-decode stream
+// decodes to exactly its expected mesh (.off beside it:
 // the same vertex count, every coordinate bit for bit, the same faces in the
 // same order with the same first corner), and every must-fail stream gives
 // the error its file name starts with (errorName up to the first '-').
@@ -24,6 +24,9 @@ namespace {
 
 namespace fs = std::filesystem;
 const fs::path kGolden = WFC_GOLDEN_DIR;
+// The format version the decoder reads (container/container.h's, which the
+// goldens are written in; stream_robustness_test pins the encoder's).
+constexpr uint32_t kFormatVersion = 4;
 
 std::vector<uint8_t> readBytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -89,12 +92,12 @@ bool readOff(const fs::path& path, wfc::Mesh& mesh, std::string& why) {
 
 bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-void expectDecodesToExpectedMesh(const fs::path& stream_path, uint32_t version) {
+void expectDecodesToExpectedMesh(const fs::path& stream_path) {
   SCOPED_TRACE(stream_path.string());
   const std::vector<uint8_t> bytes = readBytes(stream_path);
   wfc::StreamInfo info;
   ASSERT_TRUE(wfc::readInfo(bytes.data(), bytes.size(), info).ok());
-  EXPECT_EQ(info.format_version, version) << "a golden stream in the folder of another version";
+  EXPECT_EQ(info.format_version, kFormatVersion) << "a golden stream of another format version";
   wfc::Mesh expected, decoded;
   std::string why;
   fs::path off_path = stream_path;
@@ -109,51 +112,27 @@ void expectDecodesToExpectedMesh(const fs::path& stream_path, uint32_t version) 
   EXPECT_EQ(decoded.triangles, expected.triangles) << "faces, their order or their first corners differ";
 }
 
-// The folders of each format version, oldest first: v1 to v3 are frozen
-// (their streams must decode, and fail, forever), v4 is what
-// wfc_make_golden writes.
-const char* const kVersionFolders[] = {"v1", "v2", "v3", "v4"};
-
-TEST(Golden, everyVersion1StreamDecodesToItsExpectedMesh) {
-  std::vector<fs::path> files = filesIn(kGolden / "must-decode" / "v1", ".wfc");
-  EXPECT_GE(files.size(), 12u);
-  for (const fs::path& f : files) expectDecodesToExpectedMesh(f, 1);
-}
-
-TEST(Golden, everyVersion2StreamDecodesToItsExpectedMesh) {
-  std::vector<fs::path> files = filesIn(kGolden / "must-decode" / "v2", ".wfc");
+TEST(Golden, everyMustDecodeStreamDecodesToItsExpectedMesh) {
+  std::vector<fs::path> files = filesIn(kGolden / "must-decode", ".wfc");
   EXPECT_GE(files.size(), 40u);
-  for (const fs::path& f : files) expectDecodesToExpectedMesh(f, 2);
-}
-
-TEST(Golden, everyVersion3StreamDecodesToItsExpectedMesh) {
-  std::vector<fs::path> files = filesIn(kGolden / "must-decode" / "v3", ".wfc");
-  EXPECT_GE(files.size(), 40u);
-  for (const fs::path& f : files) expectDecodesToExpectedMesh(f, 3);
-}
-
-TEST(Golden, everyVersion4StreamDecodesToItsExpectedMesh) {
-  std::vector<fs::path> files = filesIn(kGolden / "must-decode" / "v4", ".wfc");
-  EXPECT_GE(files.size(), 40u);
-  for (const fs::path& f : files) expectDecodesToExpectedMesh(f, 4);
+  for (const fs::path& f : files) expectDecodesToExpectedMesh(f);
 }
 
 TEST(Golden, everyExpectedMeshHasItsStream) {
-  for (const char* version : kVersionFolders)
-    for (const fs::path& off : filesIn(kGolden / "must-decode" / version, ".off")) {
-      fs::path stream = off;
-      EXPECT_TRUE(fs::exists(stream.replace_extension(".wfc"))) << off;
-    }
+  for (const fs::path& off : filesIn(kGolden / "must-decode", ".off")) {
+    fs::path stream = off;
+    EXPECT_TRUE(fs::exists(stream.replace_extension(".wfc"))) << off;
+  }
 }
 
-// Nothing outside the version folders: a stream left at the top level, or
-// in a folder no test reads, would be a test that never runs.
-TEST(Golden, everyGoldenFileIsInAVersionFolder) {
+// Nothing but streams and their meshes: a file in a subfolder or of another
+// kind would be a test that never runs.
+TEST(Golden, everyGoldenFileIsAStreamOrItsMesh) {
   for (const char* kind : {"must-decode", "must-fail"})
     for (const auto& e : fs::directory_iterator(kGolden / kind)) {
-      const std::string name = e.path().filename().string();
-      EXPECT_TRUE(e.is_directory() && std::count(std::begin(kVersionFolders), std::end(kVersionFolders), name) == 1)
-          << kind << "/" << name;
+      const std::string extension = e.path().extension().string();
+      EXPECT_TRUE(e.is_regular_file() && (extension == ".wfc" || (extension == ".off" && kind[5] == 'd')))
+          << kind << "/" << e.path().filename().string();
     }
 }
 
@@ -180,53 +159,45 @@ std::map<std::string, int> expectEveryMustFailStreamGivesItsError(const fs::path
   return seen;
 }
 
-// Every must-fail file of a version folder gives the error its name says,
-// and every stream error name (format-spec 13) has at least one file there.
-void expectMustFailFolderCoversEveryError(const char* version, size_t at_least) {
-  const fs::path dir = kGolden / "must-fail" / version;
-  EXPECT_GE(filesIn(dir, ".wfc").size(), at_least);
+// Every must-fail file gives the error its name says, and every stream
+// error name (format-spec 14) has at least one file.
+TEST(Golden, everyMustFailStreamGivesTheErrorItIsNamedFor) {
+  const fs::path dir = kGolden / "must-fail";
+  EXPECT_GE(filesIn(dir, ".wfc").size(), 90u);
   std::map<std::string, int> seen = expectEveryMustFailStreamGivesItsError(dir);
-  for (const std::string& name : kStreamErrors) EXPECT_GT(seen[name], 0) << "no " << version << " must-fail file for " << name;
+  for (const std::string& name : kStreamErrors) EXPECT_GT(seen[name], 0) << "no must-fail file for " << name;
 }
 
-// Version 2 and 3 streams (frozen files) through their decoder paths, and
-// version 4 streams (what wfc_make_golden writes).
-TEST(Golden, everyVersion2MustFailStreamGivesTheErrorItIsNamedFor) { expectMustFailFolderCoversEveryError("v2", 80); }
-TEST(Golden, everyVersion3MustFailStreamGivesTheErrorItIsNamedFor) { expectMustFailFolderCoversEveryError("v3", 90); }
-TEST(Golden, everyVersion4MustFailStreamGivesTheErrorItIsNamedFor) { expectMustFailFolderCoversEveryError("v4", 90); }
-
-// The must-fail streams of a version that are valid containers (all but the
-// header, checksum and frame cases) are streams of that version: the damage
-// is meant for that version's decoder path.
-TEST(Golden, mustFailStreamsAreOfTheirFoldersVersion) {
-  for (uint32_t version : {3u, 4u})
-    for (const fs::path& f : filesIn(kGolden / "must-fail" / ("v" + std::to_string(version)), ".wfc")) {
-      const std::vector<uint8_t> bytes = readBytes(f);
-      wfc::StreamInfo info;
-      if (wfc::readInfo(bytes.data(), bytes.size(), info).ok()) {
-        EXPECT_EQ(info.format_version, version) << f.filename();
-      }
+// The must-fail streams whose header reads (all but the header, checksum
+// and frame cases) are of the format version: the damage is meant for its
+// decoder path, not stopped at the version check.
+TEST(Golden, mustFailStreamsAreOfTheFormatVersion) {
+  for (const fs::path& f : filesIn(kGolden / "must-fail", ".wfc")) {
+    const std::vector<uint8_t> bytes = readBytes(f);
+    wfc::StreamInfo info;
+    if (wfc::readInfo(bytes.data(), bytes.size(), info).ok()) {
+      EXPECT_EQ(info.format_version, kFormatVersion) << f.filename();
     }
+  }
 }
 
 // readInfo stops after the header: the header errors are its errors too.
 TEST(Golden, readInfoRejectsEveryMustFailHeader) {
   size_t files = 0;
-  for (const char* version : {"v2", "v3", "v4"})
-    for (const fs::path& f : filesIn(kGolden / "must-fail" / version, ".wfc")) {
-      ++files;
-      const std::string stem = f.stem().string();
-      const std::vector<uint8_t> bytes = readBytes(f);
-      wfc::Mesh mesh;
-      wfc::StreamInfo info;
-      wfc::Status decoded = decodeCopy(bytes, mesh);
-      wfc::Status header = wfc::readInfo(bytes.data(), bytes.size(), info);
-      // When readInfo fails, decode fails the same way (its first step is the same check).
-      if (!header.ok()) {
-        EXPECT_EQ(header.code, decoded.code) << version << "/" << stem << ": " << header.message;
-      }
+  for (const fs::path& f : filesIn(kGolden / "must-fail", ".wfc")) {
+    ++files;
+    const std::string stem = f.stem().string();
+    const std::vector<uint8_t> bytes = readBytes(f);
+    wfc::Mesh mesh;
+    wfc::StreamInfo info;
+    wfc::Status decoded = decodeCopy(bytes, mesh);
+    wfc::Status header = wfc::readInfo(bytes.data(), bytes.size(), info);
+    // When readInfo fails, decode fails the same way (its first step is the same check).
+    if (!header.ok()) {
+      EXPECT_EQ(header.code, decoded.code) << stem << ": " << header.message;
     }
-  EXPECT_GE(files, 170u);
+  }
+  EXPECT_GE(files, 90u);
 }
 
 }  // namespace

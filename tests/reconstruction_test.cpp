@@ -22,7 +22,7 @@ wfc::EncodeOptions optionsWith(wfc::Reconstruction method) {
   return options;
 }
 
-uint64_t corrections(const wfc::EncodeReport& r) { return r.removed + r.added_from_candidates + r.added_explicit; }
+uint64_t corrections(const wfc::EncodeReport& r) { return r.false_accepted + r.added_from_candidates + r.added_explicit; }
 // What the stream must say beyond vertices and edges: corrections, decision
 // bits, listed edge counts.
 uint64_t sideInformation(const wfc::EncodeReport& r) { return corrections(r) + r.decisions + r.listed_edges; }

@@ -27,7 +27,7 @@ struct CodecConfig {
   bool lossless;
   bool keep_order;
   wfc::Reconstruction reconstruction;
-  int level = 7;  // 10: the vertex stream in prediction order where smaller (format-spec 9.4)
+  int level = 7;  // 10: the vertex stream in prediction order where smaller (format-spec 9.1.2)
 };
 
 constexpr wfc::Reconstruction kPropagate = wfc::Reconstruction::kPropagate;
@@ -94,7 +94,7 @@ Encoded encodeMesh(const wfc::Mesh& mesh, const wfc::EncodeOptions& options) {
 }
 
 uint64_t corrections(const wfc::EncodeReport& report) {
-  return report.removed + report.added_from_candidates + report.added_explicit;
+  return report.false_accepted + report.added_from_candidates + report.added_explicit;
 }
 
 size_t facesWithRepeatedVertex(const wfc::Mesh& mesh) {
@@ -205,7 +205,7 @@ TEST_P(MeshRoundTrip, encodeIsDeterministic) {
   Encoded second = encodeMesh(copy, options);
   ASSERT_TRUE(second.status.ok()) << statusText(second.status);
   EXPECT_EQ(first.bytes, second.bytes);
-  EXPECT_EQ(first.report.removed, second.report.removed);
+  EXPECT_EQ(first.report.false_accepted, second.report.false_accepted);
   EXPECT_EQ(first.report.added_from_candidates, second.report.added_from_candidates);
   EXPECT_EQ(first.report.winding_exceptions, second.report.winding_exceptions);
 }
@@ -239,7 +239,7 @@ TEST_P(MeshRoundTrip, analyzeAgreesWithEncodeReport) {
   for (int stage = 0; stage < 4; ++stage) {
     EXPECT_EQ(analyzed.accepted_per_stage[stage], report.accepted_per_stage[stage]) << "stage " << stage + 1;
   }
-  EXPECT_EQ(analyzed.removed, report.removed);
+  EXPECT_EQ(analyzed.false_accepted, report.false_accepted);
   EXPECT_EQ(analyzed.added_from_candidates, report.added_from_candidates);
   EXPECT_EQ(analyzed.added_explicit, report.added_explicit);
 
@@ -260,7 +260,7 @@ TEST_P(MeshRoundTrip, analyzeAgreesWithEncodeReport) {
   if (!named.has_repeated_vertex_faces) {
     EXPECT_EQ(report.candidate_triangles, triangleCycles(uniqueEdges(mesh)).size());
   }
-  EXPECT_LE(report.removed, report.candidate_triangles);
+  EXPECT_LE(report.false_accepted, report.candidate_triangles);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllMeshes, MeshRoundTrip, ::testing::ValuesIn(allMeshConfigs()), meshConfigName);
@@ -677,7 +677,7 @@ TEST(PaperClaims, paperFig9ReconstructsWithoutCorrections) {
   wfc::Status status = wfc::analyze(mesh, optionsFor(configNamed("q14_paper")), analyzed);
   ASSERT_TRUE(status.ok()) << statusText(status);
   EXPECT_EQ(analyzed.candidate_triangles, 7u);  // 6 faces + the glued face 234
-  EXPECT_EQ(corrections(analyzed), 0u) << "removed " << analyzed.removed << ", added "
+  EXPECT_EQ(corrections(analyzed), 0u) << "removed " << analyzed.false_accepted << ", added "
                                        << analyzed.added_from_candidates << " + " << analyzed.added_explicit;
   wfc::EncodeReport report;
   wfc::Mesh decoded;

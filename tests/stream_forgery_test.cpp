@@ -20,7 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "crc32.h"
+#include "common/crc32.h"
+#include "container/container.h"
 #include "raw_container.h"
 #include "test_meshes.h"
 #include "wfc/wfc.h"
@@ -39,33 +40,25 @@ std::vector<uint8_t> readBytes(const fs::path& path) {
 
 std::vector<fs::path> goldenStreams() {
   std::vector<fs::path> files;
-  for (const char* v : {"v1", "v2", "v3", "v4"})
-    for (const auto& e : fs::directory_iterator(kGolden / "must-decode" / v))
-      if (e.path().extension() == ".wfc") files.push_back(e.path());
+  for (const auto& e : fs::directory_iterator(kGolden / "must-decode"))
+    if (e.path().extension() == ".wfc") files.push_back(e.path());
   std::sort(files.begin(), files.end());
   return files;
 }
 
-// A spread of small valid streams: all four versions (each has its own
-// decoder path: version 3 its own edge and quantized vertex streams, version
-// 4 its prediction order), every
-// stream kind in use (corrections, winding, order, hint decisions and listed
-// edges), both position kinds and both reconstructions.
+// A spread of small valid streams: every stream kind in use (corrections,
+// winding, order, hint decisions and listed edges), both position kinds,
+// both prediction orders of the vertex stream and both reconstructions.
 std::vector<std::pair<std::string, std::vector<uint8_t>>> sampleStreams() {
   std::vector<std::pair<std::string, std::vector<uint8_t>>> out;
-  for (const char* name : {"v1/corrections-q14-keep-order", "v1/two-tetrahedra-lossless", "v2/corrections-q14-keep-order",
-                           "v2/corrections-lossless", "v2/csaszar-torus-q14", "v2/crafted-listed-edge-face-counts",
-                           "v2/two-tetrahedra-q14-paper", "v2/pages-on-a-strip-q3-explicit-grid",
-                           "v2/csaszar-torus-lossless-keep-order", "v3/corrections-q14-keep-order",
-                           "v3/corrections-lossless", "v3/csaszar-torus-q14", "v3/crafted-listed-edge-face-counts",
-                           "v3/crafted-unused-edge", "v3/two-tetrahedra-q14-paper",
-                           "v3/pages-on-a-strip-q3-explicit-grid", "v3/csaszar-torus-lossless-keep-order",
-                           "v4/corrections-q14-keep-order", "v4/csaszar-torus-q14", "v4/crafted-listed-edge-face-counts",
-                           "v4/crafted-unused-edge", "v4/pages-on-a-strip-q3-explicit-grid"}) {
+  for (const char* name : {"corrections-q14-keep-order", "corrections-lossless", "csaszar-torus-q14",
+                           "csaszar-torus-q14-level9", "crafted-listed-edge-face-counts", "crafted-unused-edge",
+                           "two-tetrahedra-q14-paper", "pages-on-a-strip-q3-explicit-grid",
+                           "pages-on-a-strip-q14-level9", "csaszar-torus-lossless-keep-order"}) {
     out.emplace_back(name, readBytes(kGolden / "must-decode" / (std::string(name) + ".wfc")));
     EXPECT_FALSE(out.back().second.empty()) << name << ": missing golden stream";
   }
-  // Generated here too (version 4, the encoder's): a Moebius strip (twisted
+  // Generated here too: a Moebius strip (twisted
   // edges), faces with a repeated vertex, duplicate faces.
   for (const char* name : {"mobius_strip", "repeated_vertex_faces", "duplicate_faces", "ring_triangular_profile"}) {
     wfc::EncodeOptions options;
@@ -131,13 +124,11 @@ void expectPastTheContainer(const Outcome& o, const std::string& what) {
   EXPECT_NE(o.code, Error::kDecompressionFailed) << what << ": " << o.message;
 }
 
-TEST(StreamForgery, sampleStreamsCoverEveryFormatVersion) {
-  std::map<int, int> versions;
+TEST(StreamForgery, sampleStreamsAreOfTheFormatVersion) {
   for (const auto& [name, stream] : sampleStreams()) {
     ASSERT_GT(stream.size(), 4u) << name;
-    ++versions[stream[4]];
+    EXPECT_EQ(stream[4], wfc::kFormatVersion) << name;
   }
-  for (int v = 1; v <= wfc_test::kMaxKnownVersion; ++v) EXPECT_GE(versions[v], 2) << "version " << v;
 }
 
 TEST(StreamForgery, packingAnUnpackedStreamDecodesToTheSameMesh) {
@@ -153,7 +144,7 @@ TEST(StreamForgery, packingAnUnpackedStreamDecodesToTheSameMesh) {
 
 TEST(StreamForgery, everyPrefixOfEveryGoldenStreamIsTruncated) {
   const std::vector<fs::path> files = goldenStreams();
-  ASSERT_GE(files.size(), 130u);  // v1 12, v2 41, v3 42, v4 42
+  ASSERT_GE(files.size(), 40u);
   for (const fs::path& f : files) {
     const std::vector<uint8_t> s = readBytes(f);
     for (size_t n = 0; n < s.size(); ++n) {
@@ -164,10 +155,10 @@ TEST(StreamForgery, everyPrefixOfEveryGoldenStreamIsTruncated) {
 }
 
 TEST(StreamForgery, everyBitFlipOfEveryRawStreamGivesAnErrorOrAValidMesh) {
-  std::map<Error, size_t> outcomes[wfc_test::kMaxStreams];
+  std::map<Error, size_t> outcomes[wfc_test::kStreams];
   for (const auto& [name, stream] : sampleStreams()) {
     const RawContainer base = unpackOrFail(stream);
-    for (int s = 0; s < base.streamCount(); ++s)
+    for (int s = 0; s < wfc_test::kStreams; ++s)
       for (size_t bit = 0; bit < 8 * base.raw[s].size(); ++bit) {
         RawContainer c = base;
         c.raw[s][bit / 8] ^= uint8_t(1u << (bit % 8));
@@ -178,14 +169,19 @@ TEST(StreamForgery, everyBitFlipOfEveryRawStreamGivesAnErrorOrAValidMesh) {
       }
   }
   // Vertex and hint bits are mostly data (another position, another
-  // decision), but the edge, correction, winding and order streams are
-  // strict: a flip there is almost always found.
-  for (int s = 1; s <= 4; ++s) {
+  // decision), and so is much of the range-coded edge stream (a flip there
+  // decodes another graph, which the reconstruction may still take); but
+  // the correction, winding and order streams are strict: a flip there is
+  // almost always found.
+  auto accepted = [&](int s) {
     size_t total = 0;
     for (const auto& [code, n] : outcomes[s]) total += n;
-    EXPECT_GT(total, 0u);
-    EXPECT_LT(outcomes[s][Error::kOk], total / 6) << "stream " << s;
-  }
+    EXPECT_GT(total, 0u) << "stream " << s;
+    return double(outcomes[s][Error::kOk]) / double(std::max<size_t>(total, 1));
+  };
+  EXPECT_LT(accepted(wfc::kEdgeStream), 0.5);
+  for (int s : {wfc::kCorrectionStream, wfc::kWindingStream, wfc::kOrderStream})
+    EXPECT_LT(accepted(s), 1.0 / 6) << "stream " << s;
 }
 
 TEST(StreamForgery, everyBitFlipOfTheHeaderFieldsGivesAnErrorOrAValidMesh) {
@@ -195,7 +191,6 @@ TEST(StreamForgery, everyBitFlipOfTheHeaderFieldsGivesAnErrorOrAValidMesh) {
     for (size_t bit = 8 * 4; bit < 8 * wfc_test::kFixedHeaderBytes; ++bit) {
       RawContainer c = base;
       c.fixed[bit / 8] ^= uint8_t(1u << (bit % 8));
-      if (!wfc_test::knownVersion(c.version())) continue;  // no container to pack
       const std::string what = name + " header bit " + std::to_string(bit);
       expectPastTheContainer(decodeAndCheck(pack(c), what), what);
     }
@@ -205,7 +200,7 @@ TEST(StreamForgery, everyBitFlipOfTheHeaderFieldsGivesAnErrorOrAValidMesh) {
 TEST(StreamForgery, everyRawStreamCutOrExtendedGivesAnErrorOrAValidMesh) {
   for (const auto& [name, stream] : sampleStreams()) {
     const RawContainer base = unpackOrFail(stream);
-    for (int s = 0; s < base.streamCount(); ++s) {
+    for (int s = 0; s < wfc_test::kStreams; ++s) {
       for (size_t n = 0; n < base.raw[s].size(); ++n) {
         RawContainer c = base;
         c.raw[s].resize(n);
@@ -233,7 +228,7 @@ TEST(StreamForgery, everyRawStreamCutOrExtendedGivesAnErrorOrAValidMesh) {
 TEST(StreamForgery, everyRawByteSetToAnExtremeGivesAnErrorOrAValidMesh) {
   for (const auto& [name, stream] : sampleStreams()) {
     const RawContainer base = unpackOrFail(stream);
-    for (int s = 0; s < base.streamCount(); ++s)
+    for (int s = 0; s < wfc_test::kStreams; ++s)
       for (size_t i = 0; i < base.raw[s].size(); ++i)
         for (uint8_t value : {0x00, 0x7f, 0x80, 0xff}) {
           if (base.raw[s][i] == value) continue;
@@ -254,7 +249,7 @@ TEST(StreamForgery, streamsSwappedBetweenMeshesGiveAnErrorOrAValidMesh) {
     for (const auto& [b_name, b] : samples) {
       if (a_name == b_name) continue;
       const RawContainer ca = unpackOrFail(a), cb = unpackOrFail(b);
-      for (int s = 0; s < std::min(ca.streamCount(), cb.streamCount()); ++s) {
+      for (int s = 0; s < wfc_test::kStreams; ++s) {
         RawContainer c = ca;
         c.raw[s] = cb.raw[s];
         const std::string what = a_name + " with stream " + std::to_string(s) + " of " + b_name;
@@ -269,9 +264,8 @@ TEST(StreamForgery, streamsSwappedBetweenMeshesGiveAnErrorOrAValidMesh) {
 // declares 1 GiB but holds one block only, so a decoder that allocated and
 // decompressed first would report decompression_failed, after the gigabyte.
 TEST(StreamForgery, rawSizeBeyondTheHeaderCountsIsRejectedBeforeDecompressing) {
-  for (const char* version : {"v2", "v3", "v4"}) {
-    SCOPED_TRACE(version);
-    const std::vector<uint8_t> base = readBytes(kGolden / "must-decode" / version / "tetrahedron-q14.wfc");
+  {
+    const std::vector<uint8_t> base = readBytes(kGolden / "must-decode" / "tetrahedron-q14.wfc");
     RawContainer c = unpackOrFail(base);
     c.raw[3] = {0x00, 0x01, 0x00};  // a valid winding stream: no twisted edge, one flipped component
     std::vector<uint8_t> s = pack(c);

@@ -1,4 +1,4 @@
-// The decoder against damaged and hostile streams (format-spec section 13):
+// The decoder against damaged and hostile streams (format-spec sections 13 and 14):
 // each kind of damage gets its own error, and no damage crashes the decoder or
 // makes it return a mesh that breaks the rules. Run under ASan/UBSan
 // (-DWFC_SANITIZE=ON) these also check memory safety: every prefix is copied
@@ -9,7 +9,7 @@
 #include <memory>
 #include <vector>
 
-#include "crc32.h"
+#include "common/crc32.h"
 #include "wfc/default_mesh.h"
 #include "wfc/wfc.h"
 
@@ -17,8 +17,8 @@ namespace {
 
 using wfc::Error;
 
-// Format version 4 (the encoder's), as version 2: 44 fixed bytes, six
-// 12-byte stream entries, a checksum.
+// The header of format version 4: 44 fixed bytes, six 12-byte stream
+// entries, a checksum.
 constexpr size_t kHeaderBytes = 120;
 constexpr uint8_t kEncoderVersion = 4;
 
@@ -108,7 +108,7 @@ TEST(StreamRobustness, decodeRejectsBadMagic) {
   EXPECT_EQ(decodeCopy(s.data(), s.size(), out), Error::kBadMagic);
 }
 
-TEST(StreamRobustness, encoderWritesFormatVersion4) {
+TEST(StreamRobustness, encoderWritesTheFormatVersion) {
   std::vector<uint8_t> s = encodeOrDie(awkwardMesh());
   ASSERT_GT(s.size(), kHeaderBytes);
   EXPECT_EQ(s[4], kEncoderVersion);
@@ -120,7 +120,9 @@ TEST(StreamRobustness, encoderWritesFormatVersion4) {
 
 TEST(StreamRobustness, decodeRejectsUnknownVersion) {
   const std::vector<uint8_t> base = encodeOrDie(awkwardMesh());
-  for (int version : {0, 5, 6, 255}) {
+  // Every other version, older ones included: one format version until a
+  // release (format-spec 1.3).
+  for (int version : {0, 1, 2, 3, 5, 6, 255}) {
     std::vector<uint8_t> s = withHeaderByte(base, 4, uint8_t(version));
     wfc::Mesh out;
     EXPECT_EQ(decodeCopy(s.data(), s.size(), out), Error::kUnsupportedVersion) << "version " << version;

@@ -295,7 +295,7 @@ int runEncode(int argc, char** argv) {
                  (unsigned long long)report.info.edge_count, (unsigned long long)report.info.total_bytes,
                  bitsPerVertex(report.info.total_bytes, report.info.vertex_count), seconds);
     std::fprintf(stderr, "wfc: corrections: %llu (removed %llu, added %llu, explicit %llu), winding exceptions %llu\n",
-                 (unsigned long long)report.info.correction_count, (unsigned long long)report.removed,
+                 (unsigned long long)report.info.correction_count, (unsigned long long)report.false_accepted,
                  (unsigned long long)report.added_from_candidates, (unsigned long long)report.added_explicit,
                  (unsigned long long)report.winding_exceptions);
   }
@@ -372,7 +372,7 @@ int runCheck(int argc, char** argv) {
   st = analyze(mesh, options, r);
   if (!st.ok()) return fail(about(args.get("-i"), st));
   const Reconstruction method = r.reconstruction;  // the fallback, where the encoder would take it
-  uint64_t corrections = r.removed + r.added_from_candidates + r.added_explicit;
+  uint64_t corrections = r.false_accepted + r.added_from_candidates + r.added_explicit;
   // Determined: the edge graph alone (no decision bit, no correction) gives the faces.
   bool determined = corrections == 0 && r.decisions == 0;
   if (args.flag("--json")) {
@@ -391,7 +391,7 @@ int runCheck(int argc, char** argv) {
                 (unsigned long long)r.listed_edges,
                 (unsigned long long)r.false_accepted, (unsigned long long)r.faces_missed,
                 (unsigned long long)r.duplicate_copies,
-                (unsigned long long)r.removed, (unsigned long long)r.added_from_candidates,
+                (unsigned long long)r.false_accepted, (unsigned long long)r.added_from_candidates,
                 (unsigned long long)r.added_explicit, (unsigned long long)corrections,
                 (unsigned long long)r.winding_exceptions, determined ? "true" : "false", r.reconstruction_seconds);
     return 0;
@@ -412,7 +412,7 @@ int runCheck(int argc, char** argv) {
               (unsigned long long)r.false_accepted, (unsigned long long)r.faces_missed,
               (unsigned long long)r.duplicate_copies);
   std::printf("corrections: %llu (remove %llu, add %llu, explicit %llu); winding exceptions: %llu\n",
-              (unsigned long long)corrections, (unsigned long long)r.removed,
+              (unsigned long long)corrections, (unsigned long long)r.false_accepted,
               (unsigned long long)r.added_from_candidates, (unsigned long long)r.added_explicit,
               (unsigned long long)r.winding_exceptions);
   std::printf(determined ? "the wire-frame determines the faces\n"

@@ -1,79 +1,40 @@
-// wfc::decode and wfc::readInfo: container -> vertices and edges -> the
-// reconstruction -> corrections -> winding -> (order) -> mesh.
-#include <algorithm>
+// wfc::decode and wfc::readInfo, in the order of the format spec:
+// container (3) -> edge stream (10) -> edge graph and 3-cycles (6.1, 6.2)
+// -> hint stream and reconstruction (12, 6.3/6.4) -> corrections (7)
+// -> winding (8) -> canonical faces (5.2) -> vertex stream (9)
+// -> (order stream, 11) -> mesh.
 #include <cmath>
 
-#include "container.h"
-#include "corrections.h"
-#include "hint_codec.h"
-#include "edge_codec.h"
-#include "edge_front_codec.h"
-#include "face_model.h"
-#include "order_codec.h"
-#include "parallelogram_codec.h"
-#include "quantization.h"
-#include "vertex_codec.h"
-#include "winding.h"
-#include "winding_v1.h"
+#include "container/container.h"
+#include "prepare/quantization.h"
+#include "reconstruction/corrections.h"
+#include "reconstruction/decisions.h"
+#include "reconstruction/face_model.h"
+#include "reconstruction/orientation.h"
+#include "streams/correction_stream.h"
+#include "streams/edge_stream.h"
+#include "streams/hint_stream.h"
+#include "streams/order_stream.h"
+#include "streams/vertex_stream.h"
+#include "streams/winding_stream.h"
 #include "wfc/wfc.h"
 
 namespace wfc {
 namespace {
 
-// Versions 1 and 2 code positions on their own (format-spec 9.1); versions
-// 3 and 4 predict quantized cells over the decoded faces and edges (9.3,
-// 9.4), so their vertex stream is read last.
-// faces: the decoded face instances (versions 3 and 4; their candidates carry the edge ids).
-struct DecodedFaces {
-  const std::vector<Candidate>* candidates = nullptr;
-  const std::vector<uint32_t>* instances = nullptr;
-  const std::vector<std::pair<uint32_t, uint32_t>>* edges = nullptr;
-};
-
-Status decodePositions(const Header& h, const RawStreams& raw, const DecodedFaces& faces, std::vector<float>& positions) {
-  const std::vector<uint8_t>& s = raw[kVertexStream];
-  if (h.flags & kFlagFloatPositions) return readFloatVertices(s.data(), s.size(), h.vertex_count, positions);
-  // The default grid holds cells 0 .. 2^bits - 1; an explicit one any int32.
-  int64_t min_cell = 0, max_cell = (int64_t(1) << h.quantization_bits) - 1;
-  if (h.flags & kFlagExplicitGrid) min_cell = INT32_MIN, max_cell = INT32_MAX;
-  std::vector<int32_t> cells;
-  // A version 4 stream names its prediction order (format-spec 9.4); version 3 uses vertex id order.
-  const VertexStreamVersion version = h.version >= 4 ? VertexStreamVersion::k4 : VertexStreamVersion::k3;
-  Status st = h.version >= 3 ? readPredictedCells(s.data(), s.size(), h.vertex_count, *faces.candidates,
-                                                  *faces.instances, *faces.edges, version, min_cell, max_cell, cells)
-                             : readQuantizedVertices(s.data(), s.size(), h.vertex_count, min_cell, max_cell, cells);
-  if (!st.ok()) return st;
-  positions.resize(cells.size());
-  for (size_t i = 0; i < cells.size(); ++i) {
-    positions[i] = dequantize(h.grid_origin[i % 3], h.grid_step, cells[i]);
-    if (!std::isfinite(positions[i]))
-      return Status::failure(Error::kCorruptStream, "vertex stream: vertex " + std::to_string(i / 3) +
-                                                        " decodes outside the float range");
-  }
-  return Status::success();
-}
-
-Status decodeCanonical(const Header& h, const RawStreams& raw, const DecodeLimits& limits, Mesh& mesh) {
-  Status st;
-  if (h.version <= 2) {
-    st = decodePositions(h, raw, DecodedFaces{}, mesh.positions);
-    if (!st.ok()) return st;
-  }
-
-  FaceModel model;
+// The faces: edges, candidates, reconstruction, corrections, winding
+// (format-spec 6 to 8), into mesh.triangles in canonical order (5.2).
+// instances: the face instances (7.2), which the vertex stream predicts over.
+Status decodeFaces(const Header& h, const RawStreams& raw, const DecodeLimits& limits, FaceModel& model,
+                   std::vector<uint32_t>& instances, Mesh& mesh) {
   const std::vector<uint8_t>& es = raw[kEdgeStream];
-  st = h.version >= 3 ? readFrontEdges(es.data(), es.size(), h.vertex_count, h.edge_count, model.edges)
-                      : readEdges(es.data(), es.size(), h.vertex_count, h.edge_count, model.edges);
+  Status st = readFrontEdges(es.data(), es.size(), h.vertex_count, h.edge_count, model.edges);
   if (!st.ok()) return st;
-  uint64_t max_candidates = limits.max_candidates ? limits.max_candidates : defaultCandidateLimit(h.edge_count);
+  const uint64_t max_candidates = limits.max_candidates ? limits.max_candidates : defaultCandidateLimit(h.edge_count);
   const uint64_t max_work = limits.max_work ? limits.max_work : defaultWorkLimit(h.edge_count);
   st = listCandidates(h.vertex_count, max_candidates, max_work, model);
   if (!st.ok()) return st;
-  // Version 1 numbered candidates in lexicographic order of their vertices.
-  if (h.version == 1)
-    std::sort(model.candidates.begin(), model.candidates.end(), [](const Candidate& a, const Candidate& b) {
-      return std::lexicographical_compare(a.v, a.v + 3, b.v, b.v + 3);
-    });
+
   Hints hints;
   const std::vector<uint8_t>& hs = raw[kHintStream];
   st = readHints(hs.data(), hs.size(), h.edge_count, model.candidates.size(), hints);
@@ -94,30 +55,43 @@ Status decodeCanonical(const Header& h, const RawStreams& raw, const DecodeLimit
     return Status::failure(Error::kCorruptStream, "correction stream: " + std::to_string(corrections.count()) +
                                                       " corrections, header says " +
                                                       std::to_string(h.correction_count));
-  std::vector<uint32_t> instances = faceInstances(model.accepted, corrections);
+  instances = faceInstances(model.accepted, corrections);
   if (instances.size() + corrections.explicit_faces.size() != h.triangle_count)
     return Status::failure(Error::kCorruptStream,
                            "decoded " + std::to_string(instances.size() + corrections.explicit_faces.size()) +
                                " triangles, header says " + std::to_string(h.triangle_count));
 
   const std::vector<uint8_t>& ws = raw[kWindingStream];
+  WindingHints winding;
+  st = readWinding(ws.data(), ws.size(), h.edge_count, instances.size(), winding);
+  if (!st.ok()) return st;
   std::vector<uint8_t> orientation;
-  if (h.version == 1) {
-    std::vector<uint32_t> exceptions;
-    st = readWindingV1(ws.data(), ws.size(), instances.size(), exceptions);
-    if (!st.ok()) return st;
-    orientation = applyWindingV1(model.candidates, instances, h.edge_count, exceptions);
-  } else {
-    WindingHints winding;
-    st = readWinding(ws.data(), ws.size(), h.edge_count, instances.size(), winding);
-    if (!st.ok()) return st;
-    st = applyWinding(model.candidates, instances, h.edge_count, winding, orientation);
-    if (!st.ok()) return st;
-  }
-
+  st = applyWinding(model.candidates, instances, h.edge_count, winding, orientation);
+  if (!st.ok()) return st;
   canonicalFaces(model.candidates, instances, orientation, corrections, mesh.triangles);
-  if (h.version >= 3)
-    return decodePositions(h, raw, DecodedFaces{&model.candidates, &instances, &model.edges}, mesh.positions);
+  return Status::success();
+}
+
+// Positions (format-spec 9, 4.3): read last, because quantized cells are
+// predicted over the decoded faces.
+Status decodePositions(const Header& h, const RawStreams& raw, const FaceModel& model,
+                       const std::vector<uint32_t>& instances, std::vector<float>& positions) {
+  const std::vector<uint8_t>& s = raw[kVertexStream];
+  if (h.flags & kFlagFloatPositions) return readFloatVertices(s.data(), s.size(), h.vertex_count, positions);
+  // The default grid holds cells 0 .. 2^bits - 1; an explicit one any int32.
+  int64_t min_cell = 0, max_cell = (int64_t(1) << h.quantization_bits) - 1;
+  if (h.flags & kFlagExplicitGrid) min_cell = INT32_MIN, max_cell = INT32_MAX;
+  std::vector<int32_t> cells;
+  Status st = readPredictedCells(s.data(), s.size(), h.vertex_count, model.candidates, instances, model.edges, min_cell,
+                                 max_cell, cells);
+  if (!st.ok()) return st;
+  positions.resize(cells.size());
+  for (size_t i = 0; i < cells.size(); ++i) {
+    positions[i] = dequantize(h.grid_origin[i % 3], h.grid_step, cells[i]);
+    if (!std::isfinite(positions[i]))
+      return Status::failure(Error::kCorruptStream, "vertex stream: vertex " + std::to_string(i / 3) +
+                                                        " decodes outside the float range");
+  }
   return Status::success();
 }
 
@@ -157,8 +131,11 @@ Status decode(const uint8_t* data, size_t size, const DecodeLimits& limits, Mesh
   out = Mesh{};
   Header h;
   RawStreams raw;
+  FaceModel model;
+  std::vector<uint32_t> instances;
   Status st = readContainer(data, size, limits, h, raw);
-  if (st.ok()) st = decodeCanonical(h, raw, limits, out);
+  if (st.ok()) st = decodeFaces(h, raw, limits, model, instances, out);
+  if (st.ok()) st = decodePositions(h, raw, model, instances, out.positions);
   if (st.ok() && (h.flags & kFlagKeepOrder)) st = restoreOrder(h, raw, out);
   if (!st.ok()) out = Mesh{};
   return st;

@@ -5,17 +5,19 @@
 #include <chrono>
 #include <cmath>
 
-#include "canonical_order.h"
-#include "container.h"
-#include "corrections.h"
-#include "hint_codec.h"
-#include "edge_front_codec.h"
-#include "face_model.h"
-#include "order_codec.h"
-#include "parallelogram_codec.h"
-#include "quantization.h"
-#include "vertex_codec.h"
-#include "winding.h"
+#include "container/container.h"
+#include "prepare/canonical_order.h"
+#include "prepare/quantization.h"
+#include "reconstruction/corrections.h"
+#include "reconstruction/decisions.h"
+#include "reconstruction/face_model.h"
+#include "reconstruction/orientation.h"
+#include "streams/correction_stream.h"
+#include "streams/edge_stream.h"
+#include "streams/hint_stream.h"
+#include "streams/order_stream.h"
+#include "streams/vertex_stream.h"
+#include "streams/winding_stream.h"
 #include "wfc/wfc.h"
 
 namespace wfc {
@@ -27,14 +29,18 @@ int zstdLevelOf(int level) {
   return kZstdLevels[level];
 }
 
-// From this --level on the vertex stream is also tried with snapping (9.3.4).
+// From this --level on the vertex stream is also tried with snapping (9.1.6).
 constexpr int kSnappingLevel = 5;
 // From this --level on the vertex stream predicts in the prediction order
-// (9.4): about 3% fewer vertex-stream bits, about a quarter more decode time
+// (9.1.2): about 3% fewer vertex-stream bits, about a quarter more decode time
 // (bench/COMPRESSION.md); from kBothOrdersLevel on both orders are written
 // and the smaller kept (the id order wins on regular grids).
 constexpr int kPredictionOrderLevel = 8;
 constexpr int kBothOrdersLevel = 10;
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 Status validateMesh(const Mesh& mesh) {
   if (mesh.positions.size() % 3 != 0)
@@ -71,6 +77,7 @@ struct Prepared {
   uint64_t faces_missed = 0;
   uint64_t duplicate_copies = 0;
   Reconstruction reconstruction = Reconstruction::kPropagate;  // what the stream's decoder runs
+  double listing_seconds = 0;               // graph and 3-cycle listing, as the decoder runs them
   double reconstruction_seconds = 0;        // the chosen variant's reconstruction
 };
 
@@ -103,12 +110,12 @@ Status chooseHints(const EncodeOptions& options, const std::vector<uint32_t>& wa
     hints.edge_face_counts = hint_sets[variant];
     std::vector<uint8_t> accepted;
     ReconstructionStats stats;
-    auto start = std::chrono::steady_clock::now();
+    const auto start = std::chrono::steady_clock::now();
     Status st = reconstructFaces(options.reconstruction, p.model.graph, p.model.candidates, p.model.edge_share,
                                  edgeFaceNeeds(p.model.graph.edge_count, hints.edge_face_counts), decisions, accepted,
                                  stats, defaultWorkLimit(p.model.graph.edge_count));
     if (!st.ok()) return Status::failure(Error::kUnrepresentable, st.message);
-    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = secondsSince(start);
     hints.decisions = decisions.bits();
     Corrections corrections = computeCorrections(accepted, want, explicit_faces);
     std::vector<uint8_t> raw;
@@ -187,8 +194,10 @@ Status prepare(const Mesh& mesh, const EncodeOptions& options, Prepared& p) {
 
   // The decoder's candidate listing, under the decoder's default limit, so
   // that every stream we write decodes with default DecodeLimits.
+  const auto listing_start = std::chrono::steady_clock::now();
   st = listCandidates(n, defaultCandidateLimit(p.model.edges.size()), defaultWorkLimit(p.model.edges.size()), p.model);
   if (!st.ok()) return Status::failure(Error::kUnrepresentable, st.message);
+  p.listing_seconds = secondsSince(listing_start);
   const std::vector<Candidate>& cands = p.model.candidates;
 
   // Match each proper face to its candidate; count faces per candidate and
@@ -273,13 +282,12 @@ void fillReport(const Prepared& p, EncodeReport& report) {
   report.false_accepted = p.corrections.removed.size();
   report.faces_missed = p.faces_missed;
   report.duplicate_copies = p.duplicate_copies;
-  report.removed = p.corrections.removed.size();
   report.added_from_candidates = p.corrections.added.size();
   report.added_explicit = p.corrections.explicit_faces.size();
   report.winding_exceptions = p.winding.count();
   report.left_undecided = p.model.stats.left_undecided;
   report.open_border_vertices = p.model.stats.open_border_vertices;
-  report.reconstruction_seconds = p.model.reconstruction_seconds + p.reconstruction_seconds;
+  report.reconstruction_seconds = p.listing_seconds + p.reconstruction_seconds;
 }
 
 // Order stream entries: input face k -> 3 * canonical face + rotation.
@@ -356,7 +364,7 @@ Status encode(const Mesh& mesh, const EncodeOptions& options, std::vector<uint8_
   if (options.lossless_positions) {
     writeFloatVertices(p.float_positions, raw[kVertexStream]);
   } else {
-    // Predicted over the faces the decoder will have rebuilt (format-spec 9.3, 9.4).
+    // Predicted over the faces the decoder will have rebuilt (format-spec 9.1).
     VertexStreamOptions vertex_options;
     vertex_options.try_snapping = options.level >= kSnappingLevel;
     vertex_options.prediction_order = options.level >= kPredictionOrderLevel;

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "canonical_order.h"
-#include "quantization.h"
+#include "prepare/canonical_order.h"
+#include "prepare/quantization.h"
 
 namespace wfc {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cstring>
 
-#include "crc32.h"
+#include "common/crc32.h"
 
 namespace wfc_test {
 namespace {
@@ -25,8 +25,7 @@ bool unpackStream(const uint8_t* data, size_t size, RawContainer& out) {
   out = RawContainer{};
   if (size < kFixedHeaderBytes) return false;
   std::memcpy(out.fixed, data, kFixedHeaderBytes);
-  if (!knownVersion(out.version())) return false;
-  const int streams = out.streamCount();
+  const int streams = kStreams;
   const size_t header_bytes = kFixedHeaderBytes + 12 * size_t(streams) + 4;
   if (size < header_bytes) return false;
   size_t offset = header_bytes;
@@ -48,9 +47,8 @@ bool unpackStream(const uint8_t* data, size_t size, RawContainer& out) {
 
 bool packStream(const RawContainer& c, std::vector<uint8_t>& out) {
   out.clear();
-  if (!knownVersion(c.version())) return false;
-  const int streams = c.streamCount();
-  std::array<std::vector<uint8_t>, kMaxStreams> stored;
+  const int streams = kStreams;
+  std::array<std::vector<uint8_t>, kStreams> stored;
   for (int s = 0; s < streams; ++s) {
     if (c.raw[s].empty()) continue;
     stored[s].resize(ZSTD_compressBound(c.raw[s].size()));
@@ -72,7 +70,7 @@ bool packStream(const RawContainer& c, std::vector<uint8_t>& out) {
 
 void serializeRaw(const RawContainer& c, std::vector<uint8_t>& out) {
   out.assign(c.fixed, c.fixed + kFixedHeaderBytes);
-  for (int s = 0; s < c.streamCount(); ++s) {
+  for (int s = 0; s < kStreams; ++s) {
     putU32(out, uint32_t(c.raw[s].size()));
     out.insert(out.end(), c.raw[s].begin(), c.raw[s].end());
   }
@@ -82,9 +80,8 @@ bool parseRaw(const uint8_t* data, size_t size, RawContainer& out) {
   out = RawContainer{};
   if (size < kFixedHeaderBytes) return false;
   std::memcpy(out.fixed, data, kFixedHeaderBytes);
-  if (!knownVersion(out.version())) return false;
   size_t offset = kFixedHeaderBytes;
-  for (int s = 0; s < out.streamCount(); ++s) {
+  for (int s = 0; s < kStreams; ++s) {
     if (size - offset < 4) break;  // the remaining streams are empty
     size_t n = readU32(data + offset);
     offset += 4;

@@ -1,19 +1,18 @@
-// Writes the golden streams of the current format version, 4, into
-// tests/golden (README there):
-//   must-decode/v4/NAME.wfc + NAME.off   streams of the current encoder and
-//                                        the meshes they decode to
-//   must-fail/v4/ERROR-WHAT.wfc          version 4 streams that must fail with
-//                                        wfc::errorName ERROR, each crafted so
-//                                        that exactly the intended check fires
-//                                        (every CRC correct unless the CRC is
-//                                        the point)
-// It never touches the folders of older versions: must-decode/v1 is copied
-// from format-spec/test-vectors, and the v2 and v3 folders were written by
-// this program while those versions were current and are frozen regression
-// files now (their streams must decode forever).
+// Writes the golden streams of the format version, into tests/golden
+// (README there):
+//   must-decode/NAME.wfc + NAME.off   streams of the encoder and the meshes
+//                                     they decode to
+//   must-fail/ERROR-WHAT.wfc          streams that must fail with
+//                                     wfc::errorName ERROR, each crafted so
+//                                     that exactly the intended check fires
+//                                     (every CRC correct unless the CRC is
+//                                     the point)
+// and the specification's test vectors. There is one format version until a
+// release is tagged (format-spec 1.3): a format change regenerates all of
+// them.
 //
 //   wfc_make_golden tests/golden
-//   wfc_make_golden --spec-vectors format-spec/test-vectors/v4   (README there)
+//   wfc_make_golden --spec-vectors format-spec/test-vectors   (README there)
 //
 // Every file is checked as it is written: a must-decode stream must decode to
 // a mesh equal to its input (wfc::verifyDecoded; bit for bit in lossless +
@@ -34,11 +33,13 @@
 #include <string>
 #include <vector>
 
-#include "byte_io.h"
-#include "crc32.h"
-#include "edge_front_codec.h"
-#include "parallelogram_codec.h"
+#include "common/byte_io.h"
+#include "common/crc32.h"
+#include "container/container.h"
 #include "raw_container.h"
+#include "streams/edge_stream.h"
+#include "streams/vertex_stream.h"
+#include "support/reference_faces.h"
 #include "wfc/verify.h"
 #include "wfc/wfc.h"
 
@@ -49,9 +50,8 @@ using Bytes = std::vector<uint8_t>;
 
 namespace {
 
-// The format version this program writes goldens for, and its folder.
-constexpr uint8_t kCurrentVersion = 4;
-const char* const kCurrentFolder = "v4";
+// The format version this program writes goldens for.
+constexpr uint8_t kCurrentVersion = wfc::kFormatVersion;
 
 int failures = 0;
 
@@ -181,7 +181,7 @@ std::vector<Mode> modes() {
   m[5].options.grid_origin[1] = -2;
   m[5].options.grid_origin[2] = -2;
   m[5].options.grid_step = 0.125;
-  m[6].suffix = "q14-level9";  // the vertex stream in prediction order (format-spec 9.4)
+  m[6].suffix = "q14-level9";  // the vertex stream in prediction order (format-spec 9.1.2)
   m[6].options.level = 9;
   return m;
 }
@@ -364,7 +364,7 @@ void writeMustFail(const fs::path& dir, const std::string& name, const Bytes& st
 }
 
 
-using EdgeList = std::vector<std::pair<uint32_t, uint32_t>>;
+using wfc::EdgeList;
 
 uint32_t fixedU32(const RawContainer& c, size_t at) {
   return uint32_t(c.fixed[at]) | uint32_t(c.fixed[at + 1]) << 8 | uint32_t(c.fixed[at + 2]) << 16 |
@@ -379,7 +379,7 @@ EdgeList completeGraph(uint32_t n) {
   return edges;
 }
 
-// Version 3 edge stream (format-spec 10.2) of edges over vertices numbered in
+// The edge stream (format-spec 10) of edges over vertices numbered in
 // a breadth-first order the decoder can follow.
 Bytes frontEdges(uint32_t n, const EdgeList& edges) {
   Bytes out;
@@ -428,11 +428,9 @@ bool searchByteChange(const Bytes& base, int k, wfc::Error error, const std::str
 
 
 // ---------------------------------------------------------------------------
-// The specification's test vectors (format-spec section 15), version 4:
-// the inputs, modes and reconstructions of ../v2, written by the current
-// encoder, with a README listing each file's header, raw streams and decoded
-// mesh. The version 1 to 3 sets were made the same way by the encoder of
-// their time (this generator from version 3 on) and are frozen.
+// The specification's test vectors (format-spec section 15): a few small
+// inputs in every mode and reconstruction, with a README listing each file's
+// header, raw streams and decoded mesh.
 
 uint32_t rotr(uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
 
@@ -494,7 +492,7 @@ std::string meshTable(const wfc::Mesh& m) {
   return s + "\n";
 }
 
-// The k7-torus of ../v2 (tests/test_meshes.cpp's csaszarTorus, radius 2):
+// The k7-torus (tests/test_meshes.cpp's csaszarTorus, radius 2):
 // the coordinates as its README lists them (9 digits: exact float32).
 wfc::Mesh k7Torus() {
   wfc::Mesh m = csaszarTorus();
@@ -519,7 +517,7 @@ wfc::Mesh moebius5() {
 // A 6 x 6 grid of vertices (two triangles per square, coordinates on a
 // 1/16 lattice: exact float32) with one face listed twice, and a vertex
 // joined only by faces with a repeated vertex to grid vertices 5 and 30.
-// In the prediction order of format-spec 9.4.1 the duplicate face counts
+// In the prediction order of format-spec 9.1.2 the duplicate face counts
 // twice towards its apex's readiness, which changes the order; the wire
 // vertex is predicted by rule 3.
 wfc::Mesh gridWithDuplicateFace() {
@@ -555,31 +553,30 @@ int writeSpecVectors(const fs::path& dir) {
       {"tetrahedron", "A closed tetrahedron, outward winding.", tetrahedron(), true},
       {"two-tetrahedra", "The seed paper's Fig. 9: two tetrahedra glued on a face (Table 2 coordinates).",
        twoTetrahedra(), true},
-      {"corrections", "Removed, added, duplicate and explicit faces, an unreferenced vertex (as ../v2).",
+      {"corrections", "Removed, added, duplicate and explicit faces, an unreferenced vertex.",
        corrections(), true},
-      {"k7-torus", "Csaszar's 7-vertex torus: its edge graph is K7 (as ../v2).", k7Torus(), false},
-      {"tetrahedra-around-edge", "Three tetrahedra around the edge 0-1, inner faces included (as ../v2).",
+      {"k7-torus", "Csaszar's 7-vertex torus: its edge graph is K7.", k7Torus(), false},
+      {"tetrahedra-around-edge", "Three tetrahedra around the edge 0-1, inner faces included.",
        tetrahedraAroundEdge(), false},
-      {"moebius5", "The 5-vertex Moebius strip, faces (i, i+1, i+2) mod 5 (as ../v2).", moebius5(), false},
+      {"moebius5", "The 5-vertex Moebius strip, faces (i, i+1, i+2) mod 5.", moebius5(), false},
       {"grid-duplicate-face",
        "A 6 x 6 grid with one face listed twice and a vertex joined by faces with a repeated vertex only; "
-       "in its q14-level9 files the duplicate face counts twice in the prediction order (format-spec 9.4.1).",
+       "in its q14-level9 files the duplicate face counts twice in the prediction order (format-spec 9.1.2).",
        gridWithDuplicateFace(), false}};
   std::string md =
-      "# wfc test vectors, format version 4\n\n"
+      "# wfc test vectors, format version " + std::to_string(kCurrentVersion) + "\n\n"
       "Streams written by the reference encoder (`wfc::encode`) from the inputs below, by\n"
-      "`wfc_make_golden --spec-vectors format-spec/test-vectors/v4` (tests/golden/make_golden.cpp). A\n"
+      "`wfc_make_golden --spec-vectors format-spec/test-vectors` (tests/golden/make_golden.cpp). A\n"
       "conforming decoder MUST decode each file to exactly the mesh listed: the same coordinates (float32,\n"
       "9 significant digits) and the same faces in the same order with the same first corner.\n\n"
-      "Version 4 has the container of version 2 (120-byte header, six streams); the canonical vertex\n"
-      "order is the breadth-first traversal, the edge stream and the quantized vertex stream are range\n"
-      "coded as in version 3, and the quantized vertex stream starts with a decision naming its order:\n"
-      "vertex id order in the files of level 7, the prediction order of format-spec 9.4 in the\n"
-      "`q14-level9` files. File names and modes as in `../v2/README.md`, plus `q14-level9`:\n"
-      "`INPUT-MODE-RECONSTRUCTION.wfc`.\n"
+      "File names are `INPUT-MODE-RECONSTRUCTION.wfc`. Modes: `q14` (`EncodeOptions{}`: level 7, 14\n"
+      "bits, the default grid; the vertex stream predicts in vertex id order), `lossless` (float\n"
+      "positions), `q14-keep-order` (KEEP_ORDER, with the order stream), `q14-level9` (level 9: the\n"
+      "vertex stream predicts in the prediction order of format-spec 9.1.2). Reconstructions: `paper`\n"
+      "(0, format-spec 6.3) and `propagate` (1, 6.4).\n"
       "The raw streams (after zstd decompression) are canonical; the `.wfc` files also depend on the\n"
       "zstd version and level.\n";
-  // Mode 3, level 9: the vertex stream in the prediction order of 9.4.
+  // Mode 3, level 9: the vertex stream in the prediction order of 9.1.2.
   const char* mode_names[] = {"q14", "lossless", "q14-keep-order", "q14-level9"};
   int files = 0;
   for (const Input& in : inputs) {
@@ -652,11 +649,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path root = argv[1];
-  // The current version only: the folders of versions 1 to 3 are frozen.
-  const fs::path v3 = root / "must-decode" / kCurrentFolder, fail_dir = root / "must-fail" / kCurrentFolder;
-  fs::create_directories(v3);
+  const fs::path decode_dir = root / "must-decode", fail_dir = root / "must-fail";
+  fs::create_directories(decode_dir);
   fs::create_directories(fail_dir);
-  for (const fs::path& d : {v3, fail_dir})
+  for (const fs::path& d : {decode_dir, fail_dir})
     for (const auto& e : fs::directory_iterator(d)) fs::remove(e.path());
 
   // ---- must-decode, the current version ----
@@ -672,14 +668,14 @@ int main(int argc, char** argv) {
       Bytes s = encodeOrDie(in.mesh, m.options);
       check(s.size() > 4 && s[4] == kCurrentVersion,
             std::string(in.name) + "-" + m.suffix + ": the encoder did not write the current version");
-      writeMustDecode(v3, std::string(in.name) + "-" + m.suffix, s, &in.mesh, m.options);
+      writeMustDecode(decode_dir, std::string(in.name) + "-" + m.suffix, s, &in.mesh, m.options);
     }
   wfc::EncodeOptions plain;
-  writeMustDecode(v3, "empty-q14", encodeOrDie(wfc::Mesh{}, plain), nullptr, plain);
+  writeMustDecode(decode_dir, "empty-q14", encodeOrDie(wfc::Mesh{}, plain), nullptr, plain);
   wfc::Mesh cloud = pointCloud();
-  writeMustDecode(v3, "point-cloud-q14", encodeOrDie(cloud, plain), &cloud, plain);
+  writeMustDecode(decode_dir, "point-cloud-q14", encodeOrDie(cloud, plain), &cloud, plain);
   wfc::Mesh mobius_mesh = mobiusStrip(5);
-  writeMustDecode(v3, "moebius-strip-q14", encodeOrDie(mobius_mesh, plain), &mobius_mesh, plain);
+  writeMustDecode(decode_dir, "moebius-strip-q14", encodeOrDie(mobius_mesh, plain), &mobius_mesh, plain);
 
   // Streams no encoder writes that a decoder MUST still decode (format-spec
   // 13, "Not corrupted"): an edge that no face uses, vertices out of
@@ -699,19 +695,22 @@ int main(int argc, char** argv) {
     check(wfc::decode(base.data(), base.size(), wfc::DecodeLimits{}, canonical).ok(), "unused-edge: base");
     std::vector<int32_t> cells;
     const Bytes& vs = c.raw[kVertex];
-    wfc::Status st = wfc::readPredictedCells(vs.data(), vs.size(), 4, canonical.triangles, edges,
-                                             wfc::VertexStreamVersion::k4, 0, (1 << 14) - 1, cells);
+    const wfc_test::ReferenceFaces faces = wfc_test::referenceFaces(canonical.triangles, edges);
+    wfc::Status st = wfc::readPredictedCells(vs.data(), vs.size(), 4, faces.candidates, faces.instances, edges, 0,
+                                             (1 << 14) - 1, cells);
     check(st.ok(), "unused-edge: base cells: " + st.message);
     edges.emplace_back(2, 3);
     c.raw[kEdge] = frontEdges(4, edges);
-    wfc::writePredictedCells(cells, canonical.triangles, edges, wfc::VertexStreamOptions{}, c.raw[kVertex]);
+    const wfc_test::ReferenceFaces new_faces = wfc_test::referenceFaces(canonical.triangles, edges);
+    wfc::writePredictedCells(cells, new_faces.candidates, new_faces.instances, edges, wfc::VertexStreamOptions{},
+                             c.raw[kVertex]);
     putU32(c.fixed + 16, 4);  // edge_count
     Bytes crafted = pack(c);
     wfc::Mesh got;
     wfc::decode(crafted.data(), crafted.size(), wfc::DecodeLimits{}, got);
     check(got.positions == canonical.positions && got.triangles == canonical.triangles,
           "crafted-unused-edge decodes differently from its base");
-    writeMustDecode(v3, "crafted-unused-edge", crafted, nullptr, plain);
+    writeMustDecode(decode_dir, "crafted-unused-edge", crafted, nullptr, plain);
   }
   {
     // Vertices in reverse canonical order, lossless: K4 has the same edge
@@ -730,7 +729,7 @@ int main(int argc, char** argv) {
     Bytes crafted = pack(c);
     wfc::Status st = decodeStatus(crafted);
     check(st.ok(), "crafted-noncanonical-vertex-order: " + st.message);
-    writeMustDecode(v3, "crafted-noncanonical-vertex-order", crafted, nullptr, lossless);
+    writeMustDecode(decode_dir, "crafted-noncanonical-vertex-order", crafted, nullptr, lossless);
   }
   {
     // Hints listing every edge's face count that is not 2 (the encoder's
@@ -765,7 +764,7 @@ int main(int argc, char** argv) {
     RawContainer c = unpack(base);
     c.raw[kHint] = hint;
     Bytes crafted = pack(c);
-    writeMustDecode(v3, "crafted-listed-edge-face-counts", crafted, &mesh, plain);
+    writeMustDecode(decode_dir, "crafted-listed-edge-face-counts", crafted, &mesh, plain);
   }
 
   // ---- must-fail, the current version ----
@@ -799,7 +798,7 @@ int main(int argc, char** argv) {
     return pack(c);
   };
 
-  // Header and container (format-spec 13, items 1 to 17).
+  // Header and container (format-spec 14, items 1 to 20).
   writeMustFail(fail_dir, "truncated-empty-file", {});
   writeMustFail(fail_dir, "truncated-magic", {'W', 'F', 'C'});
   writeMustFail(fail_dir, "truncated-header", Bytes(tet.begin(), tet.begin() + 60));
@@ -807,6 +806,8 @@ int main(int argc, char** argv) {
   writeMustFail(fail_dir, "bad_magic", header(tet, 0, {'W', 'F', 'D'}));
   writeMustFail(fail_dir, "bad_magic-ply-file", Bytes{'p', 'l', 'y', '\n', 'f', 'o', 'r', 'm', 'a', 't'});
   writeMustFail(fail_dir, "unsupported_version-0", header(tet, 4, {0}));
+  // An older version: never released, so no longer decodable (format-spec 1.3).
+  writeMustFail(fail_dir, "unsupported_version-3-older", header(tet, 4, {3}));
   writeMustFail(fail_dir, "unsupported_version-5", header(tet, 4, {5}));
   writeMustFail(fail_dir, "unsupported_version-255", header(tet, 4, {255}));
   writeMustFail(fail_dir, "unsupported_version-reconstruction-2", header(tet, 7, {2}));
@@ -839,7 +840,7 @@ int main(int argc, char** argv) {
   writeMustFail(fail_dir, "limit_exceeded-edges", headerU32(tet, 16, (1u << 29) + 1));
   // Raw sizes beyond what the header's counts let a stream hold, found
   // before anything is decompressed (the allocation bound). The range-coded
-  // streams of versions 3 and 4 have their own bounds (V = 4, E = 6 here): vertex
+  // streams have their own bounds (V = 4, E = 6 here): vertex
   // 8 + 195 V, edge 8 + 5 V + 66 E.
   writeMustFail(fail_dir, "corrupt_stream-raw-size-beyond-counts-winding",
                 raw(tet, [](RawContainer& c) { c.raw[kWinding].assign(1000, 0); }));
@@ -905,7 +906,7 @@ int main(int argc, char** argv) {
   }());
 
   // Streams, forged through raw containers so every CRC and frame is right.
-  // The edge stream of versions 3 and 4 (format-spec 10.2): range coded, so damage
+  // The edge stream (format-spec 10): range coded, so damage
   // is found by the coder's exact-length rule and the first-byte rule, or
   // by the counts the symbols add up to.
   writeMustFail(fail_dir, "corrupt_stream-edge-stream-cut-short", raw(tet, [](RawContainer& c) { c.raw[kEdge].pop_back(); }));
@@ -934,13 +935,13 @@ int main(int argc, char** argv) {
   }
   writeMustFail(fail_dir, "limit_exceeded-candidates-complete-graph-30", raw(tet_lossless, [](RawContainer& c) {
     // K30: 4060 3-cycles, above the default 4 x 435 + 1024 (found before
-    // the positions, which versions 3 and 4 read last).
+    // the positions, which the decoder reads last).
     c.raw[kVertex].assign(12 * 30, 0);
     c.raw[kEdge] = frontEdges(30, completeGraph(30));
     putU32(c.fixed + 8, 30);
     putU32(c.fixed + 16, 435);
   }));
-  // The quantized vertex stream of version 4 (format-spec 9.3, 9.4), read last.
+  // The quantized vertex stream of version 4 (format-spec 9.1), read last.
   writeMustFail(fail_dir, "corrupt_stream-vertex-stream-cut-short", raw(tet, [](RawContainer& c) { c.raw[kVertex].pop_back(); }));
   writeMustFail(fail_dir, "corrupt_stream-vertex-stream-trailing-byte",
                 raw(tet, [](RawContainer& c) { c.raw[kVertex].push_back(0); }));
@@ -974,17 +975,7 @@ int main(int argc, char** argv) {
   writeMustFail(fail_dir, "corrupt_stream-quantized-vertex-stream-with-float-flag", raw(tet, [&](RawContainer& c) {
     c.raw[kVertex] = unpack(tet_lossless).raw[kVertex];
   }));
-  {
-    // A frozen version 2 stream relabelled with the current version: the
-    // version 2 edge and vertex bytes are not what the current codecs read.
-    std::ifstream in(root / "must-decode" / "v2" / "tetrahedron-q14.wfc", std::ios::binary);
-    Bytes v2((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    check(v2.size() > 120 && v2[4] == 2, "must-decode/v2/tetrahedron-q14.wfc is missing");
-    if (v2.size() > 120)
-      writeMustFail(fail_dir, "corrupt_stream-version-2-streams-labelled-version-" + std::to_string(kCurrentVersion),
-                    header(v2, 4, {kCurrentVersion}));
-  }
-  // Corrections (unchanged from version 2; candidates listed as version 2 does).
+  // Corrections.
   writeMustFail(fail_dir, "truncated-correction-varint", raw(tet, [](RawContainer& c) {
     c.raw[kCorrection] = varints({1, 0, 0});
     c.raw[kCorrection].push_back(0x80);  // the removed candidate's varint runs past the end
@@ -1027,7 +1018,7 @@ int main(int argc, char** argv) {
     putU32(c.fixed + 20, 2);
     putU32(c.fixed + 12, 6);
   }));
-  // Winding stream (as version 2): twisted edges, then flipped components.
+  // Winding stream: twisted edges, then flipped components.
   writeMustFail(fail_dir, "corrupt_stream-winding-twisted-edge-out-of-range",
                 raw(tet, [](RawContainer& c) { c.raw[kWinding] = varints({1, 6, 0}); }));
   writeMustFail(fail_dir, "corrupt_stream-winding-flipped-component-out-of-range",

@@ -8,6 +8,6 @@ namespace wfc {
 // A trefoil knot tube: a closed, consistently oriented genus-1 surface of
 // segments * sides vertices and 2 * segments * sides triangles (defaults:
 // 9216 vertices, 18432 triangles).
-Mesh defaultMesh(int segments = 576, int sides = 16);
+WFC_API Mesh defaultMesh(int segments = 576, int sides = 16);
 
 }  // namespace wfc

@@ -12,13 +12,13 @@ namespace wfc {
 
 // options: those the stream was encoded with. kInvalidMesh with the first
 // difference found when the meshes differ.
-Status verifyDecoded(const Mesh& input, const EncodeOptions& options, const Mesh& decoded);
+WFC_API Status verifyDecoded(const Mesh& input, const EncodeOptions& options, const Mesh& decoded);
 
 // The largest |decoded - input| coordinate difference under the same vertex
 // correspondence (0 when counts differ).
-double maxPositionError(const Mesh& input, const EncodeOptions& options, const Mesh& decoded);
+WFC_API double maxPositionError(const Mesh& input, const EncodeOptions& options, const Mesh& decoded);
 
 // The grid step the encoder uses for this mesh and options (0 when lossless).
-double gridStep(const Mesh& input, const EncodeOptions& options);
+WFC_API double gridStep(const Mesh& input, const EncodeOptions& options);
 
 }  // namespace wfc

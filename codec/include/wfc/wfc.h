@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "wfc/export.h"
+
 namespace wfc {
 
 // A triangle mesh as flat arrays. positions holds x,y,z per vertex; triangles
@@ -48,7 +50,7 @@ enum class Error : int {
 };
 
 // Stable lower_snake_case name of an error ("checksum_mismatch").
-const char* errorName(Error error);
+WFC_API const char* errorName(Error error);
 
 // An error value with a human-readable message saying where and why.
 struct Status {
@@ -79,9 +81,9 @@ struct EncodeOptions {
   double grid_step = 0.0;
   // Compression effort, 0 (fastest) to 10 (smallest), like Draco's -cl:
   // the zstd level of the byte streams; from level 5 on the vertex stream
-  // is also tried with coordinate snapping (format-spec 9.3.4), which
+  // is also tried with coordinate snapping (format-spec 9.1.6), which
   // shrinks CAD meshes and costs a second vertex pass; from level 8 on it
-  // predicts the vertices in prediction order (9.4), about 3% smaller and
+  // predicts the vertices in prediction order (9.1.2), about 3% smaller and
   // slower to decode; level 10 tries both orders and keeps the smaller.
   int level = 7;
   // Preserve vertex order, face order and the first corner of each face.
@@ -139,11 +141,10 @@ struct EncodeReport {
                                       // requested one, or paper where propagate would exceed the work limit
   uint64_t decisions = 0;             // propagate: candidates settled by a decision bit
   uint64_t listed_edges = 0;          // propagate: edges whose face count the hint stream lists
-  uint64_t false_accepted = 0;        // reconstructed triangles that are not faces (= removed)
+  uint64_t false_accepted = 0;        // reconstructed triangles that are not faces (the corrections remove them)
   uint64_t faces_missed = 0;          // distinct faces the reconstruction missed
   uint64_t duplicate_copies = 0;      // added copies of faces that occur more than once (no
                                       // reconstruction can see them: a 3-cycle is one candidate)
-  uint64_t removed = 0;               // reconstructed triangles that are not faces
   uint64_t added_from_candidates = 0; // faces the reconstruction missed (3-cycles)
   uint64_t added_explicit = 0;        // faces with a repeated vertex, sent as triples
   uint64_t winding_exceptions = 0;    // faces whose orientation propagation gets wrong
@@ -154,19 +155,19 @@ struct EncodeReport {
 
 // Encode mesh into out (replaced). Deterministic: the same mesh and options
 // give the same bytes.
-Status encode(const Mesh& mesh, const EncodeOptions& options, std::vector<uint8_t>& out,
+WFC_API Status encode(const Mesh& mesh, const EncodeOptions& options, std::vector<uint8_t>& out,
               EncodeReport* report = nullptr);
 
 // Decode a whole stream. On error, out is left empty.
-Status decode(const uint8_t* data, size_t size, const DecodeLimits& limits, Mesh& out);
+WFC_API Status decode(const uint8_t* data, size_t size, const DecodeLimits& limits, Mesh& out);
 
 // Read and check only the header (and its checksum).
-Status readInfo(const uint8_t* data, size_t size, StreamInfo& info);
+WFC_API Status readInfo(const uint8_t* data, size_t size, StreamInfo& info);
 
 // What encode() with these options would need (candidates, decisions,
 // corrections, winding exceptions), without writing a stream. The counts of
 // the propagating reconstruction depend on the canonical vertex order, hence
 // on the options' grid; the paper's do not.
-Status analyze(const Mesh& mesh, const EncodeOptions& options, EncodeReport& report);
+WFC_API Status analyze(const Mesh& mesh, const EncodeOptions& options, EncodeReport& report);
 
 }  // namespace wfc

@@ -1,0 +1,256 @@
+// PLY, ASCII and binary (both byte orders): every element in declaration
+// order, vertices from x/y/z (any numeric type), faces from vertex_indices
+// lists (fan-triangulated) and from tristrips.
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "file_errors.h"
+#include "mesh_builder.h"
+#include "ply_header.h"
+#include "readers.h"
+#include "text_cursor.h"
+
+namespace wfc::detail {
+namespace {
+
+class PlyValueReader {
+ public:
+  PlyValueReader(const std::string& bytes, const PlyHeader& header)
+      : format_(header.format),
+        p_(reinterpret_cast<const unsigned char*>(bytes.data()) + header.body_offset),
+        begin_(p_),
+        end_(reinterpret_cast<const unsigned char*>(bytes.data()) + bytes.size()),
+        text_(bytes.data() + header.body_offset, bytes.data() + bytes.size()) {}
+
+  // Integer value (list counts, indices). False with problem() set on error.
+  bool readInteger(PlyType type, int64_t& value) {
+    if (format_ == PlyFormat::kAscii) {
+      std::string_view token;
+      if (!text_.next(token, false)) return fail("the data ends early");
+      if (plyTypeIsFloat(type)) {
+        float f = 0;
+        if (parseFloat(token, f) != NumberParse::kOk || f != std::floor(f) || std::fabs(f) > 4e9f) {
+          return fail("expected an integer, found " + quoted(token));
+        }
+        value = int64_t(f);
+        return true;
+      }
+      if (!parseInteger(token, value) || !fitsPlyType(value, type)) {
+        return fail(std::string("expected an integer of type ") + plyTypeName(type) + ", found " + quoted(token));
+      }
+      return true;
+    }
+    unsigned char raw[8] = {};
+    if (!take(plyTypeSize(type), raw)) return false;
+    switch (type) {
+      case PlyType::kInt8: { int8_t v; std::memcpy(&v, raw, 1); value = v; break; }
+      case PlyType::kUint8: value = raw[0]; break;
+      case PlyType::kInt16: { int16_t v; std::memcpy(&v, raw, 2); value = v; break; }
+      case PlyType::kUint16: { uint16_t v; std::memcpy(&v, raw, 2); value = v; break; }
+      case PlyType::kInt32: { int32_t v; std::memcpy(&v, raw, 4); value = v; break; }
+      case PlyType::kUint32: { uint32_t v; std::memcpy(&v, raw, 4); value = v; break; }
+      case PlyType::kFloat32: case PlyType::kFloat64: {
+        double d = 0;
+        if (type == PlyType::kFloat32) { float f; std::memcpy(&f, raw, 4); d = f; } else { std::memcpy(&d, raw, 8); }
+        if (!std::isfinite(d) || d != std::floor(d) || std::fabs(d) > 4e9) return fail("a list entry is not an integer");
+        value = int64_t(d);
+        break;
+      }
+    }
+    return true;
+  }
+
+  // A coordinate, as float32. Non-finite values are returned (the builder
+  // reports them); text that is no number is an error.
+  bool readCoordinate(PlyType type, float& value) {
+    if (format_ == PlyFormat::kAscii) {
+      std::string_view token;
+      if (!text_.next(token, false)) return fail("the data ends early");
+      NumberParse parsed = parseFloat(token, value);
+      if (parsed == NumberParse::kNonFinite) {
+        // Kept for the builder's message: "nan..." or an infinity/overflow.
+        bool nan = token.find_first_of("nN") != std::string_view::npos && token.find_first_of("iI") == std::string_view::npos;
+        value = nan ? std::numeric_limits<float>::quiet_NaN() : std::numeric_limits<float>::infinity();
+        return true;
+      }
+      if (parsed != NumberParse::kOk) return fail("expected a number, found " + quoted(token));
+      return true;
+    }
+    if (type == PlyType::kFloat32) {
+      unsigned char raw[4] = {};
+      if (!take(4, raw)) return false;
+      std::memcpy(&value, raw, 4);
+      return true;
+    }
+    if (type == PlyType::kFloat64) {
+      unsigned char raw[8] = {};
+      if (!take(8, raw)) return false;
+      double d;
+      std::memcpy(&d, raw, 8);
+      // Narrowed to float32, rounding to nearest; out-of-range doubles
+      // become infinite (and are reported) instead of undefined behaviour.
+      if (std::isnan(d)) value = std::numeric_limits<float>::quiet_NaN();
+      else if (std::fabs(d) > double(std::numeric_limits<float>::max())) value = d > 0 ? std::numeric_limits<float>::infinity() : -std::numeric_limits<float>::infinity();
+      else value = static_cast<float>(d);
+      return true;
+    }
+    int64_t integer = 0;
+    if (!readInteger(type, integer)) return false;
+    value = static_cast<float>(integer);
+    return true;
+  }
+
+  // Skips a value we do not keep, checking that it is a number of its type.
+  bool skip(PlyType type) {
+    if (format_ == PlyFormat::kAscii) {
+      std::string_view token;
+      if (!text_.next(token, false)) return fail("the data ends early");
+      if (plyTypeIsFloat(type)) {
+        float value;
+        NumberParse parsed = parseFloat(token, value);
+        if (parsed == NumberParse::kNotANumber) return fail("expected a number, found " + quoted(token));
+        return true;
+      }
+      int64_t value;
+      if (!parseInteger(token, value) || !fitsPlyType(value, type)) {
+        return fail(std::string("expected an integer of type ") + plyTypeName(type) + ", found " + quoted(token));
+      }
+      return true;
+    }
+    size_t size = plyTypeSize(type);
+    if (size_t(end_ - p_) < size) return fail("the data ends early");
+    p_ += size;
+    return true;
+  }
+
+  // Bytes or tokens left after the last element: a header that lies.
+  bool hasTrailingData() {
+    if (format_ == PlyFormat::kAscii) return !text_.atEnd(false);
+    return p_ != end_;
+  }
+
+  std::string where() const {
+    if (format_ == PlyFormat::kAscii) return "PLY data " + text_.where();
+    return "PLY data byte " + std::to_string(p_ - begin_);
+  }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  bool take(size_t size, unsigned char* raw) {
+    if (size_t(end_ - p_) < size) return fail("the data ends early (truncated file)");
+    if (format_ == PlyFormat::kBinaryBigEndian) {
+      for (size_t i = 0; i < size; ++i) raw[i] = p_[size - 1 - i];
+    } else {
+      std::memcpy(raw, p_, size);
+    }
+    p_ += size;
+    return true;
+  }
+  bool fail(std::string problem) {
+    if (problem_.empty()) problem_ = where() + ": " + std::move(problem);
+    return false;
+  }
+
+  PlyFormat format_;
+  const unsigned char* p_;
+  const unsigned char* begin_;
+  const unsigned char* end_;
+  TextCursor text_;
+  std::string problem_;
+};
+
+// Our PLY body reader: every element in order, vertices from x/y/z, faces from
+// vertex_indices lists and triangles from tristrips.
+//
+// OpenMesh 9's PLY reader treats "tristrips" as an unknown element and skips it
+// as if its list were one scalar, so tristrip files are read here only. A strip
+// lists vertices; -1 ends a strip; triangle k of a strip is (s[k], s[k+1],
+// s[k+2]) for even k and (s[k+1], s[k], s[k+2]) for odd k, so that all keep
+// the strip's winding. Triangles with a repeated corner (strip joins) are kept
+
+Status readPlyBody(const std::string& bytes, const PlyHeader& header, const PlyLayout& layout,
+                   const std::string& name, Mesh& out) {
+  PlyValueReader reader(bytes, header);
+  MeshBuilder builder;
+  const PlyElement& vertices = header.elements[size_t(layout.vertex_element)];
+  uint64_t faces = layout.face_element >= 0 ? header.elements[size_t(layout.face_element)].count : 0;
+  builder.reserve(vertices.count, faces);
+  std::vector<int64_t> list;
+  auto readFailed = [&]() { return malformed(name, reader.problem()); };
+
+  for (size_t e = 0; e < header.elements.size(); ++e) {
+    const PlyElement& element = header.elements[e];
+    bool is_vertex = int(e) == layout.vertex_element;
+    bool is_face = int(e) == layout.face_element;
+    bool is_strip = int(e) == layout.strip_element;
+    int indices = is_face ? layout.face_indices : is_strip ? layout.strip_indices : -1;
+    for (uint64_t r = 0; r < element.count; ++r) {
+      float xyz[3] = {0, 0, 0};
+      for (size_t p = 0; p < element.properties.size(); ++p) {
+        const PlyProperty& property = element.properties[p];
+        if (property.is_list) {
+          int64_t count = 0;
+          if (!reader.readInteger(property.count_type, count)) return readFailed();
+          if (count < 0) return malformed(name, reader.where() + ": negative list length " + std::to_string(count));
+          bool keep = int(p) == indices;
+          // A list cannot be longer than the bytes left; checked before resizing.
+          if (uint64_t(count) > bytes.size()) return malformed(name, reader.where() + ": list length " + std::to_string(count) + " exceeds the file");
+          if (keep) list.resize(size_t(count));
+          for (int64_t i = 0; i < count; ++i) {
+            if (keep) {
+              if (!reader.readInteger(property.type, list[size_t(i)])) return readFailed();
+            } else if (!reader.skip(property.type)) {
+              return readFailed();
+            }
+          }
+          if (keep && is_face) {
+            builder.addPolygon(list.data(), list.size(), "face", r);
+          } else if (keep && is_strip) {
+            size_t start = 0;
+            for (size_t i = 0; i <= list.size(); ++i) {
+              if (i < list.size() && list[i] != -1) continue;
+              for (size_t k = start; k + 2 < i; ++k) {
+                bool odd = (k - start) % 2 == 1;
+                int64_t triangle[3] = {list[odd ? k + 1 : k], list[odd ? k : k + 1], list[k + 2]};
+                builder.addPolygon(triangle, 3, "tristrip entry", k + 2);
+              }
+              start = i + 1;
+            }
+          }
+        } else if (is_vertex && (int(p) == layout.xyz[0] || int(p) == layout.xyz[1] || int(p) == layout.xyz[2])) {
+          int axis = int(p) == layout.xyz[0] ? 0 : int(p) == layout.xyz[1] ? 1 : 2;
+          if (!reader.readCoordinate(property.type, xyz[axis])) return readFailed();
+        } else if (!reader.skip(property.type)) {
+          return readFailed();
+        }
+      }
+      if (is_vertex) builder.addVertex(xyz[0], xyz[1], xyz[2]);
+    }
+  }
+  if (reader.hasTrailingData()) {
+    return malformed(name, reader.where() + ": data after the last element the header declares");
+  }
+  return builder.finish(name, out);
+}
+
+// OpenMesh's PLY reader reads the file exactly when: faces come as a "face"
+// element (no tristrips); no list is skipped (it skips lists as scalars);
+// in binary, the properties it converts to float (x y z nx ny nz u v s t) are
+// floats, and the face indices are integers; no property name is a type name
+
+}  // namespace
+
+Status readPly(const std::string& bytes, const std::string& name, Mesh& out) {
+  PlyHeader header;
+  Status status = parsePlyHeader(bytes, name, header);
+  if (!status.ok()) return status;
+  PlyLayout layout;
+  status = plyLayout(header, name, bytes.size() - header.body_offset, layout);
+  if (!status.ok()) return status;
+  return readPlyBody(bytes, header, layout, name, out);
+}
+
+}  // namespace wfc::detail

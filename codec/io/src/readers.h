@@ -1,0 +1,27 @@
+// The readers and writers of each mesh-file format, behind mesh_file.cpp's
+// dispatch (wfc/mesh_io.h). name is the file's name in messages.
+#pragma once
+
+#include <string>
+
+#include "wfc/wfc.h"
+
+namespace wfc::detail {
+
+// STL's fixed sizes (binary): an 80-byte header and a facet count, then
+// per facet a normal, three corners and a 2-byte attribute count.
+constexpr size_t kStlHeaderBytes = 84;
+constexpr size_t kStlFacetBytes = 50;
+
+Status readPly(const std::string& bytes, const std::string& name, Mesh& out);
+Status readObj(const std::string& bytes, const std::string& name, Mesh& out);
+Status readOff(const std::string& bytes, const std::string& name, Mesh& out);
+Status readStl(const std::string& bytes, const std::string& name, Mesh& out);
+
+// The mesh is valid (mesh_file.cpp checks it first).
+void writePly(const Mesh& mesh, std::string& bytes);
+void writeObj(const Mesh& mesh, std::string& bytes);
+void writeOff(const Mesh& mesh, std::string& bytes);
+void writeStl(const Mesh& mesh, std::string& bytes);
+
+}  // namespace wfc::detail

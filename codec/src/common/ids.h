@@ -1,0 +1,29 @@
+// The index kinds that meet in the codec. They are all 32-bit, and mixing
+// them up compiles; the aliases say at every interface which one is meant.
+//
+//   VertexId   a vertex's canonical index (format-spec 5.1): its position in
+//              the stream's vertex order
+//   EdgeId     an edge's index in the edge list (6.1): lexicographic order
+//              of (a, b), a < b
+//   Place      a vertex's index in the vertex stream's prediction order
+//              (9.1.2); equal to its VertexId in vertex id order
+//   CandidateId a 3-cycle's index in listing order (6.2)
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace wfc {
+
+using VertexId = uint32_t;
+using EdgeId = uint32_t;
+using Place = uint32_t;
+using CandidateId = uint32_t;
+
+// An undirected edge (a, b) with a < b.
+using Edge = std::pair<VertexId, VertexId>;
+// Edges sorted and unique: the edge list of format-spec 6.1.
+using EdgeList = std::vector<Edge>;
+
+}  // namespace wfc

@@ -1,0 +1,114 @@
+#include "prepare/canonical_order.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include "prepare/traversal_order.h"
+
+namespace wfc {
+namespace {
+
+// True when the highest set bit of a is below that of b (Chan's trick).
+inline bool msbBelow(uint32_t a, uint32_t b) { return a < b && a < (a ^ b); }
+
+inline bool mortonLess(const uint32_t* a, const uint32_t* b) {
+  int dim = 0;
+  uint32_t highest = 0;
+  for (int d = 0; d < 3; ++d) {
+    uint32_t diff = a[d] ^ b[d];
+    if (msbBelow(highest, diff)) {
+      highest = diff;
+      dim = d;
+    }
+  }
+  return a[dim] < b[dim];
+}
+
+}  // namespace
+
+std::vector<uint32_t> mortonVertexOrder(const std::vector<uint32_t>& keys) {
+  std::vector<uint32_t> order(keys.size() / 3);
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](uint32_t a, uint32_t b) { return mortonLess(&keys[3 * size_t(a)], &keys[3 * size_t(b)]); });
+  return order;
+}
+
+namespace {
+
+// (a, b) pairs, a < b, sorted and unique, from forEachEdge(visit), which
+// calls visit(a, b) with a < b and is run twice: bucketed by the smaller end,
+// then each (short) bucket sorted, linear where one sort of all pairs was the
+// encoder's largest cost.
+template <typename ForEachEdge>
+EdgeList sortedUniqueEdges(size_t n, ForEachEdge forEachEdge) {
+  std::vector<uint32_t> start(n + 1, 0);
+  forEachEdge([&](uint32_t a, uint32_t) { ++start[a + 1]; });
+  for (size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+  std::vector<uint32_t> upper(start[n]);
+  std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+  forEachEdge([&](uint32_t a, uint32_t b) { upper[fill[a]++] = b; });
+  EdgeList edges;
+  edges.reserve(upper.size() / 2 + 1);
+  for (size_t a = 0; a < n; ++a) {
+    uint32_t* first = upper.data() + start[a];
+    uint32_t* last = upper.data() + start[a + 1];
+    std::sort(first, last);
+    for (uint32_t* p = first; p != last; ++p)
+      if (p == first || *p != p[-1]) edges.emplace_back(uint32_t(a), *p);
+  }
+  return edges;
+}
+
+}  // namespace
+
+EdgeList faceEdges(const Mesh& mesh, const std::vector<uint32_t>& id_of_vertex) {
+  return sortedUniqueEdges(id_of_vertex.size(), [&](auto&& visit) {
+    for (size_t k = 0; k < mesh.triangleCount(); ++k) {
+      const uint32_t t[3] = {id_of_vertex[mesh.triangles[3 * k]], id_of_vertex[mesh.triangles[3 * k + 1]],
+                             id_of_vertex[mesh.triangles[3 * k + 2]]};
+      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+      for (int j = 0; j < 3; ++j) visit(std::min(t[j], t[(j + 1) % 3]), std::max(t[j], t[(j + 1) % 3]));
+    }
+  });
+}
+
+std::vector<uint32_t> canonicalVertexOrder(const Mesh& mesh, const std::vector<uint32_t>& keys,
+                                           EdgeList* canonical_edges) {
+  const std::vector<uint32_t> vertex_of_rank = mortonVertexOrder(keys);
+  const uint32_t n = uint32_t(vertex_of_rank.size());
+  std::vector<uint32_t> rank_of_vertex(n);
+  for (uint32_t i = 0; i < n; ++i) rank_of_vertex[vertex_of_rank[i]] = i;
+  const EdgeList rank_edges = faceEdges(mesh, rank_of_vertex);
+  std::vector<uint32_t> order = traversalOrder(n, rank_edges);
+  if (canonical_edges) {
+    // The same edges renumbered (rank -> position in the order): half the
+    // pairs that listing the faces' edges again would visit.
+    std::vector<uint32_t> position_of_rank(n);
+    for (uint32_t t = 0; t < n; ++t) position_of_rank[order[t]] = t;
+    *canonical_edges = sortedUniqueEdges(n, [&](auto&& visit) {
+      for (const auto& e : rank_edges) {
+        const uint32_t a = position_of_rank[e.first], b = position_of_rank[e.second];
+        visit(std::min(a, b), std::max(a, b));
+      }
+    });
+  }
+  for (uint32_t& v : order) v = vertex_of_rank[v];
+  return order;
+}
+
+int smallestRotation(const uint32_t t[3]) {
+  int best = 0;
+  for (int r = 1; r < 3; ++r) {
+    for (int k = 0; k < 3; ++k) {
+      uint32_t x = t[(r + k) % 3], y = t[(best + k) % 3];
+      if (x != y) {
+        if (x < y) best = r;
+        break;
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace wfc

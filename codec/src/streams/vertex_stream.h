@@ -1,0 +1,66 @@
+// The vertex stream (format-spec section 9).
+//
+// Quantized positions (9.1): each vertex's cell is predicted from already
+// decoded vertices, in vertex id order or in the prediction order of
+// vertex_prediction_order.h (the stream's first decision says which, 9.1.1),
+// by the per-axis median of up to 16 parallelograms over the decoded faces
+// (falling back to a face midpoint, the breadth-first parent, the previous
+// vertex), and the residuals are range coded (range_coder.h) with contexts
+// from the prediction rule, the axis, the spread or size of the predicting
+// shape and the sizes of nearby residuals; a coordinate may instead name an
+// earlier neighbour's equal value (snapping, 9.1.6).
+//
+// The decoder reads this stream last: it knows vertex_count, the faces and
+// the edge graph, so it runs the encoder's predictor on the same data. Work
+// and memory are linear in V + E + T whatever the faces are (a capped scan
+// per face, spec 9.1.4), so a hostile vertex of huge degree costs no more
+// than its faces.
+//
+// Float positions (9.2): the float32 bits of x, y, z per vertex.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "common/ids.h"
+#include "reconstruction/candidate_listing.h"
+#include "wfc/wfc.h"
+
+namespace wfc {
+
+// The order in which vertices are predicted (spec 9.1: vertex ids; 9.1.2:
+// the prediction-degree order).
+enum class VertexPredictionOrder { kVertexIds, kPredictionDegree };
+
+// What the writer tries; it keeps the smallest stream. The prediction order
+// costs decode time (about a quarter more for the whole decode of a scanned
+// mesh, measured on bun_zipper) for about 3% fewer vertex-stream bits, so
+// the encoder's levels choose (encoder.cpp). At least one order is allowed.
+struct VertexStreamOptions {
+  bool id_order = true;          // try the vertex id order
+  bool prediction_order = true;  // try the prediction order
+  bool try_snapping = true;      // try snapping on as well as off (9.1.6)
+};
+
+// cells: x y z per vertex. The faces are the decoder's face instances (the
+// candidates of instances, in order: the faces of the canonical list that
+// have three distinct vertices, format-spec 5.2), whose edge ids the
+// candidates carry. edges: the edge list (6.1). out is replaced.
+void writePredictedCells(const std::vector<int32_t>& cells, const std::vector<Candidate>& candidates,
+                         const std::vector<uint32_t>& instances, const EdgeList& edges,
+                         const VertexStreamOptions& options, std::vector<uint8_t>& out);
+
+// Decodes vertex_count cells, each in [min_cell, max_cell] (a subrange of
+// int32), else kCorruptStream; truncated or padded streams are
+// kCorruptStream. On error, cells is left empty.
+Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_count,
+                          const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
+                          const EdgeList& edges, int64_t min_cell, int64_t max_cell, std::vector<int32_t>& cells);
+
+// FLOAT_POSITIONS (9.2): 12 bytes per vertex, little-endian.
+void writeFloatVertices(const std::vector<float>& positions, std::vector<uint8_t>& out);
+// Rejects NaN and infinite values: no encoder writes them.
+Status readFloatVertices(const uint8_t* data, size_t size, uint32_t vertex_count, std::vector<float>& positions);
+
+}  // namespace wfc

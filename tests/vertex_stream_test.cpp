@@ -1,0 +1,545 @@
+// The quantized vertex stream (streams/vertex_stream.h, format-spec 9.1 and
+// 9.1.2, and streams/vertex_prediction_order.h): round trips in both
+// prediction orders that must restore the exact cells on every mesh shape
+// the predictor has a rule for, and the strict decoder's rejections.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/range_coder.h"
+#include "prepare/quantization.h"
+#include "reconstruction/face_model.h"
+#include "streams/vertex_prediction_order.h"
+#include "streams/vertex_stream.h"
+#include "support/reference_faces.h"
+#include "test_meshes.h"
+#include "wfc/wfc.h"
+
+namespace {
+
+using wfc::Error;
+using wfc::VertexStreamOptions;
+
+// The two orders a stream may predict in (spec 9.1.2).
+enum class Stream { kIdOrder, kPredictionOrder };
+constexpr Stream kAllStreams[] = {Stream::kIdOrder, Stream::kPredictionOrder};
+const char* nameOf(Stream s) { return s == Stream::kIdOrder ? "id order" : "prediction order"; }
+VertexStreamOptions optionsOf(Stream s) {
+  VertexStreamOptions o;
+  o.id_order = s == Stream::kIdOrder;
+  o.prediction_order = s == Stream::kPredictionOrder;
+  return o;
+}
+using Edges = wfc::EdgeList;
+constexpr int64_t kInt32Min = std::numeric_limits<int32_t>::min();
+constexpr int64_t kInt32Max = std::numeric_limits<int32_t>::max();
+
+struct CellMesh {
+  std::vector<int32_t> cells;
+  std::vector<uint32_t> triangles;
+  Edges edges;
+  uint32_t vertexCount() const { return uint32_t(cells.size() / 3); }
+};
+
+// The edge graph of the faces (faces with a repeated vertex add their one
+// real edge) plus extra wire edges: sorted, unique, a < b.
+Edges edgeGraph(const std::vector<uint32_t>& triangles, const Edges& wires = {}) {
+  Edges edges = wires;
+  for (size_t f = 0; f < triangles.size(); f += 3)
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t a = triangles[f + k], b = triangles[f + (k + 1) % 3];
+      if (a != b) edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  for (auto& e : edges)
+    if (e.first > e.second) std::swap(e.first, e.second);
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
+// Renumbers the vertices breadth-first over the edge graph (like the stream's
+// traversal order), so that most vertices are predicted by parallelograms.
+CellMesh breadthFirst(const CellMesh& in) {
+  const uint32_t n = in.vertexCount();
+  std::vector<std::vector<uint32_t>> adjacency(n);
+  for (const auto& e : in.edges) {
+    adjacency[e.first].push_back(e.second);
+    adjacency[e.second].push_back(e.first);
+  }
+  std::vector<uint32_t> order, new_id(n, UINT32_MAX);
+  for (uint32_t seed = 0; seed < n; ++seed) {
+    if (new_id[seed] != UINT32_MAX) continue;
+    new_id[seed] = uint32_t(order.size());
+    order.push_back(seed);
+    for (size_t head = order.size() - 1; head < order.size(); ++head) {
+      std::vector<uint32_t> next = adjacency[order[head]];
+      std::sort(next.begin(), next.end());
+      for (uint32_t w : next)
+        if (new_id[w] == UINT32_MAX) {
+          new_id[w] = uint32_t(order.size());
+          order.push_back(w);
+        }
+    }
+  }
+  CellMesh out;
+  out.cells.resize(in.cells.size());
+  for (uint32_t v = 0; v < n; ++v)
+    for (int d = 0; d < 3; ++d) out.cells[3 * size_t(new_id[v]) + d] = in.cells[3 * size_t(v) + d];
+  for (uint32_t id : in.triangles) out.triangles.push_back(new_id[id]);
+  for (const auto& e : in.edges) out.edges.emplace_back(new_id[e.first], new_id[e.second]);
+  for (auto& e : out.edges)
+    if (e.first > e.second) std::swap(e.first, e.second);
+  std::sort(out.edges.begin(), out.edges.end());
+  return out;
+}
+
+CellMesh quantized(const wfc::Mesh& mesh, int bits = 14) {
+  wfc::EncodeOptions options;
+  options.quantization_bits = bits;
+  wfc::Grid grid;
+  EXPECT_TRUE(wfc::chooseGrid(mesh, options, grid).ok());
+  CellMesh out;
+  EXPECT_TRUE(wfc::quantizePositions(mesh.positions, grid, out.cells).ok());
+  out.triangles = mesh.triangles;
+  out.edges = edgeGraph(mesh.triangles);
+  return out;
+}
+
+// A bumpy height field over an n x n grid, cells offset by `origin`.
+CellMesh heightField(uint32_t n, int32_t origin, int32_t step) {
+  CellMesh out;
+  std::mt19937 rng(7);
+  for (uint32_t y = 0; y < n; ++y)
+    for (uint32_t x = 0; x < n; ++x) {
+      out.cells.push_back(origin + int32_t(x) * step);
+      out.cells.push_back(origin + int32_t(y) * step);
+      out.cells.push_back(origin + int32_t(rng() % 64) + int32_t(x * y % 17));
+    }
+  for (uint32_t y = 0; y + 1 < n; ++y)
+    for (uint32_t x = 0; x + 1 < n; ++x) {
+      const uint32_t a = y * n + x, b = a + 1, c = a + n, d = c + 1;
+      out.triangles.insert(out.triangles.end(), {a, b, d, a, d, c});
+    }
+  out.edges = edgeGraph(out.triangles);
+  return out;
+}
+
+std::vector<uint8_t> write(const CellMesh& m, const VertexStreamOptions& options) {
+  const wfc_test::ReferenceFaces faces = wfc_test::referenceFaces(m.triangles, m.edges);
+  std::vector<uint8_t> bytes;
+  wfc::writePredictedCells(m.cells, faces.candidates, faces.instances, m.edges, options, bytes);
+  return bytes;
+}
+
+// The prediction order by default: what the smallest levels write.
+std::vector<uint8_t> encode(const CellMesh& m, Stream stream = Stream::kPredictionOrder) {
+  return write(m, optionsOf(stream));
+}
+
+// Decodes from an exact-size heap copy, so that ASan sees any overread.
+wfc::Status decode(const std::vector<uint8_t>& bytes, size_t size, const CellMesh& m, int64_t min_cell,
+                   int64_t max_cell, std::vector<int32_t>& cells) {
+  std::unique_ptr<uint8_t[]> copy(new uint8_t[std::max<size_t>(size, 1)]);
+  std::copy(bytes.begin(), bytes.begin() + size, copy.get());
+  const wfc_test::ReferenceFaces faces = wfc_test::referenceFaces(m.triangles, m.edges);
+  return wfc::readPredictedCells(copy.get(), size, m.vertexCount(), faces.candidates, faces.instances, m.edges, min_cell,
+                                 max_cell, cells);
+}
+
+// In both orders.
+void expectRoundTrip(const CellMesh& m, int64_t min_cell = kInt32Min, int64_t max_cell = kInt32Max) {
+  for (Stream stream : kAllStreams) {
+    const std::vector<uint8_t> bytes = encode(m, stream);
+    std::vector<int32_t> cells;
+    const wfc::Status status = decode(bytes, bytes.size(), m, min_cell, max_cell, cells);
+    ASSERT_TRUE(status.ok()) << nameOf(stream) << ": " << status.message;
+    EXPECT_EQ(cells, m.cells) << nameOf(stream);
+  }
+}
+
+TEST(VertexStream, roundtripRestoresGridCells) {
+  expectRoundTrip(breadthFirst(heightField(40, 0, 100)), 0, 1 << 14);
+}
+
+TEST(VertexStream, roundtripRestoresSphereCellsInBreadthFirstOrder) {
+  expectRoundTrip(breadthFirst(quantized(wfc_test::icosphere(3))), 0, (1 << 14) - 1);
+}
+
+TEST(VertexStream, roundtripRestoresSphereCellsInInputOrder) {
+  expectRoundTrip(quantized(wfc_test::icosphere(3)), 0, (1 << 14) - 1);
+}
+
+TEST(VertexStream, predictionMakesSmoothMeshesSmallerThanDeltas) {
+  // A plane grid is made of exact parallelograms: almost every residual is 0.
+  CellMesh flat = breadthFirst(heightField(64, 0, 50));
+  for (size_t i = 2; i < flat.cells.size(); i += 3) flat.cells[i] = 1000;
+  const size_t bytes = encode(flat).size();
+  EXPECT_LT(bytes * 8, flat.vertexCount()) << "expected < 1 bit per vertex, got " << bytes << " bytes";
+  // A sphere: well under zigzag-varint deltas of the cells (in vertex
+  // order, x y z interleaved: about 2 bytes per coordinate at 14 bits).
+  const CellMesh sphere = breadthFirst(quantized(wfc_test::icosphere(4)));
+  size_t delta_bytes = 0;
+  for (size_t i = 0; i < sphere.cells.size(); ++i) {
+    const int64_t d = int64_t(sphere.cells[i]) - (i >= 3 ? sphere.cells[i - 3] : 0);
+    for (uint64_t z = uint64_t(d < 0 ? -2 * d - 1 : 2 * d); ; z >>= 7) {
+      ++delta_bytes;
+      if (z < 128) break;
+    }
+  }
+  EXPECT_LT(encode(sphere).size() * 2, delta_bytes);
+}
+
+TEST(VertexStream, roundtripKeepsWireEdgesAndIsolatedVertices) {
+  CellMesh m = breadthFirst(heightField(8, 0, 100));
+  const uint32_t n = m.vertexCount();
+  // Wire vertices hanging off the grid, a wire path of its own, and
+  // isolated vertices (no edge at all).
+  for (int i = 0; i < 6; ++i) {
+    m.cells.insert(m.cells.end(), {900 + 13 * i, 5 * i, 70 - i});
+  }
+  m.edges = edgeGraph(m.triangles, {{0, n}, {n, n + 1}, {n + 2, n + 3}, {5, n + 3}});
+  expectRoundTrip(m, 0, 1 << 14);
+}
+
+TEST(VertexStream, roundtripWithDuplicateFacesAndRepeatedVertices) {
+  CellMesh m = breadthFirst(heightField(10, 0, 100));
+  const std::vector<uint32_t> extra = {m.triangles[0], m.triangles[1], m.triangles[2],   // duplicate
+                                       m.triangles[5], m.triangles[4], m.triangles[3],   // opposite winding
+                                       m.triangles[6], m.triangles[6], m.triangles[7],   // repeated vertex
+                                       9, 9, 9};
+  m.triangles.insert(m.triangles.end(), extra.begin(), extra.end());
+  m.edges = edgeGraph(m.triangles);
+  expectRoundTrip(m, 0, 1 << 14);
+}
+
+TEST(VertexStream, roundtripOfNonManifoldFanStaysLinear) {
+  // 5000 faces on one edge: every apex sees the whole fan; the scan cap keeps
+  // this linear (quadratic would be 2.5e7 steps per coordinate, still quick,
+  // so this pins the round trip through the capped scan, not the time).
+  CellMesh m;
+  m.cells = {0, 0, 0, 1000, 0, 0};
+  for (uint32_t i = 0; i < 5000; ++i) {
+    m.cells.insert(m.cells.end(), {int32_t(i % 1000), int32_t(100 + i % 7), int32_t(i)});
+    m.triangles.insert(m.triangles.end(), {0, 1, i + 2});
+  }
+  m.edges = edgeGraph(m.triangles);
+  expectRoundTrip(m, 0, 1 << 14);
+}
+
+TEST(VertexStream, roundtripNegativeCellsOfAnExplicitGrid) {
+  expectRoundTrip(breadthFirst(heightField(20, -5000, 37)), -6000, 6000);
+}
+
+TEST(VertexStream, roundtripExtremeCellsAtInt32Limits) {
+  // Parallelograms a + b - c reach 3 x 2^31 here; residuals reach 2^32 - 1.
+  CellMesh m = breadthFirst(heightField(12, 0, 1));
+  std::mt19937 rng(3);
+  for (auto& c : m.cells) {
+    const uint32_t pick = rng() % 4;
+    c = pick == 0 ? int32_t(kInt32Min) : pick == 1 ? int32_t(kInt32Max) : pick == 2 ? int32_t(kInt32Min + 1) : int32_t(rng());
+  }
+  expectRoundTrip(m, kInt32Min, kInt32Max);
+}
+
+TEST(VertexStream, roundtripSingleVertex) {
+  CellMesh m;
+  m.cells = {-7, 123456, kInt32Max};
+  expectRoundTrip(m);
+}
+
+TEST(VertexStream, roundtripZeroVertices) {
+  const CellMesh m;
+  const std::vector<uint8_t> bytes = encode(m);
+  std::vector<int32_t> cells = {1, 2, 3};
+  ASSERT_TRUE(decode(bytes, bytes.size(), m, 0, 0, cells).ok());
+  EXPECT_TRUE(cells.empty());
+}
+
+TEST(VertexStream, encodeIsDeterministic) {
+  const CellMesh m = breadthFirst(quantized(wfc_test::icosphere(3)));
+  EXPECT_EQ(encode(m), encode(m));
+}
+
+// A wheel: hub 0 and a rim of `spokes` vertices (integer positions, no libm
+// in a golden). The hub has more edges than the edge lookup scans linearly.
+CellMesh wheel(uint32_t spokes) {
+  CellMesh out;
+  out.cells = {500, 500, 40};
+  for (uint32_t i = 0; i < spokes; ++i) {
+    out.cells.insert(out.cells.end(), {int32_t(100 + i * 37 % 800), int32_t(100 + i * 53 % 800), int32_t(i % 3 * 11)});
+    out.triangles.insert(out.triangles.end(), {0, 1 + i, 1 + (i + 1) % spokes});
+  }
+  out.edges = edgeGraph(out.triangles);
+  return out;
+}
+
+// A height field, an isolated vertex and a wheel: every prediction rule.
+CellMesh goldenMesh() {
+  CellMesh m = breadthFirst(heightField(4, 10, 100));
+  m.cells.insert(m.cells.end(), {1, 2, 3});  // an isolated vertex
+  const CellMesh hub = wheel(20);
+  const uint32_t offset = m.vertexCount();
+  m.cells.insert(m.cells.end(), hub.cells.begin(), hub.cells.end());
+  for (uint32_t id : hub.triangles) m.triangles.push_back(offset + id);
+  m.edges = edgeGraph(m.triangles);
+  return m;
+}
+
+std::string hexOf(const std::vector<uint8_t>& bytes) {
+  std::string hex;
+  for (uint8_t b : bytes) hex += "0123456789abcdef"[b >> 4], hex += "0123456789abcdef"[b & 15];
+  return hex;
+}
+
+// The faces of each edge as apexes, in face order (spec 9.1.1), for faces
+// with three distinct vertices.
+void apexTables(const CellMesh& m, std::vector<uint32_t>& offsets, std::vector<uint32_t>& apex) {
+  auto id = [&](uint32_t a, uint32_t b) {
+    const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+    return uint32_t(std::lower_bound(m.edges.begin(), m.edges.end(), key) - m.edges.begin());
+  };
+  std::vector<std::vector<uint32_t>> lists(m.edges.size());
+  for (size_t f = 0; f + 2 < m.triangles.size(); f += 3) {
+    const uint32_t* t = &m.triangles[f];
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+    for (int i = 0; i < 3; ++i) lists[id(t[i], t[(i + 1) % 3])].push_back(t[(i + 2) % 3]);
+  }
+  offsets.assign(1, 0);
+  apex.clear();
+  for (const auto& l : lists) {
+    apex.insert(apex.end(), l.begin(), l.end());
+    offsets.push_back(uint32_t(apex.size()));
+  }
+}
+
+std::vector<uint32_t> predictionOrderOf(const CellMesh& m) {
+  std::vector<uint32_t> offsets, apex;
+  apexTables(m, offsets, apex);
+  return wfc::predictionOrder(m.vertexCount(), m.edges, offsets, apex);
+}
+
+TEST(PredictionOrder, followsTheReadiestVertexLatestFirst) {
+  // Two triangles (0,1,2), (1,3,2), worked through spec 9.1.2 by hand:
+  // 0 first; 1 and 2 wait at level 0, 2 pushed last; 2 makes face (0,1,2)
+  // ready for 1 (level 1); 1 makes face (1,3,2) ready for 3.
+  CellMesh m;
+  m.cells.assign(12, 0);
+  m.triangles = {0, 1, 2, 1, 3, 2};
+  m.edges = edgeGraph(m.triangles);
+  EXPECT_EQ(predictionOrderOf(m), (std::vector<uint32_t>{0, 2, 1, 3}));
+}
+
+TEST(PredictionOrder, aVertexWithoutFacesIsPredictedFromItsEarliestPlacedNeighbour) {
+  // The two triangles above, order 0 2 1 3, and vertex 4 on wires to 1 and
+  // 2 only (rule 3). It is predicted from the earlier neighbour with the
+  // smallest place: in prediction order 2 (spec 9.1.2), in id order the
+  // smallest id, 1. A cell equal to the neighbour it is predicted from
+  // costs a zero residual, so each order's stream is smaller for its own
+  // choice.
+  CellMesh m;
+  m.triangles = {0, 1, 2, 1, 3, 2};
+  m.edges = edgeGraph(m.triangles, {{1, 4}, {2, 4}});
+  // Far apart, so that a residual between them takes bytes, not bits.
+  const std::vector<int32_t> base = {0, 0, 0, 2000000, 0, 0, 0, 3000000, 0, 2000000, 3000000, 0};
+  CellMesh like1 = m, like2 = m;
+  like1.cells = base, like2.cells = base;
+  like1.cells.insert(like1.cells.end(), {2000000, 0, 0});
+  like2.cells.insert(like2.cells.end(), {0, 3000000, 0});
+  EXPECT_EQ(predictionOrderOf(like2), (std::vector<uint32_t>{0, 2, 1, 3, 4}));
+  // Without snapping, which could name either neighbour's value instead.
+  auto bytes = [](const CellMesh& c, Stream stream) {
+    VertexStreamOptions o = optionsOf(stream);
+    o.try_snapping = false;
+    std::vector<uint8_t> out;
+    return write(c, o).size();
+  };
+  EXPECT_LT(bytes(like2, Stream::kPredictionOrder), bytes(like1, Stream::kPredictionOrder));
+  EXPECT_LT(bytes(like1, Stream::kIdOrder), bytes(like2, Stream::kIdOrder));
+  expectRoundTrip(like1);
+  expectRoundTrip(like2);
+}
+
+TEST(PredictionOrder, visitsEveryVertexOnceAcrossComponentsWiresAndIsolatedVertices) {
+  CellMesh m = breadthFirst(quantized(wfc_test::icosphere(1)));
+  const uint32_t base = m.vertexCount();
+  m.cells.insert(m.cells.end(), {0, 0, 0, 5, 5, 5, 9, 9, 9, 1, 1, 1});  // a wire 0-(base) and two isolated ones
+  m.triangles.insert(m.triangles.end(), {base + 1, base + 2, base + 2});  // a face with a repeated vertex
+  m.edges = edgeGraph(m.triangles, {{0, base}});
+  std::vector<uint32_t> order = predictionOrderOf(m);
+  ASSERT_EQ(order.size(), m.vertexCount());
+  EXPECT_EQ(order[0], 0u);
+  std::sort(order.begin(), order.end());
+  for (uint32_t i = 0; i < order.size(); ++i) ASSERT_EQ(order[i], i);
+}
+
+TEST(PredictionOrder, predictionOrderIsSmallerThanIdOrderOnSmoothMeshes) {
+  // The point of the order (spec 9.1.2): more vertices predicted from two or
+  // more parallelograms.
+  for (const CellMesh& m : {breadthFirst(quantized(wfc_test::icosphere(3))), breadthFirst(heightField(24, 7, 400))})
+    EXPECT_LT(encode(m, Stream::kPredictionOrder).size(), encode(m, Stream::kIdOrder).size());
+}
+
+TEST(PredictionOrder, theFirstDecisionOfAStreamNamesItsOrder) {
+  // Both orders allowed: the writer keeps the smaller stream, which decodes
+  // without being told its order. The two single-order streams differ from
+  // the first decision on, and each decodes.
+  const CellMesh m = breadthFirst(quantized(wfc_test::icosphere(3)));
+  VertexStreamOptions both;
+  std::vector<uint8_t> smallest;
+  smallest = write(m, both);
+  const std::vector<uint8_t> id = encode(m, Stream::kIdOrder), pred = encode(m, Stream::kPredictionOrder);
+  EXPECT_EQ(smallest.size(), std::min(id.size(), pred.size()));
+  EXPECT_NE(id, pred);
+  for (const std::vector<uint8_t>* s : std::vector<const std::vector<uint8_t>*>{&smallest, &id, &pred}) {
+    std::vector<int32_t> cells;
+    ASSERT_TRUE(decode(*s, s->size(), m, kInt32Min, kInt32Max, cells).ok());
+    EXPECT_EQ(cells, m.cells);
+  }
+  // The first decision flipped: read in the other order, the stream gives
+  // other cells or is rejected, never these.
+  std::vector<uint8_t> flipped = pred;
+  flipped[1] ^= 0x80;
+  std::vector<int32_t> cells;
+  if (decode(flipped, flipped.size(), m, kInt32Min, kInt32Max, cells).ok()) {
+    EXPECT_NE(cells, m.cells);
+  }
+}
+
+TEST(VertexStream, encodeMatchesGoldenBytes) {
+  // Pins the stream format (spec 9.1): any change to the order, a rule,
+  // a table, a context or a model must be a deliberate format change.
+  EXPECT_EQ(hexOf(encode(goldenMesh(), Stream::kIdOrder)), "002e5723ecdfa47f2d768a5da4c4b7ff7cd077b4914b111048f430025a62396a4a0a502598286bde9e9ff6f3cf48b1f7a527936a56083097e498cef4a4e2d25976ecf0bfae222055bdb2a6e1015c2f4baed45b1bf3dbc1d400d03742b935aca8e50f440d96d6a2f8885eb82f4066b1d79689e5ecae600ab74543b74ae6ac08f468d7935d6f8ee77fd507a75a15dbb8fa78beb8361d1b9281db8e5b8000");
+  EXPECT_EQ(hexOf(encode(goldenMesh(), Stream::kPredictionOrder)), "00ae5723ecdfa4bf49faffa57d2fdc5f9341b21c059ffbd58e7697e96f5bfd0b0aaff9977c18b850897e3257ff9744a3c58f34b861a93ca80181d5b4e2b0c4df5f399c1d41caa7b84bbbc74a62e190cafdc1c10f4c3c33f66b0bb75489eb0e5eb953fcddaf8e9c55354b643c983a86295b3c2f27abd59b6644ac816136320e580eaf52cf23708ac9e1521d10e0b7bee9c6b57000");
+}
+
+// The snapping decision (spec 9.1.6): the second of a stream, after the
+// order (9.1.2).
+bool snappingOn(const std::vector<uint8_t>& bytes) {
+  wfc::RangeDecoder rc(bytes.data(), bytes.size());
+  wfc::BitModel order, snapping;
+  rc.bit(order);
+  return rc.bit(snapping) == 1;
+}
+
+TEST(VertexStream, axisAlignedMeshSnapsToNeighbourCoordinates) {
+  // A stepped plate like a CAD part: grid lines at irregular spacing, so
+  // parallelograms miss, but every coordinate repeats a neighbour's.
+  CellMesh m = heightField(30, 0, 1);
+  std::mt19937 rng(3);
+  std::vector<int32_t> lines(30);
+  for (int32_t i = 1; i < 30; ++i) lines[i] = lines[i - 1] + 1 + int32_t(rng() % 200);
+  for (uint32_t v = 0; v < m.vertexCount(); ++v) {
+    m.cells[3 * v] = lines[m.cells[3 * v]];
+    m.cells[3 * v + 1] = lines[m.cells[3 * v + 1]];
+    m.cells[3 * v + 2] = (m.cells[3 * v] / 600) * 50;
+  }
+  m = breadthFirst(m);
+  for (Stream stream : kAllStreams) EXPECT_TRUE(snappingOn(encode(m, stream))) << nameOf(stream);
+  expectRoundTrip(m, 0, 1 << 14);
+  // A scanned-like surface (no symmetry, no shared coordinates) gains
+  // nothing from snapping: it stays off.
+  CellMesh sphere = quantized(wfc_test::icosphere(3));
+  for (int32_t& c : sphere.cells) c += int32_t(rng() % 64);
+  for (Stream stream : kAllStreams)
+    EXPECT_FALSE(snappingOn(encode(breadthFirst(sphere), stream))) << nameOf(stream);
+}
+
+// The encoder and decoder build the predictor from the listing's candidates
+// and the decoded instances; the tests above from referenceFaces's triangle
+// list.
+// Both must give the same stream, or the golden bytes above would pin a
+// path nobody runs.
+TEST(VertexStream, listedCandidatesWriteTheSameBytesAsTheTriangleList) {
+  for (const CellMesh& m : {breadthFirst(quantized(wfc_test::icosphere(2))), breadthFirst(heightField(12, 0, 100))})
+    for (Stream stream : kAllStreams) {
+      wfc::FaceModel model;
+      model.edges = m.edges;
+      ASSERT_TRUE(wfc::listCandidates(m.vertexCount(), UINT64_MAX, UINT64_MAX, model).ok());
+      // Every 3-cycle of these meshes is a face: the candidates are the faces.
+      std::vector<uint32_t> instances(model.candidates.size());
+      CellMesh listed = m;
+      listed.triangles.clear();
+      for (uint32_t c = 0; c < instances.size(); ++c) {
+        instances[c] = c;
+        listed.triangles.insert(listed.triangles.end(), model.candidates[c].v, model.candidates[c].v + 3);
+      }
+      ASSERT_EQ(listed.triangles.size(), m.triangles.size());
+      std::vector<uint8_t> by_ids;
+      wfc::writePredictedCells(m.cells, model.candidates, instances, m.edges, optionsOf(stream), by_ids);
+      EXPECT_EQ(by_ids, encode(listed, stream)) << nameOf(stream);
+      std::vector<int32_t> cells;
+      ASSERT_TRUE(wfc::readPredictedCells(by_ids.data(), by_ids.size(), m.vertexCount(), model.candidates, instances,
+                                          m.edges, kInt32Min, kInt32Max, cells)
+                      .ok());
+      EXPECT_EQ(cells, m.cells);
+    }
+}
+
+TEST(VertexStream, decodeRejectsEveryTruncation) {
+  const CellMesh m = breadthFirst(quantized(wfc_test::icosphere(2)));
+  const std::vector<uint8_t> bytes = encode(m);
+  for (size_t size = 0; size < bytes.size(); ++size) {
+    std::vector<int32_t> cells;
+    const wfc::Status status = decode(bytes, size, m, 0, (1 << 14) - 1, cells);
+    ASSERT_EQ(status.code, Error::kCorruptStream) << "prefix of " << size << " bytes";
+    EXPECT_EQ(status.message.rfind("vertex stream: ", 0), 0u) << status.message;
+    EXPECT_TRUE(cells.empty());
+  }
+}
+
+TEST(VertexStream, decodeRejectsTrailingByte) {
+  const CellMesh m = breadthFirst(quantized(wfc_test::icosphere(2)));
+  for (uint8_t extra : {0x00, 0x5a, 0xff}) {
+    std::vector<uint8_t> bytes = encode(m);
+    bytes.push_back(extra);
+    std::vector<int32_t> cells;
+    const wfc::Status status = decode(bytes, bytes.size(), m, 0, (1 << 14) - 1, cells);
+    EXPECT_EQ(status.code, Error::kCorruptStream) << int(extra);
+    EXPECT_TRUE(cells.empty());
+  }
+}
+
+TEST(VertexStream, decodeRejectsCellOutsideRange) {
+  const CellMesh m = breadthFirst(heightField(6, 0, 100));
+  const int32_t low = *std::min_element(m.cells.begin(), m.cells.end());
+  const int32_t high = *std::max_element(m.cells.begin(), m.cells.end());
+  const std::vector<uint8_t> bytes = encode(m);
+  std::vector<int32_t> cells;
+  ASSERT_TRUE(decode(bytes, bytes.size(), m, low, high, cells).ok());
+  const wfc::Status above = decode(bytes, bytes.size(), m, low, high - 1, cells);
+  EXPECT_EQ(above.code, Error::kCorruptStream);
+  EXPECT_NE(above.message.find("outside the grid"), std::string::npos) << above.message;
+  EXPECT_TRUE(cells.empty());
+  EXPECT_EQ(decode(bytes, bytes.size(), m, low + 1, high, cells).code, Error::kCorruptStream);
+}
+
+TEST(VertexStream, decodeOfArbitraryBytesFailsOrStaysInRange) {
+  const CellMesh m = breadthFirst(quantized(wfc_test::icosphere(1)));
+  std::mt19937 rng(11);
+  int accepted = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::vector<uint8_t> bytes(1 + rng() % 64);
+    for (auto& b : bytes) b = uint8_t(rng());
+    if (trial % 2 == 0) bytes[0] = 0;  // get past the first-byte check
+    std::vector<int32_t> cells;
+    const wfc::Status status = decode(bytes, bytes.size(), m, 0, 1023, cells);
+    if (!status.ok()) {
+      EXPECT_EQ(status.code, Error::kCorruptStream);
+      EXPECT_TRUE(cells.empty());
+      continue;
+    }
+    ++accepted;
+    ASSERT_EQ(cells.size(), m.cells.size());
+    for (int32_t c : cells) ASSERT_TRUE(c >= 0 && c <= 1023);
+  }
+  (void)accepted;
+}
+
+}  // namespace
