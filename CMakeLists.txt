@@ -8,10 +8,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-# What gets built. The codec library (wfc::wfc) needs only zstd; the
-# mesh-file library (wfc::io) and the CLI need nothing more; the tests need
+# What gets built. The codec library (wfc::wfc), the mesh-file library
+# (wfc::io) and the CLI need the C++ standard library only; the tests need
 # GoogleTest and OpenMesh (an independent reader to compare ours with); the
-# benchmark needs Draco, OpenMesh (subdivision) and optionally meshoptimizer.
+# benchmark needs Draco, zstd and OpenMesh (its peers and subdivision) and
+# optionally meshoptimizer.
 # -DWFC_CODEC_ONLY=ON builds the codec library alone.
 option(WFC_CODEC_ONLY "Build only the codec library" OFF)
 if(WFC_CODEC_ONLY)
@@ -43,8 +44,6 @@ if(WFC_FUZZ)
     add_link_options(-fsanitize=address,undefined)
   endif()
 endif()
-
-find_package(zstd CONFIG REQUIRED)
 
 add_subdirectory(codec)
 

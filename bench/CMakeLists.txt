@@ -1,6 +1,8 @@
 # wfc_bench: wfc against Draco, meshoptimizer and a zstd baseline, in one
 # process, on the same meshes, at the same quantization (see README.md).
 find_package(draco CONFIG REQUIRED)
+# zstd: the meshoptimizer and naive peers compress with it.
+find_package(zstd CONFIG REQUIRED)
 # OpenMesh: Loop subdivision of the large meshes (subdivision.cpp).
 find_package(OpenMesh CONFIG REQUIRED)
 # meshoptimizer is optional so that a machine without libmeshoptimizer-dev
@@ -61,3 +63,10 @@ set_source_files_properties(subdivision.cpp PROPERTIES COMPILE_OPTIONS -Wno-mayb
 target_include_directories(wfc_reconstruction_speed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(wfc_reconstruction_speed PRIVATE -Wall -Wextra)
 target_link_libraries(wfc_reconstruction_speed PRIVATE wfc_internal wfc_io OpenMeshCore OpenMeshTools)
+
+# Per-stage decode time against Draco's (wfc_decode_profile --help); it reads
+# the decoder's internal stage clock, so it links wfc_internal.
+add_executable(wfc_decode_profile decode_profile.cpp peers/draco_peer.cpp cell_grid.cpp mesh_comparison.cpp)
+target_include_directories(wfc_decode_profile PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(wfc_decode_profile PRIVATE -Wall -Wextra)
+target_link_libraries(wfc_decode_profile PRIVATE wfc_internal wfc_io draco::draco)

@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
       auto t0 = Clock::now();
       model.graph = wfc::buildEdgeGraph(n, model.edges);
       auto t1 = Clock::now();
-      wfc::listThreeCycles(model.graph, UINT64_MAX, model.candidates, UINT64_MAX, &model.edge_share);
+      wfc::listThreeCycles(model.graph, model.edges, UINT64_MAX, model.candidates, UINT64_MAX, &model.edge_share);
       auto t2 = Clock::now();
       std::vector<uint32_t> need = wfc::edgeFaceNeeds(model.graph.edge_count, {});
       std::vector<uint32_t> all(model.candidates.size(), 1);

@@ -1,8 +1,7 @@
 # The codec library wfc::wfc (src/, by stage: common -> prepare ->
 # reconstruction -> streams -> container, with encoder.cpp and decoder.cpp
 # on top), the mesh-file library wfc::io (io/) and the wfc CLI (cli/).
-# Only container/container.cpp talks to zstd; nothing here talks to
-# OpenMesh or Draco.
+# Nothing here depends on anything but the C++ standard library.
 include(GNUInstallDirs)
 
 set(wfc_codec_sources
@@ -49,21 +48,16 @@ set_target_properties(wfc_objects PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBI
 if(BUILD_SHARED_LIBS)
   target_compile_definitions(wfc_objects PRIVATE WFC_BUILDING_SHARED)
 endif()
-# zstd's headers for container.cpp; the libraries link it below.
-target_include_directories(wfc_objects PRIVATE $<TARGET_PROPERTY:zstd::libzstd_shared,INTERFACE_INCLUDE_DIRECTORIES>)
 
 add_library(wfc $<TARGET_OBJECTS:wfc_objects>)
 add_library(wfc::wfc ALIAS wfc)
 target_include_directories(wfc PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# zstd stays private: the public headers name none of its types.
-target_link_libraries(wfc PRIVATE zstd::libzstd_shared)
 set_target_properties(wfc PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR} EXPORT_NAME wfc)
 
 if(WFC_BUILD_TESTS OR WFC_BUILD_BENCH)
   add_library(wfc_internal STATIC $<TARGET_OBJECTS:wfc_objects>)
   target_include_directories(wfc_internal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_link_libraries(wfc_internal PUBLIC zstd::libzstd_shared)
 endif()
 
 include(CMakePackageConfigHelpers)
@@ -119,7 +113,6 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/wfcConfigVersion.cm
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/wfcConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/wfcConfigVersion.cmake
         DESTINATION ${wfc_cmake_dir})
-# A static libwfc needs zstd at link time (Libs.private); a shared one does not.
 configure_file(wfc.pc.in ${CMAKE_CURRENT_BINARY_DIR}/wfc.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/wfc.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 if(WFC_BUILD_IO)

@@ -158,7 +158,7 @@ for f in "$golden"/must-fail/*.wfc; do
   rc=$?
   [ "$rc" -eq 0 ] || [ "$rc" -eq "${code_of[$name]}" ] || fail "wfc info -i $f: exit $rc, want 0 or ${code_of[$name]}"
 done
-[ "$n_must_fail" -ge 90 ] || fail "only $n_must_fail must-fail streams in $golden/must-fail"
+[ "$n_must_fail" -ge 80 ] || fail "only $n_must_fail must-fail streams in $golden/must-fail"
 expect io_error missing.wfc out.ply -- decode -i missing.wfc -o out.ply
 expect bad_magic good.off out.ply -- decode -i good.off -o out.ply
 expect unsupported_file_format out.xyz out.xyz -- decode -i good.wfc -o out.xyz

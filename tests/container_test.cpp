@@ -1,9 +1,11 @@
-// The container (format-spec 3, container/container.h): six raw streams and
-// the header's fields survive writeContainer -> readContainer; every field
-// the header check covers is rejected with its own error; raw sizes are
-// bounded by the header's counts before anything is decompressed.
+// The container (format-spec 3, container/container.h): six streams and the
+// header's fields survive writeContainer -> readContainer; every field the
+// header check covers is rejected with its own error; the caller's limits
+// and memory budget are checked before anything is decoded; the checksum is
+// CRC-32 as zlib computes it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "common/crc32.h"
@@ -38,36 +40,41 @@ RawStreams someStreams() {
 
 std::vector<uint8_t> written(const Header& h = tetrahedronHeader(), const RawStreams& raw = someStreams()) {
   std::vector<uint8_t> out;
-  EXPECT_TRUE(wfc::writeContainer(h, raw, 3, out).ok());
+  EXPECT_TRUE(wfc::writeContainer(h, raw, out).ok());
   return out;
 }
 
-// Rewrites a header byte and the header checksum, so that the field check
-// itself is what fires.
+// Rewrites a byte of the fixed header fields and the checksum, so that the
+// field check itself is what fires.
 std::vector<uint8_t> withByte(std::vector<uint8_t> s, size_t at, uint8_t value) {
   s[at] = value;
-  const uint32_t crc = wfc::crc32(s.data(), wfc::kHeaderBytes - 4);
-  for (int i = 0; i < 4; ++i) s[wfc::kHeaderBytes - 4 + i] = uint8_t(crc >> (8 * i));
+  const uint32_t crc = wfc::crc32(s.data(), s.size() - 4);
+  for (int i = 0; i < 4; ++i) s[s.size() - 4 + i] = uint8_t(crc >> (8 * i));
   return s;
 }
 
 Error readError(const std::vector<uint8_t>& s, const wfc::DecodeLimits& limits = {}) {
   Header h;
-  RawStreams raw;
-  return wfc::readContainer(s.data(), s.size(), limits, h, raw).code;
+  wfc::Streams streams;
+  return wfc::readContainer(s.data(), s.size(), limits, h, streams).code;
 }
 
 TEST(Container, roundtripKeepsTheHeaderAndEveryStream) {
   const std::vector<uint8_t> s = written();
   Header h;
-  RawStreams raw;
-  ASSERT_TRUE(wfc::readContainer(s.data(), s.size(), wfc::DecodeLimits{}, h, raw).ok());
+  wfc::Streams streams;
+  ASSERT_TRUE(wfc::readContainer(s.data(), s.size(), wfc::DecodeLimits{}, h, streams).ok());
   EXPECT_EQ(h.version, wfc::kFormatVersion);
   EXPECT_EQ(h.vertex_count, 4u);
   EXPECT_EQ(h.edge_count, 6u);
   EXPECT_EQ(h.grid_step, 0.5);
   const RawStreams expected = someStreams();
-  for (int k = 0; k < wfc::kStreamCount; ++k) EXPECT_EQ(raw[k], expected[k]) << "stream " << k;
+  for (int k = 0; k < wfc::kStreamCount; ++k) {
+    ASSERT_EQ(streams[k].size, expected[k].size()) << "stream " << k;
+    if (streams[k].size) {
+      EXPECT_TRUE(std::equal(expected[k].begin(), expected[k].end(), streams[k].data)) << "stream " << k;
+    }
+  }
 }
 
 TEST(Container, anEmptyStreamTakesNoByte) {
@@ -107,14 +114,38 @@ TEST(Container, headerFieldChecksHaveTheirOwnErrors) {
   EXPECT_EQ(readError(withByte(s, 6, 31)), Error::kCorruptStream);          // quantization_bits
   EXPECT_EQ(readError(withByte(s, 7, 2)), Error::kUnsupportedVersion);      // unknown reconstruction
   std::vector<uint8_t> damaged = s;
-  damaged[8] ^= 1;  // vertex_count, checksum not rewritten
+  damaged[8] ^= 1;  // vertex_count 4 -> 5, checksum not rewritten
   EXPECT_EQ(readError(damaged), Error::kChecksumMismatch);
   std::vector<uint8_t> longer = s;
   longer.push_back(0);
   EXPECT_EQ(readError(longer), Error::kTrailingBytes);
   damaged = s;
-  damaged.back() ^= 0x40;  // inside the last stored frame
+  damaged[damaged.size() - 6] ^= 0x40;  // inside the last stream
   EXPECT_EQ(readError(damaged), Error::kChecksumMismatch);
+  damaged = s;
+  damaged.back() ^= 0x40;  // the checksum itself
+  EXPECT_EQ(readError(damaged), Error::kChecksumMismatch);
+}
+
+TEST(Container, theChecksumIsZlibsCrc32) {
+  const char* check = "123456789";  // the CRC-32 check value
+  EXPECT_EQ(wfc::crc32(reinterpret_cast<const uint8_t*>(check), 9), 0xCBF43926u);
+  // The eight-bytes-at-a-time loop against the classic byte-at-a-time one,
+  // on every length and alignment of a random buffer.
+  std::vector<uint8_t> bytes(300);
+  uint32_t x = 12345;
+  for (uint8_t& b : bytes) b = uint8_t(x = x * 1103515245u + 12345u);
+  auto bytewise = [](const uint8_t* p, size_t n) {
+    uint32_t c = 0xFFFFFFFFu;
+    for (size_t i = 0; i < n; ++i) {
+      c ^= p[i];
+      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+    }
+    return c ^ 0xFFFFFFFFu;
+  };
+  for (size_t start = 0; start < 9; ++start)
+    for (size_t n = 0; start + n <= bytes.size(); n += 7)
+      ASSERT_EQ(wfc::crc32(bytes.data() + start, n), bytewise(bytes.data() + start, n)) << start << " " << n;
 }
 
 TEST(Container, streamsTheFlagsRuleOutAreRejected) {
@@ -128,15 +159,6 @@ TEST(Container, streamsTheFlagsRuleOutAreRejected) {
   EXPECT_EQ(readError(written(paper, raw)), Error::kCorruptStream);
 }
 
-TEST(Container, rawSizesBeyondWhatTheCountsAllowAreRejected) {
-  RawStreams raw = someStreams();
-  raw[wfc::kWindingStream].assign(1000, 0);  // a tetrahedron's winding stream holds at most 20 + 10 (E + T)
-  EXPECT_EQ(readError(written(tetrahedronHeader(), raw)), Error::kCorruptStream);
-  raw = someStreams();
-  raw[wfc::kVertexStream].assign(8 + 195 * 4 + 1, 0);  // 8 + 195 V
-  EXPECT_EQ(readError(written(tetrahedronHeader(), raw)), Error::kCorruptStream);
-}
-
 TEST(Container, countsAboveTheCallersLimitsAreRejected) {
   wfc::DecodeLimits limits;
   limits.max_vertices = 3;
@@ -145,8 +167,19 @@ TEST(Container, countsAboveTheCallersLimitsAreRejected) {
   limits.max_edges = 5;
   EXPECT_EQ(readError(written(), limits), Error::kLimitExceeded);
   limits = {};
-  limits.max_stream_bytes = 47;  // the streams hold 48 raw bytes
+  limits.max_memory_bytes = 1u << 20;  // the bound of any stream is at least 1 MiB (format-spec 13)
   EXPECT_EQ(readError(written(), limits), Error::kLimitExceeded);
+}
+
+TEST(Container, theDefaultMemoryBudgetRefusesStreamsThatAskForMoreThan2GiB) {
+  Header big = tetrahedronHeader();
+  big.vertex_count = 1u << 24;  // within max_vertices, but 16M vertices, 25M edges and 33M triangles
+  big.edge_count = 3u << 23;    // need more than 2 GiB of working memory
+  big.triangle_count = 1u << 25;
+  EXPECT_EQ(readError(written(big)), Error::kLimitExceeded);
+  wfc::DecodeLimits more;
+  more.max_memory_bytes = uint64_t(64) << 30;  // a caller that allows it gets past the check
+  EXPECT_EQ(readError(written(big), more), Error::kOk);
 }
 
 }  // namespace

@@ -8,11 +8,11 @@
 
 #include "reconstruction/corrections.h"
 #include "streams/correction_stream.h"
-#include "support/varints.h"
+#include "common/ascending_list.h"
+#include "common/rans_coder.h"
 
 namespace {
 
-using wfc_test::varints;
 using wfc::Corrections;
 using wfc::Error;
 
@@ -23,6 +23,19 @@ constexpr uint64_t kTriangles = 20;
 
 wfc::Status read(const std::vector<uint8_t>& bytes, Corrections& out) {
   return wfc::readCorrections(bytes.data(), bytes.size(), kAccepted, kVertices, kTriangles, out);
+}
+
+// A stream the writer writes for these lists, whatever the rules say: the
+// reader is the one that checks.
+std::vector<uint8_t> written(std::vector<uint32_t> removed, std::vector<uint32_t> added,
+                             std::vector<wfc::CornerTriple> explicit_faces) {
+  Corrections c;
+  c.removed = std::move(removed);
+  c.added = std::move(added);
+  c.explicit_faces = std::move(explicit_faces);
+  std::vector<uint8_t> bytes;
+  wfc::writeCorrections(c, bytes);
+  return bytes;
 }
 
 TEST(CorrectionStream, roundtripKeepsRemovedAddedAndExplicitFaces) {
@@ -47,12 +60,20 @@ TEST(CorrectionStream, noCorrectionIsAnEmptyStream) {
   EXPECT_TRUE(read(bytes, back).ok());
   EXPECT_EQ(back.count(), 0u);
   // Three zero counts are not how "nothing" is said.
-  EXPECT_EQ(read(varints({0, 0, 0}), back).code, Error::kCorruptStream);
+  wfc::RansEncoder e;
+  wfc::AscendingListModels removed, added;
+  wfc::GammaModel explicit_count;
+  wfc::encodeAscending(e, removed, {}, true);
+  wfc::encodeAscending(e, added, {}, false);
+  wfc::encodeGamma(e, explicit_count, 0);
+  std::vector<uint8_t> zeros;
+  e.finish(zeros);
+  EXPECT_EQ(read(zeros, back).code, Error::kCorruptStream);
 }
 
 TEST(CorrectionStream, decodeRejectsRemovingACandidateThatWasNotAccepted) {
   Corrections back;
-  const wfc::Status st = read(varints({1, 0, 0, 1}), back);  // remove candidate 1
+  const wfc::Status st = read(written({1}, {}, {}), back);  // remove candidate 1
   EXPECT_EQ(st.code, Error::kCorruptStream);
   EXPECT_NE(st.message.find("is not a reconstructed face"), std::string::npos) << st.message;
   EXPECT_EQ(back.count(), 0u);
@@ -60,25 +81,25 @@ TEST(CorrectionStream, decodeRejectsRemovingACandidateThatWasNotAccepted) {
 
 TEST(CorrectionStream, decodeRejectsACandidateBothRemovedAndAdded) {
   Corrections back;
-  EXPECT_EQ(read(varints({1, 1, 0, 2, 2}), back).code, Error::kCorruptStream);
+  EXPECT_EQ(read(written({2}, {2}, {}), back).code, Error::kCorruptStream);
 }
 
 TEST(CorrectionStream, decodeRejectsIndicesBeyondTheCandidates) {
   Corrections back;
-  EXPECT_EQ(read(varints({0, 1, 0, 6}), back).code, Error::kCorruptStream);     // added 6 of 6
-  EXPECT_EQ(read(varints({2, 0, 0, 0, 5}), back).code, Error::kCorruptStream);  // removed 0, then 6
+  EXPECT_EQ(read(written({}, {6}, {}), back).code, Error::kCorruptStream);      // added 6 of 6
+  EXPECT_EQ(read(written({0, 6}, {}, {}), back).code, Error::kCorruptStream);   // removed 0, then 6
 }
 
 TEST(CorrectionStream, decodeRejectsExplicitFacesThatBreakTheRules) {
   Corrections back;
   // Three distinct vertices: that face is a candidate, not an explicit face.
-  EXPECT_EQ(read(varints({0, 0, 1, 1, 2, 3}), back).code, Error::kCorruptStream);
-  // Not in its smallest rotation: (2, 1, 1) is (1, 1, 2) rotated.
-  EXPECT_EQ(read(varints({0, 0, 1, 2, 1, 1}), back).code, Error::kCorruptStream);
+  EXPECT_EQ(read(written({}, {}, {{1, 2, 3}}), back).code, Error::kCorruptStream);
+  // Not in its smallest rotation: (1, 2, 1) is (1, 1, 2) rotated.
+  EXPECT_EQ(read(written({}, {}, {{1, 2, 1}}), back).code, Error::kCorruptStream);
   // Not sorted.
-  EXPECT_EQ(read(varints({0, 0, 2, 3, 3, 4, 1, 1, 2}), back).code, Error::kCorruptStream);
+  EXPECT_EQ(read(written({}, {}, {{3, 3, 4}, {3, 3, 3}}), back).code, Error::kCorruptStream);
   // A vertex beyond the mesh.
-  EXPECT_EQ(read(varints({0, 0, 1, 1, 1, kVertices}), back).code, Error::kCorruptStream);
+  EXPECT_EQ(read(written({}, {}, {{1, 1, kVertices}}), back).code, Error::kCorruptStream);
 }
 
 TEST(CorrectionStream, decodeRejectsEveryTruncationAndATrailingByte) {
@@ -91,14 +112,18 @@ TEST(CorrectionStream, decodeRejectsEveryTruncationAndATrailingByte) {
   Corrections back;
   for (size_t n = 1; n < bytes.size(); ++n)
     EXPECT_NE(read(std::vector<uint8_t>(bytes.begin(), bytes.begin() + long(n)), back).code, Error::kOk) << n;
-  bytes.push_back(0);
+  bytes.insert(bytes.end(), {0, 0});
   EXPECT_EQ(read(bytes, back).code, Error::kCorruptStream);
 }
 
-TEST(CorrectionStream, countsAreBoundedByTheBytesBeforeAllocating) {
-  // A removed count of 2^40 in five bytes cannot be honoured by the rest.
+TEST(CorrectionStream, countsAreBoundedByWhatTheyCount) {
+  // More removed than candidates, more added or explicit than triangles.
   Corrections back;
-  EXPECT_EQ(read(varints({uint64_t(1) << 40, 0, 0}), back).code, Error::kCorruptStream);
+  std::vector<uint32_t> many(7);
+  for (uint32_t i = 0; i < 7; ++i) many[i] = i % 6;
+  EXPECT_EQ(read(written({0, 1, 2, 3, 4, 5, 6}, {}, {}), back).code, Error::kCorruptStream);
+  std::vector<uint32_t> added(kTriangles + 1, 1);
+  EXPECT_EQ(read(written({}, added, {}), back).code, Error::kCorruptStream);
 }
 
 TEST(Corrections, computeAndApplyGiveTheWantedFaceMultiset) {

@@ -1,4 +1,4 @@
-// The range coder (format-spec 2.4) and the edge stream (10):
+// The edge stream (format-spec 10):
 // round trips over graphs that stress the traversal (stars, cliques,
 // components, isolated vertices, non-manifold books), and the strictness
 // of the decoder on damaged bytes.
@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "common/range_coder.h"
+#include "common/rans_coder.h"
 #include "prepare/traversal_order.h"
 #include "streams/edge_stream.h"
 #include "test_meshes.h"
@@ -24,7 +24,7 @@ EdgeList inTraversalOrder(uint32_t n, EdgeList edges) {
   std::vector<uint32_t> position(n);
   for (uint32_t t = 0; t < n; ++t) position[order[t]] = t;
   for (auto& e : edges) e = {std::min(position[e.first], position[e.second]), std::max(position[e.first], position[e.second])};
-  std::sort(edges.begin(), edges.end());
+  std::sort(edges.begin(), edges.end(), wfc::edgeOrderLess);  // the edge list's order (format-spec 6.1)
   return edges;
 }
 
@@ -50,80 +50,14 @@ void expectRoundTrip(uint32_t n, const EdgeList& raw_edges, std::vector<uint8_t>
   if (bytes_out) *bytes_out = bytes;
 }
 
-TEST(RangeCoder, decodesWhatItEncodedAndConsumesEveryByte) {
-  std::mt19937 rng(7);
-  for (int run = 0; run < 200; ++run) {
-    const int count = int(rng() % 3000);
-    std::vector<uint32_t> kinds(count), values(count);
-    std::vector<uint8_t> bytes;
-    {
-      wfc::RangeEncoder rc(bytes);
-      wfc::BitModel models[4];
-      wfc::GammaModel gamma;
-      for (int i = 0; i < count; ++i) {
-        kinds[i] = rng() % 3;
-        if (kinds[i] == 0) values[i] = (rng() % 100) < 90 ? 0 : 1, rc.bit(models[i % 4], values[i]);
-        if (kinds[i] == 1) values[i] = rng() & 0x7FFFF, rc.directBits(values[i], 19);
-        if (kinds[i] == 2) values[i] = (rng() % 4 == 0) ? rng() % 0xFFFFFFFFu : rng() % 40, wfc::encodeGamma(rc, gamma, values[i]);
-      }
-      rc.finish();
-    }
-    ASSERT_EQ(bytes[0], 0) << "the first byte is the encoder's empty cache";
-    wfc::RangeDecoder rc(bytes.data(), bytes.size());
-    wfc::BitModel models[4];
-    wfc::GammaModel gamma;
-    for (int i = 0; i < count; ++i) {
-      uint32_t v = kinds[i] == 0 ? rc.bit(models[i % 4]) : kinds[i] == 1 ? rc.directBits(19) : wfc::decodeGamma(rc, gamma);
-      ASSERT_EQ(v, values[i]) << "run " << run << " symbol " << i;
-    }
-    EXPECT_TRUE(rc.finishedExactly()) << "run " << run << ": " << rc.unread() << " bytes unread";
-  }
-}
-
-TEST(RangeCoder, gammaCodesItsWholeRange) {
-  const uint32_t values[] = {0, 1, 2, 3, 1000, 0x7FFFFFFFu, 0xFFFFFFFDu, 0xFFFFFFFEu};
-  std::vector<uint8_t> bytes;
-  {
-    wfc::RangeEncoder rc(bytes);
-    wfc::GammaModel gamma;
-    for (uint32_t v : values) wfc::encodeGamma(rc, gamma, v);
-    rc.finish();
-  }
-  wfc::RangeDecoder rc(bytes.data(), bytes.size());
-  wfc::GammaModel gamma;
-  for (uint32_t v : values) EXPECT_EQ(wfc::decodeGamma(rc, gamma), v);
-  EXPECT_TRUE(rc.finishedExactly());
-}
-
-TEST(RangeCoder, decoderNoticesTruncationAndPadding) {
-  std::vector<uint8_t> bytes;
-  {
-    wfc::RangeEncoder rc(bytes);
-    wfc::BitModel m;
-    for (int i = 0; i < 5000; ++i) rc.bit(m, i % 7 == 0);
-    rc.finish();
-  }
-  auto decodesExactly = [](const std::vector<uint8_t>& b) {
-    wfc::RangeDecoder rc(b.data(), b.size());
-    wfc::BitModel m;
-    for (int i = 0; i < 5000; ++i) rc.bit(m);
-    return rc.finishedExactly();
-  };
-  EXPECT_TRUE(decodesExactly(bytes));
-  std::vector<uint8_t> cut(bytes.begin(), bytes.end() - 1), padded = bytes;
-  padded.push_back(0);
-  EXPECT_FALSE(decodesExactly(cut));
-  EXPECT_FALSE(decodesExactly(padded));
-}
-
-TEST(EdgeFrontCodec, roundTripsTheTestMeshes) {
+TEST(EdgeStream, roundTripsTheTestMeshes) {
   for (const auto& named : wfc_test::allTestMeshes()) {
     SCOPED_TRACE(named.name);
     expectRoundTrip(uint32_t(named.mesh.vertexCount()), meshEdges(named.mesh));
   }
 }
 
-TEST(EdgeFrontCodec, roundTripsGraphsThatAreNoSurface) {
+TEST(EdgeStream, roundTripsGraphsThatAreNoSurface) {
   // A star: one focus with every other vertex as child.
   EdgeList star;
   for (uint32_t v = 1; v < 2000; ++v) star.emplace_back(0, v);
@@ -153,7 +87,7 @@ TEST(EdgeFrontCodec, roundTripsGraphsThatAreNoSurface) {
   }
 }
 
-TEST(EdgeFrontCodec, regularSurfaceCostsUnderOneBitPerVertex) {
+TEST(EdgeStream, regularSurfaceCostsUnderOneBitPerVertex) {
   // A closed 64 x 64 torus grid, every vertex of valence 6: the chains and
   // the later counts are all predictable, so the stream is nearly empty.
   const uint32_t k = 64;
@@ -168,7 +102,7 @@ TEST(EdgeFrontCodec, regularSurfaceCostsUnderOneBitPerVertex) {
   EXPECT_LT(8.0 * bytes.size() / (k * k), 1.0) << bytes.size() << " bytes";
 }
 
-TEST(EdgeFrontCodec, writerRefusesAnOrderThatIsNotItsTraversal) {
+TEST(EdgeStream, writerRefusesAnOrderThatIsNotItsTraversal) {
   // 0-2, 1-2: vertex 1 has no earlier neighbour but comes before the focus
   // reaches it (0's children are {2}, so 1 is not where a root may start).
   EdgeList edges = {{0, 2}, {1, 2}};
@@ -237,7 +171,7 @@ TEST_F(DamagedEdgeStream, flippedBitsGiveAnErrorOrAValidGraph) {
   }
 }
 
-TEST(EdgeFrontCodec, noVerticesMeansNoBytes) {
+TEST(EdgeStream, noVerticesMeansNoBytes) {
   std::vector<uint8_t> bytes = {1};
   ASSERT_TRUE(wfc::writeFrontEdges(0, {}, bytes).ok());
   EXPECT_TRUE(bytes.empty());

@@ -18,15 +18,15 @@
 #include <string>
 #include <vector>
 
+#include "container/container.h"
 #include "wfc/wfc.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 const fs::path kGolden = WFC_GOLDEN_DIR;
-// The format version the decoder reads (container/container.h's, which the
-// goldens are written in; stream_robustness_test pins the encoder's).
-constexpr uint32_t kFormatVersion = 4;
+// The format version the decoder reads, which the goldens are written in.
+constexpr uint32_t kFormatVersion = wfc::kFormatVersion;
 
 std::vector<uint8_t> readBytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -136,9 +136,10 @@ TEST(Golden, everyGoldenFileIsAStreamOrItsMesh) {
     }
 }
 
+// decompression_failed is format 4's (zstd frames); no stream gives it now.
 const std::set<std::string> kStreamErrors = {"truncated",         "bad_magic",         "unsupported_version",
                                              "reserved_bits_set", "checksum_mismatch", "corrupt_stream",
-                                             "trailing_bytes",    "limit_exceeded",    "decompression_failed"};
+                                             "trailing_bytes",    "limit_exceeded"};
 
 // Each must-fail file gives exactly the error its name starts with; returns
 // how many files each error name has.
@@ -163,7 +164,7 @@ std::map<std::string, int> expectEveryMustFailStreamGivesItsError(const fs::path
 // error name (format-spec 14) has at least one file.
 TEST(Golden, everyMustFailStreamGivesTheErrorItIsNamedFor) {
   const fs::path dir = kGolden / "must-fail";
-  EXPECT_GE(filesIn(dir, ".wfc").size(), 90u);
+  EXPECT_GE(filesIn(dir, ".wfc").size(), 80u);
   std::map<std::string, int> seen = expectEveryMustFailStreamGivesItsError(dir);
   for (const std::string& name : kStreamErrors) EXPECT_GT(seen[name], 0) << "no must-fail file for " << name;
 }
@@ -197,7 +198,7 @@ TEST(Golden, readInfoRejectsEveryMustFailHeader) {
       EXPECT_EQ(header.code, decoded.code) << stem << ": " << header.message;
     }
   }
-  EXPECT_GE(files, 90u);
+  EXPECT_GE(files, 80u);
 }
 
 }  // namespace

@@ -5,18 +5,18 @@
 #include <vector>
 
 #include "streams/hint_stream.h"
-#include "support/varints.h"
+#include "common/ascending_list.h"
+#include "common/rans_coder.h"
 
 namespace {
 
-using wfc_test::varints;
 using wfc::Error;
 using wfc::Hints;
 
 TEST(HintStream, roundtripKeepsEdgeFaceCountsAndDecisions) {
   Hints hints;
   hints.edge_face_counts = {{3, 1}, {4, 3}, {90, 7}};
-  hints.decisions = {1, 0, 0, 1, 1, 1, 0, 1, 0, 1};  // ten bits: two bytes, six padding bits
+  hints.decisions = {1, 0, 0, 1, 1, 1, 0, 1, 0, 1};
   std::vector<uint8_t> bytes;
   wfc::writeHints(hints, bytes);
   Hints back;
@@ -29,32 +29,43 @@ TEST(HintStream, roundtripKeepsEdgeFaceCountsAndDecisions) {
   EXPECT_EQ(back.decisions, hints.decisions);
 }
 
+// A stream the writer writes for these hints, whatever the rules say.
+std::vector<uint8_t> written(std::vector<wfc::EdgeFaceCount> listed, std::vector<uint8_t> decisions) {
+  Hints h;
+  h.edge_face_counts = std::move(listed);
+  h.decisions = std::move(decisions);
+  std::vector<uint8_t> bytes;
+  wfc::writeHints(h, bytes);
+  return bytes;
+}
+
 TEST(HintStream, noHintIsAnEmptyStream) {
   std::vector<uint8_t> bytes = {1};
   wfc::writeHints(Hints{}, bytes);
   EXPECT_TRUE(bytes.empty());
   Hints back;
-  const std::vector<uint8_t> zeros = varints({0, 0});
+  wfc::RansEncoder e;
+  wfc::AscendingListModels listed;
+  wfc::GammaModel decision_count;
+  wfc::encodeAscending(e, listed, {}, true);
+  wfc::encodeGamma(e, decision_count, 0);
+  std::vector<uint8_t> zeros;
+  e.finish(zeros);
   EXPECT_EQ(wfc::readHints(zeros.data(), zeros.size(), 10, 10, back).code, Error::kCorruptStream);
-}
-
-TEST(HintStream, decodeRejectsSetPaddingBits) {
-  std::vector<uint8_t> bytes = varints({0, 3});
-  bytes.push_back(0x0f);  // bit 3 is padding after three decisions
-  Hints back;
-  EXPECT_EQ(wfc::readHints(bytes.data(), bytes.size(), 10, 10, back).code, Error::kReservedBitsSet);
 }
 
 TEST(HintStream, decodeRejectsMoreDecisionsThanCandidatesAndEdgesOutOfRange) {
   Hints back;
-  std::vector<uint8_t> bytes = varints({0, 9});
-  bytes.insert(bytes.end(), {0xff, 0x01});
-  EXPECT_EQ(wfc::readHints(bytes.data(), bytes.size(), 10, 8, back).code, Error::kCorruptStream);
-  const std::vector<uint8_t> edge = varints({1, 10, 0, 0});  // listed edge 10 of 10
+  const std::vector<uint8_t> nine = written({}, {1, 1, 1, 1, 1, 1, 1, 1, 1});
+  EXPECT_EQ(wfc::readHints(nine.data(), nine.size(), 10, 8, back).code, Error::kCorruptStream);
+  EXPECT_EQ(wfc::readHints(nine.data(), nine.size(), 10, 9, back).code, Error::kOk);
+  const std::vector<uint8_t> edge = written({{10, 1}}, {});  // listed edge 10 of 10
   EXPECT_EQ(wfc::readHints(edge.data(), edge.size(), 10, 8, back).code, Error::kCorruptStream);
-  std::vector<uint8_t> short_bits = varints({0, 9});  // nine decisions need two bytes
-  short_bits.push_back(0xff);
-  EXPECT_EQ(wfc::readHints(short_bits.data(), short_bits.size(), 10, 16, back).code, Error::kCorruptStream);
+  const std::vector<uint8_t> count = written({{3, 0}}, {});  // the code 2^32 - 2: a count past 2^32 - 1
+  EXPECT_EQ(wfc::readHints(count.data(), count.size(), 10, 8, back).code, Error::kCorruptStream);
+  std::vector<uint8_t> trailing = written({{3, 1}}, {0});
+  trailing.insert(trailing.end(), {0, 0});
+  EXPECT_EQ(wfc::readHints(trailing.data(), trailing.size(), 10, 8, back).code, Error::kCorruptStream);
 }
 
 TEST(HintStream, edgeFaceNeedsAreTwoUnlessListed) {

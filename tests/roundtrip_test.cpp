@@ -983,7 +983,7 @@ TEST(DecodeLimitsTest, decodeEnforcesEachLimit) {
     if (which == 0) limits.max_vertices = 161;
     if (which == 1) limits.max_triangles = 319;
     if (which == 2) limits.max_edges = 479;
-    if (which == 3) limits.max_stream_bytes = 1;
+    if (which == 3) limits.max_memory_bytes = 1 << 20;  // below the bound of any stream (format-spec 13)
     status = decodeWith(limits, out);
     EXPECT_EQ(status.code, wfc::Error::kLimitExceeded) << statusText(status);
     EXPECT_TRUE(out.positions.empty());

@@ -258,47 +258,27 @@ TEST(StreamForgery, streamsSwappedBetweenMeshesGiveAnErrorOrAValidMesh) {
     }
 }
 
-// A header that describes a tetrahedron may not make the decoder inflate a
-// gigabyte: raw_size is checked against what the counts let each stream
-// hold before anything is allocated or decompressed. The frame here
-// declares 1 GiB but holds one block only, so a decoder that allocated and
-// decompressed first would report decompression_failed, after the gigabyte.
-TEST(StreamForgery, rawSizeBeyondTheHeaderCountsIsRejectedBeforeDecompressing) {
-  {
-    const std::vector<uint8_t> base = readBytes(kGolden / "must-decode" / "tetrahedron-q14.wfc");
-    RawContainer c = unpackOrFail(base);
-    c.raw[3] = {0x00, 0x01, 0x00};  // a valid winding stream: no twisted edge, one flipped component
-    std::vector<uint8_t> s = pack(c);
-    // Stream 3 (winding) is the last non-empty stream before the empty order
-    // and hint streams: replace its frame.
-    const uint64_t gib = uint64_t(1) << 30;
-    std::vector<uint8_t> frame = {0x28, 0xb5, 0x2f, 0xfd, 0xe0};  // 8-byte content size, single segment
-    for (int i = 0; i < 8; ++i) frame.push_back(uint8_t(gib >> (8 * i)));
-    for (uint32_t k = 0; k < (1u << 13); ++k) {  // 2^13 RLE blocks of 128 bytes: 1 MiB, not 1 GiB
-      const uint32_t header = (k + 1 == (1u << 13) ? 1u : 0u) | (1u << 1) | (128u << 3);
-      frame.insert(frame.end(), {uint8_t(header), uint8_t(header >> 8), uint8_t(header >> 16), 0});
-    }
-    const size_t header_bytes = 120, entry = 44 + 12 * 3;
-    auto u32 = [&](size_t at) {
-      return uint32_t(s[at]) | uint32_t(s[at + 1]) << 8 | uint32_t(s[at + 2]) << 16 | uint32_t(s[at + 3]) << 24;
-    };
-    auto put = [&](size_t at, uint32_t v) {
-      for (int i = 0; i < 4; ++i) s[at + i] = uint8_t(v >> (8 * i));
-    };
-    size_t offset = header_bytes;
-    for (int k = 0; k < 3; ++k) offset += u32(44 + 12 * size_t(k));
-    const uint32_t old_size = u32(entry);
-    s.erase(s.begin() + long(offset), s.begin() + long(offset + old_size));
-    s.insert(s.begin() + long(offset), frame.begin(), frame.end());
-    put(entry, uint32_t(frame.size()));
-    put(entry + 4, uint32_t(gib));
-    put(entry + 8, wfc::crc32(frame.data(), frame.size()));
-    put(header_bytes - 4, wfc::crc32(s.data(), header_bytes - 4));
-    wfc::Mesh mesh;
-    wfc::Status st = wfc::decode(s.data(), s.size(), wfc::DecodeLimits{}, mesh);
-    EXPECT_EQ(st.code, Error::kCorruptStream) << st.message;
-    EXPECT_NE(st.message.find("winding stream: raw size"), std::string::npos) << st.message;
-  }
+// A header may not make the decoder reserve what the caller's budget does
+// not allow: counts within the count limits whose working memory exceeds
+// DecodeLimits::max_memory_bytes are refused before any stream is read,
+// whatever the streams hold.
+TEST(StreamForgery, countsBeyondTheMemoryBudgetAreRefusedBeforeDecoding) {
+  const std::vector<uint8_t> base = readBytes(kGolden / "must-decode" / "tetrahedron-q14.wfc");
+  RawContainer c = unpackOrFail(base);
+  auto put = [&](size_t at, uint32_t v) {
+    for (int i = 0; i < 4; ++i) c.fixed[at + i] = uint8_t(v >> (8 * i));
+  };
+  put(8, 1u << 26);   // vertices
+  put(16, 1u << 27);  // edges
+  const std::vector<uint8_t> s = pack(c);
+  wfc::Mesh mesh;
+  wfc::Status st = wfc::decode(s.data(), s.size(), wfc::DecodeLimits{}, mesh);
+  EXPECT_EQ(st.code, Error::kLimitExceeded) << st.message;
+  EXPECT_NE(st.message.find("max_memory_bytes"), std::string::npos) << st.message;
+  wfc::DecodeLimits generous;
+  generous.max_memory_bytes = uint64_t(1) << 40;  // past the budget, the streams are what fail
+  st = wfc::decode(s.data(), s.size(), generous, mesh);
+  EXPECT_EQ(st.code, Error::kCorruptStream) << st.message;
 }
 
 }  // namespace

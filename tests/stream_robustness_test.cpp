@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/crc32.h"
+#include "container/container.h"
 #include "wfc/default_mesh.h"
 #include "wfc/wfc.h"
 
@@ -17,10 +18,8 @@ namespace {
 
 using wfc::Error;
 
-// The header of format version 4: 44 fixed bytes, six 12-byte stream
-// entries, a checksum.
-constexpr size_t kHeaderBytes = 120;
-constexpr uint8_t kEncoderVersion = 4;
+// The format version the encoder writes (container/container.h).
+constexpr uint8_t kEncoderVersion = wfc::kFormatVersion;
 
 std::vector<uint8_t> encodeOrDie(const wfc::Mesh& mesh, const wfc::EncodeOptions& options = {}) {
   std::vector<uint8_t> stream;
@@ -52,12 +51,13 @@ void expectValidMesh(const wfc::Mesh& m) {
   for (uint32_t v : m.triangles) ASSERT_LT(v, m.vertexCount());
 }
 
-// Rewrites header byte `offset` and fixes the header checksum, so the check
-// under test is the one that fires, not the checksum.
+// Rewrites header byte `offset` and fixes the checksum (the last four
+// bytes, over everything before them), so the check under test is the one
+// that fires, not the checksum.
 std::vector<uint8_t> withHeaderByte(std::vector<uint8_t> s, size_t offset, uint8_t value) {
   s[offset] = value;
-  uint32_t crc = wfc::crc32(s.data(), kHeaderBytes - 4);
-  for (int i = 0; i < 4; ++i) s[kHeaderBytes - 4 + i] = uint8_t(crc >> (8 * i));
+  uint32_t crc = wfc::crc32(s.data(), s.size() - 4);
+  for (int i = 0; i < 4; ++i) s[s.size() - 4 + i] = uint8_t(crc >> (8 * i));
   return s;
 }
 
@@ -110,19 +110,21 @@ TEST(StreamRobustness, decodeRejectsBadMagic) {
 
 TEST(StreamRobustness, encoderWritesTheFormatVersion) {
   std::vector<uint8_t> s = encodeOrDie(awkwardMesh());
-  ASSERT_GT(s.size(), kHeaderBytes);
+  ASSERT_GT(s.size(), 8u);
   EXPECT_EQ(s[4], kEncoderVersion);
   wfc::StreamInfo info;
   ASSERT_TRUE(wfc::readInfo(s.data(), s.size(), info).ok());
   EXPECT_EQ(info.format_version, kEncoderVersion);
-  EXPECT_EQ(info.header_bytes, kHeaderBytes);
+  uint64_t streams = 0;
+  for (uint64_t b : info.stored_bytes) streams += b;
+  EXPECT_EQ(info.header_bytes + streams, s.size());  // header (with the checksum) and streams, nothing else
 }
 
 TEST(StreamRobustness, decodeRejectsUnknownVersion) {
   const std::vector<uint8_t> base = encodeOrDie(awkwardMesh());
   // Every other version, older ones included: one format version until a
   // release (format-spec 1.3).
-  for (int version : {0, 1, 2, 3, 5, 6, 255}) {
+  for (int version : {0, 1, 2, 3, 4, 6, 255}) {
     std::vector<uint8_t> s = withHeaderByte(base, 4, uint8_t(version));
     wfc::Mesh out;
     EXPECT_EQ(decodeCopy(s.data(), s.size(), out), Error::kUnsupportedVersion) << "version " << version;
@@ -140,14 +142,14 @@ TEST(StreamRobustness, decodeRejectsReservedFlagBits) {
 
 TEST(StreamRobustness, decodeRejectsHeaderChecksumMismatch) {
   std::vector<uint8_t> s = encodeOrDie(awkwardMesh());
-  s[8] ^= 1;  // vertex_count, without fixing the checksum
+  s[8] ^= 2;  // vertex_count 7 -> 5, without fixing the checksum
   wfc::Mesh out;
   EXPECT_EQ(decodeCopy(s.data(), s.size(), out), Error::kChecksumMismatch);
 }
 
 TEST(StreamRobustness, decodeRejectsStreamChecksumMismatch) {
   std::vector<uint8_t> s = encodeOrDie(awkwardMesh());
-  s.back() ^= 0x80;  // inside the last stream
+  s[s.size() - 6] ^= 0x80;  // inside the last stream
   wfc::Mesh out;
   EXPECT_EQ(decodeCopy(s.data(), s.size(), out), Error::kChecksumMismatch);
 }
@@ -164,23 +166,29 @@ TEST(StreamRobustness, decodeRejectsCountsAboveCallerLimits) {
 }
 
 TEST(StreamRobustness, decodeRejectsACountTheStreamCannotHold) {
-  // vertex_count raised with a valid header checksum: the vertex stream is
-  // too short for it, which must be found before allocating.
+  // vertex_count raised with a valid checksum: the edge stream does not
+  // create that many vertices.
   std::vector<uint8_t> base = encodeOrDie(awkwardMesh());
-  std::vector<uint8_t> s = withHeaderByte(base, 11, 0x7f);  // vertex_count ~ 2^31
-  wfc::DecodeLimits limits;
-  limits.max_vertices = uint64_t(1) << 32;
+  ASSERT_EQ(base[8], 7);  // vertex_count, a one-byte varint
+  std::vector<uint8_t> s = withHeaderByte(base, 8, 0x7f);  // 127 vertices
   wfc::Mesh out;
-  EXPECT_EQ(wfc::decode(s.data(), s.size(), limits, out).code, Error::kCorruptStream);
+  EXPECT_EQ(wfc::decode(s.data(), s.size(), wfc::DecodeLimits{}, out).code, Error::kCorruptStream);
 }
 
-TEST(StreamRobustness, readInfoReadsOnlyTheHeader) {
+TEST(StreamRobustness, readInfoChecksTheWholeStreamButDecodesNothing) {
   std::vector<uint8_t> s = encodeOrDie(awkwardMesh());
-  s.back() ^= 0x80;  // a damaged stream body does not concern readInfo
   wfc::StreamInfo info;
   ASSERT_TRUE(wfc::readInfo(s.data(), s.size(), info).ok());
   EXPECT_EQ(info.vertex_count, 7u);
   EXPECT_EQ(info.triangle_count, 5u);
+  // One checksum covers header and streams (format-spec 3.1): a damaged
+  // stream is a damaged header's business too.
+  s[s.size() - 6] ^= 0x80;
+  EXPECT_EQ(wfc::readInfo(s.data(), s.size(), info).code, Error::kChecksumMismatch);
+  // A stream whose body no decoder accepts still has a header to show.
+  std::vector<uint8_t> nonsense = withHeaderByte(encodeOrDie(awkwardMesh()), 8, 0x7f);
+  EXPECT_TRUE(wfc::readInfo(nonsense.data(), nonsense.size(), info).ok());
+  EXPECT_EQ(info.vertex_count, 127u);
 }
 
 TEST(StreamRobustness, errorNamesAreStable) {

@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "common/range_coder.h"
+#include "common/rans_coder.h"
 #include "prepare/quantization.h"
 #include "reconstruction/face_model.h"
 #include "streams/vertex_prediction_order.h"
@@ -49,7 +49,8 @@ struct CellMesh {
 };
 
 // The edge graph of the faces (faces with a repeated vertex add their one
-// real edge) plus extra wire edges: sorted, unique, a < b.
+// real edge) plus extra wire edges: unique, a < b, in the edge list's order
+// (by b, then a: format-spec 6.1).
 Edges edgeGraph(const std::vector<uint32_t>& triangles, const Edges& wires = {}) {
   Edges edges = wires;
   for (size_t f = 0; f < triangles.size(); f += 3)
@@ -59,7 +60,7 @@ Edges edgeGraph(const std::vector<uint32_t>& triangles, const Edges& wires = {})
     }
   for (auto& e : edges)
     if (e.first > e.second) std::swap(e.first, e.second);
-  std::sort(edges.begin(), edges.end());
+  std::sort(edges.begin(), edges.end(), wfc::edgeOrderLess);
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   return edges;
 }
@@ -96,7 +97,7 @@ CellMesh breadthFirst(const CellMesh& in) {
   for (const auto& e : in.edges) out.edges.emplace_back(new_id[e.first], new_id[e.second]);
   for (auto& e : out.edges)
     if (e.first > e.second) std::swap(e.first, e.second);
-  std::sort(out.edges.begin(), out.edges.end());
+  std::sort(out.edges.begin(), out.edges.end(), wfc::edgeOrderLess);
   return out;
 }
 
@@ -138,9 +139,13 @@ std::vector<uint8_t> write(const CellMesh& m, const VertexStreamOptions& options
   return bytes;
 }
 
-// The prediction order by default: what the smallest levels write.
-std::vector<uint8_t> encode(const CellMesh& m, Stream stream = Stream::kPredictionOrder) {
-  return write(m, optionsOf(stream));
+// The prediction order by default: what the smallest levels write. The
+// cell range must be the decoder's: it sizes the residuals' classes.
+std::vector<uint8_t> encode(const CellMesh& m, Stream stream = Stream::kPredictionOrder, int64_t min_cell = kInt32Min,
+                            int64_t max_cell = kInt32Max) {
+  VertexStreamOptions options = optionsOf(stream);
+  options.min_cell = min_cell, options.max_cell = max_cell;
+  return write(m, options);
 }
 
 // Decodes from an exact-size heap copy, so that ASan sees any overread.
@@ -156,7 +161,7 @@ wfc::Status decode(const std::vector<uint8_t>& bytes, size_t size, const CellMes
 // In both orders.
 void expectRoundTrip(const CellMesh& m, int64_t min_cell = kInt32Min, int64_t max_cell = kInt32Max) {
   for (Stream stream : kAllStreams) {
-    const std::vector<uint8_t> bytes = encode(m, stream);
+    const std::vector<uint8_t> bytes = encode(m, stream, min_cell, max_cell);
     std::vector<int32_t> cells;
     const wfc::Status status = decode(bytes, bytes.size(), m, min_cell, max_cell, cells);
     ASSERT_TRUE(status.ok()) << nameOf(stream) << ": " << status.message;
@@ -256,7 +261,7 @@ TEST(VertexStream, roundtripSingleVertex) {
 
 TEST(VertexStream, roundtripZeroVertices) {
   const CellMesh m;
-  const std::vector<uint8_t> bytes = encode(m);
+  const std::vector<uint8_t> bytes = encode(m, Stream::kPredictionOrder, 0, 0);
   std::vector<int32_t> cells = {1, 2, 3};
   ASSERT_TRUE(decode(bytes, bytes.size(), m, 0, 0, cells).ok());
   EXPECT_TRUE(cells.empty());
@@ -405,7 +410,7 @@ TEST(PredictionOrder, theFirstDecisionOfAStreamNamesItsOrder) {
   // The first decision flipped: read in the other order, the stream gives
   // other cells or is rejected, never these.
   std::vector<uint8_t> flipped = pred;
-  flipped[1] ^= 0x80;
+  flipped[1] ^= 0x08;  // bit 11 of the initial state: the first raw bit (spec 2.4)
   std::vector<int32_t> cells;
   if (decode(flipped, flipped.size(), m, kInt32Min, kInt32Max, cells).ok()) {
     EXPECT_NE(cells, m.cells);
@@ -415,17 +420,16 @@ TEST(PredictionOrder, theFirstDecisionOfAStreamNamesItsOrder) {
 TEST(VertexStream, encodeMatchesGoldenBytes) {
   // Pins the stream format (spec 9.1): any change to the order, a rule,
   // a table, a context or a model must be a deliberate format change.
-  EXPECT_EQ(hexOf(encode(goldenMesh(), Stream::kIdOrder)), "002e5723ecdfa47f2d768a5da4c4b7ff7cd077b4914b111048f430025a62396a4a0a502598286bde9e9ff6f3cf48b1f7a527936a56083097e498cef4a4e2d25976ecf0bfae222055bdb2a6e1015c2f4baed45b1bf3dbc1d400d03742b935aca8e50f440d96d6a2f8885eb82f4066b1d79689e5ecae600ab74543b74ae6ac08f468d7935d6f8ee77fd507a75a15dbb8fa78beb8361d1b9281db8e5b8000");
-  EXPECT_EQ(hexOf(encode(goldenMesh(), Stream::kPredictionOrder)), "00ae5723ecdfa4bf49faffa57d2fdc5f9341b21c059ffbd58e7697e96f5bfd0b0aaff9977c18b850897e3257ff9744a3c58f34b861a93ca80181d5b4e2b0c4df5f399c1d41caa7b84bbbc74a62e190cafdc1c10f4c3c33f66b0bb75489eb0e5eb953fcddaf8e9c55354b643c983a86295b3c2f27abd59b6644ac816136320e580eaf52cf23708ac9e1521d10e0b7bee9c6b57000");
+  EXPECT_EQ(hexOf(encode(goldenMesh(), Stream::kIdOrder)), "80a14700dea1e9221852dd535a5d844269922f1b0fd1ac1057122913d1a2bd9cf55036acb595eb3f6b2c3d9b48cc5334596960ee43ee340923c84f0cc4f8c4be74ad612bcd3b8a99661a1e2a2e58985c3acce35ef2d80484a5e8467a3a17886009bbae9b5bdc52674a3cfcdff48c741342a7d636ea15c4927618905a0ecdbd3c6f81d08f4389ed57e7c54040");
+  EXPECT_EQ(hexOf(encode(goldenMesh(), Stream::kPredictionOrder)), "a8690300c469e4a2158b5512a45e948a0b7dec21ef7a3030f8805e4591fe6d01e453efd655b05f6dd509319045362e32fe352bcf7ecd7f7a178295623b23ffcc636a752dd18af779dc2feca997988176977e78b4f8ab74696f87fd37873786d02909555684afa1fda816f72a17b7194ef3673056339bc94aed217a8e03ebadd806cc80ca");
 }
 
 // The snapping decision (spec 9.1.6): the second of a stream, after the
 // order (9.1.2).
 bool snappingOn(const std::vector<uint8_t>& bytes) {
-  wfc::RangeDecoder rc(bytes.data(), bytes.size());
-  wfc::BitModel order, snapping;
-  rc.bit(order);
-  return rc.bit(snapping) == 1;
+  wfc::RansDecoder rc(bytes.data(), bytes.size());
+  rc.bits(1);  // the order
+  return rc.bits(1) == 1;
 }
 
 TEST(VertexStream, axisAlignedMeshSnapsToNeighbourCoordinates) {
@@ -484,7 +488,7 @@ TEST(VertexStream, listedCandidatesWriteTheSameBytesAsTheTriangleList) {
 
 TEST(VertexStream, decodeRejectsEveryTruncation) {
   const CellMesh m = breadthFirst(quantized(wfc_test::icosphere(2)));
-  const std::vector<uint8_t> bytes = encode(m);
+  const std::vector<uint8_t> bytes = encode(m, Stream::kPredictionOrder, 0, (1 << 14) - 1);
   for (size_t size = 0; size < bytes.size(); ++size) {
     std::vector<int32_t> cells;
     const wfc::Status status = decode(bytes, size, m, 0, (1 << 14) - 1, cells);
@@ -494,14 +498,14 @@ TEST(VertexStream, decodeRejectsEveryTruncation) {
   }
 }
 
-TEST(VertexStream, decodeRejectsTrailingByte) {
+TEST(VertexStream, decodeRejectsTrailingBytes) {
   const CellMesh m = breadthFirst(quantized(wfc_test::icosphere(2)));
-  for (uint8_t extra : {0x00, 0x5a, 0xff}) {
-    std::vector<uint8_t> bytes = encode(m);
-    bytes.push_back(extra);
+  for (std::vector<uint8_t> extra : std::vector<std::vector<uint8_t>>{{0x00}, {0x5a}, {0xff, 0xff}, {0, 0}}) {
+    std::vector<uint8_t> bytes = encode(m, Stream::kPredictionOrder, 0, (1 << 14) - 1);
+    bytes.insert(bytes.end(), extra.begin(), extra.end());
     std::vector<int32_t> cells;
     const wfc::Status status = decode(bytes, bytes.size(), m, 0, (1 << 14) - 1, cells);
-    EXPECT_EQ(status.code, Error::kCorruptStream) << int(extra);
+    EXPECT_EQ(status.code, Error::kCorruptStream) << extra.size();
     EXPECT_TRUE(cells.empty());
   }
 }
@@ -510,7 +514,7 @@ TEST(VertexStream, decodeRejectsCellOutsideRange) {
   const CellMesh m = breadthFirst(heightField(6, 0, 100));
   const int32_t low = *std::min_element(m.cells.begin(), m.cells.end());
   const int32_t high = *std::max_element(m.cells.begin(), m.cells.end());
-  const std::vector<uint8_t> bytes = encode(m);
+  const std::vector<uint8_t> bytes = encode(m, Stream::kPredictionOrder, low, high);
   std::vector<int32_t> cells;
   ASSERT_TRUE(decode(bytes, bytes.size(), m, low, high, cells).ok());
   const wfc::Status above = decode(bytes, bytes.size(), m, low, high - 1, cells);
@@ -527,7 +531,7 @@ TEST(VertexStream, decodeOfArbitraryBytesFailsOrStaysInRange) {
   for (int trial = 0; trial < 2000; ++trial) {
     std::vector<uint8_t> bytes(1 + rng() % 64);
     for (auto& b : bytes) b = uint8_t(rng());
-    if (trial % 2 == 0) bytes[0] = 0;  // get past the first-byte check
+    if (trial % 2 == 0) bytes.resize(bytes.size() & ~size_t(1));  // an even size gets past the first check
     std::vector<int32_t> cells;
     const wfc::Status status = decode(bytes, bytes.size(), m, 0, 1023, cells);
     if (!status.ok()) {

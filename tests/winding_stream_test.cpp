@@ -8,11 +8,11 @@
 #include "reconstruction/candidate_listing.h"
 #include "reconstruction/orientation.h"
 #include "streams/winding_stream.h"
-#include "support/varints.h"
+#include "common/ascending_list.h"
+#include "common/rans_coder.h"
 
 namespace {
 
-using wfc_test::varints;
 using wfc::Candidate;
 using wfc::Error;
 using wfc::WindingHints;
@@ -29,23 +29,39 @@ TEST(WindingStream, roundtripKeepsTwistedEdgesAndFlippedComponents) {
   EXPECT_EQ(back.flipped_components, hints.flipped_components);
 }
 
+// A stream the writer writes for these lists, whatever the rules say.
+std::vector<uint8_t> written(std::vector<uint32_t> twisted, std::vector<uint32_t> flipped) {
+  WindingHints w;
+  w.twisted_edges = std::move(twisted);
+  w.flipped_components = std::move(flipped);
+  std::vector<uint8_t> bytes;
+  wfc::writeWinding(w, bytes);
+  return bytes;
+}
+
 TEST(WindingStream, nothingToSayIsAnEmptyStream) {
   std::vector<uint8_t> bytes = {9};
   wfc::writeWinding(WindingHints{}, bytes);
   EXPECT_TRUE(bytes.empty());
   WindingHints back;
   EXPECT_EQ(wfc::readWinding(nullptr, 0, 10, 10, back).code, Error::kOk);
-  const std::vector<uint8_t> zeros = varints({0, 0});
+  wfc::RansEncoder e;
+  wfc::AscendingListModels twisted, flipped;
+  wfc::encodeAscending(e, twisted, {}, true);
+  wfc::encodeAscending(e, flipped, {}, true);
+  std::vector<uint8_t> zeros;
+  e.finish(zeros);
   EXPECT_EQ(wfc::readWinding(zeros.data(), zeros.size(), 10, 10, back).code, Error::kCorruptStream);
 }
 
 TEST(WindingStream, decodeRejectsEntriesOutOfRange) {
   WindingHints back;
-  const std::vector<uint8_t> edge = varints({1, 10, 0});  // twisted edge 10 of 10
+  const std::vector<uint8_t> edge = written({10}, {});  // twisted edge 10 of 10
   EXPECT_EQ(wfc::readWinding(edge.data(), edge.size(), 10, 10, back).code, Error::kCorruptStream);
-  const std::vector<uint8_t> component = varints({0, 2, 3, 0});  // components 3, 4 of 4
+  const std::vector<uint8_t> component = written({}, {3, 4});  // components 3, 4 of 4
   EXPECT_EQ(wfc::readWinding(component.data(), component.size(), 10, 4, back).code, Error::kCorruptStream);
-  const std::vector<uint8_t> trailing = varints({1, 2, 0, 0});
+  std::vector<uint8_t> trailing = written({2}, {});
+  trailing.insert(trailing.end(), {0, 0});
   EXPECT_EQ(wfc::readWinding(trailing.data(), trailing.size(), 10, 4, back).code, Error::kCorruptStream);
 }
 

@@ -3,9 +3,11 @@
 // -> hint stream and reconstruction (12, 6.3/6.4) -> corrections (7)
 // -> winding (8) -> canonical faces (5.2) -> vertex stream (9)
 // -> (order stream, 11) -> mesh.
+#include <chrono>
 #include <cmath>
 
 #include "container/container.h"
+#include "decode_profile.h"
 #include "prepare/quantization.h"
 #include "reconstruction/corrections.h"
 #include "reconstruction/decisions.h"
@@ -22,22 +24,42 @@
 namespace wfc {
 namespace {
 
+// Marks the end of each stage when profiling; free otherwise.
+class StageClock {
+ public:
+  explicit StageClock(DecodeProfile* profile) : profile_(profile) {
+    if (profile_) last_ = std::chrono::steady_clock::now();
+  }
+  void stageDone(int stage) {
+    if (!profile_) return;
+    const auto now = std::chrono::steady_clock::now();
+    profile_->seconds[stage] = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+
+ private:
+  DecodeProfile* profile_;
+  std::chrono::steady_clock::time_point last_;
+};
+
 // The faces: edges, candidates, reconstruction, corrections, winding
 // (format-spec 6 to 8), into mesh.triangles in canonical order (5.2).
 // instances: the face instances (7.2), which the vertex stream predicts over.
-Status decodeFaces(const Header& h, const RawStreams& raw, const DecodeLimits& limits, FaceModel& model,
-                   std::vector<uint32_t>& instances, Mesh& mesh) {
-  const std::vector<uint8_t>& es = raw[kEdgeStream];
-  Status st = readFrontEdges(es.data(), es.size(), h.vertex_count, h.edge_count, model.edges);
+Status decodeFaces(const Header& h, const Streams& streams, const DecodeLimits& limits, FaceModel& model,
+                   std::vector<uint32_t>& instances, Mesh& mesh, StageClock& clock) {
+  const StreamView es = streams[kEdgeStream];
+  Status st = readFrontEdges(es.data, es.size, h.vertex_count, h.edge_count, model.edges);
   if (!st.ok()) return st;
+  clock.stageDone(1);
   const uint64_t max_candidates = limits.max_candidates ? limits.max_candidates : defaultCandidateLimit(h.edge_count);
   const uint64_t max_work = limits.max_work ? limits.max_work : defaultWorkLimit(h.edge_count);
   st = listCandidates(h.vertex_count, max_candidates, max_work, model);
   if (!st.ok()) return st;
+  clock.stageDone(2);
 
   Hints hints;
-  const std::vector<uint8_t>& hs = raw[kHintStream];
-  st = readHints(hs.data(), hs.size(), h.edge_count, model.candidates.size(), hints);
+  const StreamView hs = streams[kHintStream];
+  st = readHints(hs.data, hs.size, h.edge_count, model.candidates.size(), hints);
   if (!st.ok()) return st;
   ReplayedDecisions decisions(hints.decisions);
   st = reconstructModel(Reconstruction(h.reconstruction), edgeFaceNeeds(h.edge_count, hints.edge_face_counts), decisions,
@@ -46,10 +68,11 @@ Status decodeFaces(const Header& h, const RawStreams& raw, const DecodeLimits& l
   if (decisions.ranShort())
     return Status::failure(Error::kCorruptStream, "hint stream: the reconstruction asks for more decisions");
   if (!decisions.usedAll()) return Status::failure(Error::kCorruptStream, "hint stream: decisions left unused");
+  clock.stageDone(3);
 
   Corrections corrections;
-  const std::vector<uint8_t>& cs = raw[kCorrectionStream];
-  st = readCorrections(cs.data(), cs.size(), model.accepted, h.vertex_count, h.triangle_count, corrections);
+  const StreamView cs = streams[kCorrectionStream];
+  st = readCorrections(cs.data, cs.size, model.accepted, h.vertex_count, h.triangle_count, corrections);
   if (!st.ok()) return st;
   if (corrections.count() != h.correction_count)
     return Status::failure(Error::kCorruptStream, "correction stream: " + std::to_string(corrections.count()) +
@@ -60,29 +83,32 @@ Status decodeFaces(const Header& h, const RawStreams& raw, const DecodeLimits& l
     return Status::failure(Error::kCorruptStream,
                            "decoded " + std::to_string(instances.size() + corrections.explicit_faces.size()) +
                                " triangles, header says " + std::to_string(h.triangle_count));
+  clock.stageDone(4);
 
-  const std::vector<uint8_t>& ws = raw[kWindingStream];
+  const StreamView ws = streams[kWindingStream];
   WindingHints winding;
-  st = readWinding(ws.data(), ws.size(), h.edge_count, instances.size(), winding);
+  st = readWinding(ws.data, ws.size, h.edge_count, instances.size(), winding);
   if (!st.ok()) return st;
   std::vector<uint8_t> orientation;
   st = applyWinding(model.candidates, instances, h.edge_count, winding, orientation);
   if (!st.ok()) return st;
+  clock.stageDone(5);
   canonicalFaces(model.candidates, instances, orientation, corrections, mesh.triangles);
+  clock.stageDone(6);
   return Status::success();
 }
 
 // Positions (format-spec 9, 4.3): read last, because quantized cells are
 // predicted over the decoded faces.
-Status decodePositions(const Header& h, const RawStreams& raw, const FaceModel& model,
+Status decodePositions(const Header& h, const Streams& streams, const FaceModel& model,
                        const std::vector<uint32_t>& instances, std::vector<float>& positions) {
-  const std::vector<uint8_t>& s = raw[kVertexStream];
-  if (h.flags & kFlagFloatPositions) return readFloatVertices(s.data(), s.size(), h.vertex_count, positions);
+  const StreamView s = streams[kVertexStream];
+  if (h.flags & kFlagFloatPositions) return readFloatVertices(s.data, s.size, h.vertex_count, positions);
   // The default grid holds cells 0 .. 2^bits - 1; an explicit one any int32.
   int64_t min_cell = 0, max_cell = (int64_t(1) << h.quantization_bits) - 1;
   if (h.flags & kFlagExplicitGrid) min_cell = INT32_MIN, max_cell = INT32_MAX;
   std::vector<int32_t> cells;
-  Status st = readPredictedCells(s.data(), s.size(), h.vertex_count, model.candidates, instances, model.edges, min_cell,
+  Status st = readPredictedCells(s.data, s.size, h.vertex_count, model.candidates, instances, model.edges, min_cell,
                                  max_cell, cells);
   if (!st.ok()) return st;
   positions.resize(cells.size());
@@ -96,11 +122,12 @@ Status decodePositions(const Header& h, const RawStreams& raw, const FaceModel& 
 }
 
 // KEEP_ORDER: move the canonical mesh into the input's order (format-spec 11).
-Status restoreOrder(const Header& h, const RawStreams& raw, Mesh& mesh) {
+Status restoreOrder(const Header& h, const Streams& streams, const EdgeList& edges, Mesh& mesh) {
   std::vector<uint32_t> vertex_of_canonical;
   std::vector<uint64_t> face_codes;
-  const std::vector<uint8_t>& os = raw[kOrderStream];
-  Status st = readOrder(os.data(), os.size(), h.vertex_count, h.triangle_count, vertex_of_canonical, face_codes);
+  const StreamView os = streams[kOrderStream];
+  CanonicalMesh canonical{h.vertex_count, mesh.positions.data(), mesh.triangles.data(), h.triangle_count, &edges};
+  Status st = readOrder(os.data, os.size, canonical, vertex_of_canonical, face_codes);
   if (!st.ok()) return st;
   Mesh out;
   out.positions.resize(mesh.positions.size());
@@ -127,18 +154,27 @@ Status readInfo(const uint8_t* data, size_t size, StreamInfo& info) {
   return Status::success();
 }
 
-Status decode(const uint8_t* data, size_t size, const DecodeLimits& limits, Mesh& out) {
+Status decodeProfiled(const uint8_t* data, size_t size, const DecodeLimits& limits, Mesh& out,
+                      DecodeProfile* profile) {
   out = Mesh{};
+  StageClock clock(profile);
   Header h;
-  RawStreams raw;
+  Streams streams;
   FaceModel model;
   std::vector<uint32_t> instances;
-  Status st = readContainer(data, size, limits, h, raw);
-  if (st.ok()) st = decodeFaces(h, raw, limits, model, instances, out);
-  if (st.ok()) st = decodePositions(h, raw, model, instances, out.positions);
-  if (st.ok() && (h.flags & kFlagKeepOrder)) st = restoreOrder(h, raw, out);
+  Status st = readContainer(data, size, limits, h, streams);
+  clock.stageDone(0);
+  if (st.ok()) st = decodeFaces(h, streams, limits, model, instances, out, clock);
+  if (st.ok()) st = decodePositions(h, streams, model, instances, out.positions);
+  clock.stageDone(7);
+  if (st.ok() && (h.flags & kFlagKeepOrder)) st = restoreOrder(h, streams, model.edges, out);
+  clock.stageDone(8);
   if (!st.ok()) out = Mesh{};
   return st;
+}
+
+Status decode(const uint8_t* data, size_t size, const DecodeLimits& limits, Mesh& out) {
+  return decodeProfiled(data, size, limits, out, nullptr);
 }
 
 }  // namespace wfc

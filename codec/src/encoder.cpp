@@ -23,12 +23,6 @@
 namespace wfc {
 namespace {
 
-// --level 0..10 (Draco's -cl scale) to a zstd level.
-int zstdLevelOf(int level) {
-  static const int kZstdLevels[11] = {1, 1, 2, 3, 4, 6, 7, 9, 12, 16, 19};
-  return kZstdLevels[level];
-}
-
 // From this --level on the vertex stream is also tried with snapping (9.1.6).
 constexpr int kSnappingLevel = 5;
 // From this --level on the vertex stream predicts in the prediction order
@@ -98,11 +92,11 @@ void edgesOffTwo(const FaceModel& model, const std::vector<uint32_t>& want, std:
 // Runs the decoder's reconstruction, answering its questions from the input,
 // under each hint set worth trying (none; the non-manifold edges' face counts;
 // every edge's count that is not 2), and keeps the one whose corrections and
-// hints compress smallest: side information only where it pays for itself.
+// hints take the fewest bytes: side information only where it pays for
+// itself.
 Status chooseHints(const EncodeOptions& options, const std::vector<uint32_t>& want,
                    const std::vector<CornerTriple>& explicit_faces, Prepared& p) {
   std::vector<std::vector<EdgeFaceCount>> hint_sets(1);
-  const int zstd_level = zstdLevelOf(options.level);
   uint64_t best_cost = UINT64_MAX;
   for (size_t variant = 0; variant < hint_sets.size(); ++variant) {
     RecordingDecisions decisions(want);
@@ -120,9 +114,9 @@ Status chooseHints(const EncodeOptions& options, const std::vector<uint32_t>& wa
     Corrections corrections = computeCorrections(accepted, want, explicit_faces);
     std::vector<uint8_t> raw;
     writeCorrections(corrections, raw);
-    uint64_t cost = compressedSize(raw, zstd_level);
+    uint64_t cost = raw.size();
     writeHints(hints, raw);
-    cost += compressedSize(raw, zstd_level);
+    cost += raw.size();
     if (cost < best_cost) {
       best_cost = cost;
       p.model.accepted = std::move(accepted);
@@ -202,28 +196,19 @@ Status prepare(const Mesh& mesh, const EncodeOptions& options, Prepared& p) {
 
   // Match each proper face to its candidate; count faces per candidate and
   // per orientation (0 when the corners are an even permutation of v0<v1<v2).
-  // Candidates come in listing order; a face finds its candidate through
-  // its first edge {v0, v1} (edges bucketed by v0), then v2 among the
-  // candidates on that edge (sorted by v2): no sort of all candidates.
-  const auto& edges = p.model.edges;
-  std::vector<uint32_t> edges_from(size_t(n) + 1, 0);
-  for (const auto& e : edges) ++edges_from[e.first + 1];
-  for (uint32_t v = 0; v < n; ++v) edges_from[v + 1] += edges_from[v];
-  auto edgeId = [&](uint32_t a, uint32_t b) {
-    auto first = edges.begin() + edges_from[a], last = edges.begin() + edges_from[a + 1];
-    return uint32_t(std::lower_bound(first, last, std::make_pair(a, b)) - edges.begin());
+  // The listing order (6.2) groups the candidates by their edge {v1, v2},
+  // groups ascending by that edge's id and each ascending by v0: a face
+  // finds its candidate by that edge, then v0 in its group. No sort.
+  const EdgeList& edges = p.model.edges;
+  const std::vector<uint32_t>& lower = p.model.graph.lower_begin;
+  auto edgeId = [&](uint32_t a, uint32_t b) {  // a < b: among b's lower edges, ascending by a
+    auto first = edges.begin() + lower[b], last = edges.begin() + lower[b + 1];
+    return uint32_t(std::lower_bound(first, last, a, [](const Edge& e, uint32_t x) { return e.first < x; }) -
+                    edges.begin());
   };
-  std::vector<uint32_t> on_first_edge(edges.size() + 1, 0), by_first_edge(cands.size());
-  for (const Candidate& c : cands) ++on_first_edge[c.e[0] + 1];
-  for (size_t e = 0; e < edges.size(); ++e) on_first_edge[e + 1] += on_first_edge[e];
-  {
-    std::vector<uint32_t> fill(on_first_edge.begin(), on_first_edge.end() - 1);
-    for (uint32_t c = 0; c < uint32_t(cands.size()); ++c) by_first_edge[fill[cands[c].e[0]]++] = c;
-  }
-  auto byThird = [&](uint32_t a, uint32_t b) { return cands[a].v[2] < cands[b].v[2]; };
-  for (size_t e = 0; e < edges.size(); ++e)
-    if (on_first_edge[e + 1] - on_first_edge[e] > 1)
-      std::sort(by_first_edge.begin() + on_first_edge[e], by_first_edge.begin() + on_first_edge[e + 1], byThird);
+  std::vector<uint32_t> group_begin(edges.size() + 1, 0);
+  for (const Candidate& c : cands) ++group_begin[c.e[1] + 1];
+  for (size_t e = 0; e < edges.size(); ++e) group_begin[e + 1] += group_begin[e];
   std::vector<uint32_t> want(cands.size(), 0), want_flipped(cands.size(), 0);
   p.candidate_of_face.assign(f, UINT32_MAX);
   std::vector<uint8_t> face_orientation(f, 0);
@@ -232,10 +217,10 @@ Status prepare(const Mesh& mesh, const EncodeOptions& options, Prepared& p) {
     if (hasRepeatedVertex(t)) continue;
     CornerTriple s = t;
     std::sort(s.begin(), s.end());
-    const uint32_t e = edgeId(s[0], s[1]);
-    auto it = std::lower_bound(by_first_edge.begin() + on_first_edge[e], by_first_edge.begin() + on_first_edge[e + 1],
-                               s[2], [&](uint32_t c, uint32_t third) { return cands[c].v[2] < third; });
-    uint32_t c = *it;  // every proper face is a 3-cycle of its own edges
+    const uint32_t e = edgeId(s[1], s[2]);
+    auto it = std::lower_bound(cands.begin() + group_begin[e], cands.begin() + group_begin[e + 1], s[0],
+                               [](const Candidate& c, uint32_t first) { return c.v[0] < first; });
+    const uint32_t c = uint32_t(it - cands.begin());  // every proper face is a 3-cycle of its own edges
     p.candidate_of_face[k] = c;
     int inversions = (t[0] > t[1]) + (t[0] > t[2]) + (t[1] > t[2]);
     face_orientation[k] = uint8_t(inversions & 1);
@@ -367,6 +352,7 @@ Status encode(const Mesh& mesh, const EncodeOptions& options, std::vector<uint8_
     // Predicted over the faces the decoder will have rebuilt (format-spec 9.1).
     VertexStreamOptions vertex_options;
     vertex_options.try_snapping = options.level >= kSnappingLevel;
+    if (!p.grid.explicit_grid) vertex_options.min_cell = 0, vertex_options.max_cell = (int64_t(1) << p.grid.bits) - 1;
     vertex_options.prediction_order = options.level >= kPredictionOrderLevel;
     vertex_options.id_order = options.level < kPredictionOrderLevel || options.level >= kBothOrdersLevel;
     writePredictedCells(p.cells, p.model.candidates, p.instances, p.model.edges, vertex_options, raw[kVertexStream]);
@@ -375,10 +361,22 @@ Status encode(const Mesh& mesh, const EncodeOptions& options, std::vector<uint8_
   if (!st.ok()) return st;
   writeCorrections(p.corrections, raw[kCorrectionStream]);
   writeWinding(p.winding, raw[kWindingStream]);
-  if (options.keep_order) writeOrder(p.vertex_of_canonical, faceCodes(p), raw[kOrderStream]);
+  if (options.keep_order) {
+    // What the decoder has when it reads the order stream: the canonical
+    // faces and the decoded positions.
+    std::vector<uint32_t> triangles;
+    canonicalFaces(p.model.candidates, p.instances, p.orientation, p.corrections, triangles);
+    std::vector<float> positions = p.float_positions;
+    if (!options.lossless_positions) {
+      positions.resize(p.cells.size());
+      for (size_t i = 0; i < p.cells.size(); ++i) positions[i] = dequantize(h.grid_origin[i % 3], h.grid_step, p.cells[i]);
+    }
+    const CanonicalMesh canonical{h.vertex_count, positions.data(), triangles.data(), h.triangle_count, &p.model.edges};
+    writeOrder(canonical, p.vertex_of_canonical, faceCodes(p), raw[kOrderStream]);
+  }
   writeHints(p.hints, raw[kHintStream]);
 
-  st = writeContainer(h, raw, zstdLevelOf(options.level), out);
+  st = writeContainer(h, raw, out);
   if (!st.ok()) {
     out.clear();
     return st;

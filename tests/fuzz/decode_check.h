@@ -23,7 +23,7 @@ inline wfc::DecodeLimits fuzzLimits() {
   limits.max_vertices = 1 << 20;
   limits.max_triangles = 1 << 21;
   limits.max_edges = 1 << 21;
-  limits.max_stream_bytes = 64 << 20;
+  limits.max_memory_bytes = uint64_t(512) << 20;
   return limits;
 }
 

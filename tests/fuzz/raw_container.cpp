@@ -1,13 +1,13 @@
 #include "raw_container.h"
 
-#include <zstd.h>
-
 #include <cstring>
 
 #include "common/crc32.h"
 
 namespace wfc_test {
 namespace {
+
+constexpr uint8_t kFlagFloatPositions = 1 << 1;  // format-spec 3.2
 
 uint32_t readU32(const uint8_t* p) {
   return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
@@ -17,54 +17,69 @@ void putU32(std::vector<uint8_t>& out, uint32_t v) {
   for (int i = 0; i < 4; ++i) out.push_back(uint8_t(v >> (8 * i)));
 }
 
+void putVarint(std::vector<uint8_t>& out, uint64_t v) {
+  while (v >= 0x80) {
+    out.push_back(uint8_t(v) | 0x80);
+    v >>= 7;
+  }
+  out.push_back(uint8_t(v));
+}
+
+// A varint at p (at most 5 bytes, as the container's counts are); false at the end.
+bool getVarint(const uint8_t*& p, const uint8_t* end, uint32_t& v) {
+  uint64_t value = 0;
+  for (int shift = 0; shift < 35; shift += 7) {
+    if (p == end) return false;
+    const uint8_t b = *p++;
+    value |= uint64_t(b & 0x7f) << shift;
+    if (!(b & 0x80)) {
+      if (value > UINT32_MAX) return false;
+      v = uint32_t(value);
+      return true;
+    }
+  }
+  return false;
+}
+
 constexpr uint8_t kMagic[4] = {'W', 'F', 'C', 0x1A};
 
 }  // namespace
 
 bool unpackStream(const uint8_t* data, size_t size, RawContainer& out) {
   out = RawContainer{};
-  if (size < kFixedHeaderBytes) return false;
-  std::memcpy(out.fixed, data, kFixedHeaderBytes);
-  const int streams = kStreams;
-  const size_t header_bytes = kFixedHeaderBytes + 12 * size_t(streams) + 4;
-  if (size < header_bytes) return false;
-  size_t offset = header_bytes;
-  for (int s = 0; s < streams; ++s) {
-    const uint8_t* entry = data + kFixedHeaderBytes + 12 * size_t(s);
-    const uint32_t stored = readU32(entry), raw = readU32(entry + 4);
-    if (size - offset < stored) return false;
-    if (stored != 0) {
-      out.raw[s].resize(raw);
-      size_t got = ZSTD_decompress(out.raw[s].data(), raw, data + offset, stored);
-      if (ZSTD_isError(got) || got != raw) return false;
-    } else if (raw != 0) {
-      return false;
-    }
-    offset += stored;
+  if (size < 8 + 4) return false;
+  std::memcpy(out.fixed, data, 8);
+  const uint8_t* p = data + 8;
+  const uint8_t* end = data + size - 4;
+  for (int k = 0; k < 4; ++k) {
+    uint32_t count = 0;
+    if (!getVarint(p, end, count)) return false;
+    for (int i = 0; i < 4; ++i) out.fixed[8 + 4 * k + i] = uint8_t(count >> (8 * i));
   }
-  return offset == size;
+  if (!(out.fixed[5] & kFlagFloatPositions)) {
+    if (size_t(end - p) < 20) return false;
+    std::memcpy(out.fixed + 24, p, 20);
+    p += 20;
+  }
+  uint32_t sizes[kStreams];
+  for (uint32_t& s : sizes)
+    if (!getVarint(p, end, s)) return false;
+  for (int s = 0; s < kStreams; ++s) {
+    if (size_t(end - p) < sizes[s]) return false;
+    out.raw[s].assign(p, p + sizes[s]);
+    p += sizes[s];
+  }
+  return p == end;
 }
 
 bool packStream(const RawContainer& c, std::vector<uint8_t>& out) {
-  out.clear();
-  const int streams = kStreams;
-  std::array<std::vector<uint8_t>, kStreams> stored;
-  for (int s = 0; s < streams; ++s) {
-    if (c.raw[s].empty()) continue;
-    stored[s].resize(ZSTD_compressBound(c.raw[s].size()));
-    size_t n = ZSTD_compress(stored[s].data(), stored[s].size(), c.raw[s].data(), c.raw[s].size(), 1);
-    if (ZSTD_isError(n)) return false;
-    stored[s].resize(n);
-  }
-  out.assign(c.fixed, c.fixed + kFixedHeaderBytes);
+  out.assign(c.fixed, c.fixed + 8);
   std::memcpy(out.data(), kMagic, 4);
-  for (int s = 0; s < streams; ++s) {
-    putU32(out, uint32_t(stored[s].size()));
-    putU32(out, uint32_t(c.raw[s].size()));
-    putU32(out, wfc::crc32(stored[s].data(), stored[s].size()));
-  }
+  for (int k = 0; k < 4; ++k) putVarint(out, readU32(c.fixed + 8 + 4 * k));
+  if (!(c.fixed[5] & kFlagFloatPositions)) out.insert(out.end(), c.fixed + 24, c.fixed + 44);
+  for (const std::vector<uint8_t>& s : c.raw) putVarint(out, s.size());
+  for (const std::vector<uint8_t>& s : c.raw) out.insert(out.end(), s.begin(), s.end());
   putU32(out, wfc::crc32(out.data(), out.size()));
-  for (int s = 0; s < streams; ++s) out.insert(out.end(), stored[s].begin(), stored[s].end());
   return true;
 }
 

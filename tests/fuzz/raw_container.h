@@ -1,15 +1,20 @@
-// Raw containers: a wfc stream with its streams decompressed, for tests and
-// fuzzers that damage the bytes the stream parsers see (not the CRCs, not the
-// zstd frames). pack() re-wraps every raw stream in a fresh zstd frame and
-// recomputes the stream table and both kinds of CRC, so the container checks
-// (format-spec 14, items 1 to 20) pass and the damage reaches items 21 to 30.
+// Raw containers: a wfc stream taken apart into its header fields and its
+// streams, for tests and fuzzers that damage what the stream parsers see
+// rather than what the checksum covers. packStream() writes the fields back
+// as a valid container (varint counts, the stream sizes, a correct CRC-32),
+// so the container checks (format-spec 14, items 1 to 12) pass and the
+// damage reaches the streams.
 //
 // Serialized layout (the input of the fuzz_decode_raw target):
-//   44 bytes   the header's fixed fields, as in format-spec 3.1 (magic to
-//              grid_step); the magic is rewritten by pack()
+//   8 bytes    magic (rewritten by pack), version, flags, quantization_bits,
+//              reconstruction
+//   16 bytes   vertex, triangle, edge and correction counts (u32 each,
+//              little-endian)
+//   20 bytes   grid origin (3 x f32) and step (f64); written only when
+//              FLOAT_POSITIONS is clear
 //   per stream (six):
-//     u32      raw length n (little-endian; clamped to the bytes left)
-//     n bytes  the raw stream
+//     u32      length n (little-endian; clamped to the bytes left)
+//     n bytes  the stream
 // Bytes after the last stream are ignored.
 #pragma once
 
@@ -20,24 +25,25 @@
 
 namespace wfc_test {
 
-constexpr size_t kFixedHeaderBytes = 44;
-constexpr int kStreams = 6;  // format-spec 3.4
+constexpr size_t kFixedHeaderBytes = 44;  // the serialized fields before the streams
+constexpr int kStreams = 6;               // format-spec 3.4
 
 struct RawContainer {
-  uint8_t fixed[kFixedHeaderBytes] = {};  // header bytes 0..43 (magic .. grid_step)
+  // 0..7: magic, version, flags, quantization_bits, reconstruction;
+  // 8..23: the four counts (u32 LE); 24..43: grid origin and step.
+  uint8_t fixed[kFixedHeaderBytes] = {};
   std::array<std::vector<uint8_t>, kStreams> raw;
 
   uint8_t version() const { return fixed[4]; }
 };
 
-// A valid wfc stream -> its raw container. False when the stream is not a
-// well-formed container of the format version (its streams must
-// decompress).
+// A valid wfc stream -> its parts. False when the stream is not a
+// well-formed container.
 bool unpackStream(const uint8_t* data, size_t size, RawContainer& out);
 
-// Raw container -> a wfc stream whose container layer is valid: zstd frames
-// (level 1) with their sizes and CRCs in the table, and the header CRC. Any
-// version byte is kept as it is (the decoder rejects all but its own).
+// Parts -> a wfc stream whose container layer is valid: the counts as
+// varints, the streams' sizes, the checksum. Any version byte is kept as it
+// is (the decoder rejects all but its own).
 bool packStream(const RawContainer& container, std::vector<uint8_t>& out);
 
 // Serialized form, as described above.

@@ -37,7 +37,12 @@
 #include "common/crc32.h"
 #include "container/container.h"
 #include "raw_container.h"
+#include "common/ascending_list.h"
+#include "common/rans_coder.h"
+#include "streams/correction_stream.h"
 #include "streams/edge_stream.h"
+#include "streams/hint_stream.h"
+#include "streams/winding_stream.h"
 #include "streams/vertex_stream.h"
 #include "support/reference_faces.h"
 #include "wfc/verify.h"
@@ -289,46 +294,6 @@ void putU32(uint8_t* p, uint32_t v) {
   for (int i = 0; i < 4; ++i) p[i] = uint8_t(v >> (8 * i));
 }
 
-size_t headerBytes(const Bytes& s) { return s[4] == 1 ? 108 : 120; }
-size_t streamCount(const Bytes& s) { return s[4] == 1 ? 5 : 6; }
-
-// Recompute the header CRC after editing header fields.
-Bytes fixHeaderCrc(Bytes s) {
-  const size_t h = headerBytes(s);
-  putU32(s, h - 4, wfc::crc32(s.data(), h - 4));
-  return s;
-}
-
-// Offset of stream k's stored bytes.
-size_t streamOffset(const Bytes& s, int k) {
-  size_t at = headerBytes(s);
-  for (int i = 0; i < k; ++i) at += getU32(s, 44 + 12 * size_t(i));
-  return at;
-}
-
-// Replace stream k's stored bytes (not a zstd frame necessarily), fixing the
-// table's stored_size and crc32 (raw_size given) and the header CRC.
-Bytes withStoredStream(const Bytes& s, int k, const Bytes& stored, uint32_t raw_size) {
-  Bytes out(s.begin(), s.begin() + long(headerBytes(s)));
-  for (size_t i = 0; i < streamCount(s); ++i) {
-    size_t at = streamOffset(s, int(i)), n = getU32(s, 44 + 12 * i);
-    if (int(i) == k) {
-      out.insert(out.end(), stored.begin(), stored.end());
-      putU32(out, 44 + 12 * i, uint32_t(stored.size()));
-      putU32(out, 48 + 12 * i, raw_size);
-      putU32(out, 52 + 12 * i, wfc::crc32(stored.data(), stored.size()));
-    } else {
-      out.insert(out.end(), s.begin() + long(at), s.begin() + long(at + n));
-    }
-  }
-  return fixHeaderCrc(out);
-}
-
-Bytes storedStream(const Bytes& s, int k) {
-  size_t at = streamOffset(s, k);
-  return Bytes(s.begin() + long(at), s.begin() + long(at + getU32(s, 44 + 12 * size_t(k))));
-}
-
 RawContainer unpack(const Bytes& s) {
   RawContainer c;
   if (!wfc_test::unpackStream(s.data(), s.size(), c)) {
@@ -574,8 +539,7 @@ int writeSpecVectors(const fs::path& dir) {
       "positions), `q14-keep-order` (KEEP_ORDER, with the order stream), `q14-level9` (level 9: the\n"
       "vertex stream predicts in the prediction order of format-spec 9.1.2). Reconstructions: `paper`\n"
       "(0, format-spec 6.3) and `propagate` (1, 6.4).\n"
-      "The raw streams (after zstd decompression) are canonical; the `.wfc` files also depend on the\n"
-      "zstd version and level.\n";
+      "Every stream is canonical: the files are fully determined by their input and mode.\n";
   // Mode 3, level 9: the vertex stream in the prediction order of 9.1.2.
   const char* mode_names[] = {"q14", "lossless", "q14-keep-order", "q14-level9"};
   int files = 0;
@@ -625,7 +589,7 @@ int writeSpecVectors(const fs::path& dir) {
                 std::snprintf(b, sizeof b, "%.17g", info.grid_step);
                 return std::string(b);
               }() + ".\n\n";
-        md += "Raw streams (after zstd decompression, hex):\n\n| stream | bytes |\n| --- | --- |\n";
+        md += "Streams (hex):\n\n| stream | bytes |\n| --- | --- |\n";
         const RawContainer c = unpack(s);
         for (int k = 0; k < 6; ++k) {
           std::string hex;
@@ -702,8 +666,9 @@ int main(int argc, char** argv) {
     edges.emplace_back(2, 3);
     c.raw[kEdge] = frontEdges(4, edges);
     const wfc_test::ReferenceFaces new_faces = wfc_test::referenceFaces(canonical.triangles, edges);
-    wfc::writePredictedCells(cells, new_faces.candidates, new_faces.instances, edges, wfc::VertexStreamOptions{},
-                             c.raw[kVertex]);
+    wfc::VertexStreamOptions on_the_grid;  // the cells of a 14-bit default grid
+    on_the_grid.min_cell = 0, on_the_grid.max_cell = (1 << 14) - 1;
+    wfc::writePredictedCells(cells, new_faces.candidates, new_faces.instances, edges, on_the_grid, c.raw[kVertex]);
     putU32(c.fixed + 16, 4);  // edge_count
     Bytes crafted = pack(c);
     wfc::Mesh got;
@@ -745,7 +710,7 @@ int main(int argc, char** argv) {
         uint32_t a = canonical.triangles[3 * k + j], b = canonical.triangles[3 * k + (j + 1) % 3];
         edges.emplace_back(std::min(a, b), std::max(a, b));
       }
-    std::sort(edges.begin(), edges.end());
+    std::sort(edges.begin(), edges.end(), wfc::edgeOrderLess);  // the edge list's order (6.1)
     std::vector<std::pair<uint32_t, uint32_t>> counts;  // (edge id, faces)
     for (size_t i = 0, id = 0; i < edges.size(); ++id) {
       size_t j = i;
@@ -753,16 +718,10 @@ int main(int argc, char** argv) {
       if (j - i != 2) counts.emplace_back(uint32_t(id), uint32_t(j - i));
       i = j;
     }
-    Bytes hint;
-    wfc::ByteWriter w(hint);
-    w.varint(counts.size());
-    for (size_t k = 0; k < counts.size(); ++k) {
-      w.varint(k == 0 ? counts[k].first : counts[k].first - counts[k - 1].first - 1);
-      w.varint(counts[k].second == 1 ? 0 : counts[k].second - 2);
-    }
-    w.varint(0);  // no decision
+    wfc::Hints hints;  // no decision
+    for (const auto& count : counts) hints.edge_face_counts.push_back({count.first, count.second});
     RawContainer c = unpack(base);
-    c.raw[kHint] = hint;
+    wfc::writeHints(hints, c.raw[kHint]);
     Bytes crafted = pack(c);
     writeMustDecode(decode_dir, "crafted-listed-edge-face-counts", crafted, &mesh, plain);
   }
@@ -784,36 +743,98 @@ int main(int argc, char** argv) {
   for (const Bytes* s : {&tet, &corr_keep, &tet_lossless, &torus, &strip, &mobius, &two_tet, &empty})
     check((*s)[4] == kCurrentVersion, "a must-fail base stream is not of the current version");
 
-  auto header = [](Bytes s, size_t at, std::initializer_list<uint8_t> bytes) {
-    for (uint8_t b : bytes) s[at++] = b;
-    return fixHeaderCrc(s);
+  // Header fields are edited in the raw container (the bytes of the
+  // fixed fields, the counts as u32 at 8, 12, 16, 20, the grid at 24) and
+  // packed again, so that the checksum is right and the field check fires.
+  auto header = [](const Bytes& s, size_t at, std::initializer_list<uint8_t> bytes) {
+    RawContainer c = unpack(s);
+    for (uint8_t b : bytes) c.fixed[at++] = b;
+    return pack(c);
   };
-  auto headerU32 = [](Bytes s, size_t at, uint32_t v) {
-    putU32(s, at, v);
-    return fixHeaderCrc(s);
+  auto headerU32 = [](const Bytes& s, size_t at, uint32_t v) {
+    RawContainer c = unpack(s);
+    putU32(c.fixed + at, v);
+    return pack(c);
   };
   auto raw = [](const Bytes& s, const std::function<void(RawContainer&)>& edit) {
     RawContainer c = unpack(s);
     edit(c);
     return pack(c);
   };
+  // A correction stream written from c, with the header's counts to match.
+  auto withCorrections = [&](const Bytes& s, const wfc::Corrections& c, uint32_t triangles) {
+    return raw(s, [&](RawContainer& r) {
+      wfc::writeCorrections(c, r.raw[kCorrection]);
+      putU32(r.fixed + 20, uint32_t(c.count()));
+      putU32(r.fixed + 12, triangles);
+    });
+  };
+  auto withWinding = [&](const Bytes& s, const wfc::WindingHints& w) {
+    return raw(s, [&](RawContainer& r) { wfc::writeWinding(w, r.raw[kWinding]); });
+  };
+  auto withHints = [&](const Bytes& s, const wfc::Hints& h) {
+    return raw(s, [&](RawContainer& r) { wfc::writeHints(h, r.raw[kHint]); });
+  };
+  auto hintsOf = [&](const Bytes& s) {
+    RawContainer c = unpack(s);
+    wfc::Hints h;
+    const Bytes& b = c.raw[kHint];
+    check(wfc::readHints(b.data(), b.size(), fixedU32(c, 16), 1u << 20, h).ok(), "hints of an encoder stream");
+    return h;
+  };
+  auto windingOf = [&](const Bytes& s) {
+    RawContainer c = unpack(s);
+    wfc::WindingHints w;
+    const Bytes& b = c.raw[kWinding];
+    check(wfc::readWinding(b.data(), b.size(), fixedU32(c, 16), fixedU32(c, 12), w).ok(), "winding of an encoder stream");
+    return w;
+  };
 
-  // Header and container (format-spec 14, items 1 to 20).
+  // Header and container (format-spec 14, items 1 to 12).
   writeMustFail(fail_dir, "truncated-empty-file", {});
   writeMustFail(fail_dir, "truncated-magic", {'W', 'F', 'C'});
-  writeMustFail(fail_dir, "truncated-header", Bytes(tet.begin(), tet.begin() + 60));
-  writeMustFail(fail_dir, "truncated-last-stream", Bytes(tet.begin(), tet.end() - 1));
-  writeMustFail(fail_dir, "bad_magic", header(tet, 0, {'W', 'F', 'D'}));
+  writeMustFail(fail_dir, "truncated-header", Bytes(tet.begin(), tet.begin() + 10));
+  writeMustFail(fail_dir, "truncated-header-count-varint", [&] {
+    Bytes s = headerU32(tet, 8, 1000);  // a two-byte vertex_count varint
+    return Bytes(s.begin(), s.begin() + 9);  // cut after its first byte
+  }());
+  writeMustFail(fail_dir, "truncated-last-stream", Bytes(tet.begin(), tet.end() - 5));
+  writeMustFail(fail_dir, "truncated-checksum", Bytes(tet.begin(), tet.end() - 1));
+  writeMustFail(fail_dir, "bad_magic", [&] {
+    Bytes s = tet;
+    s[2] = 'D';
+    return s;
+  }());
   writeMustFail(fail_dir, "bad_magic-ply-file", Bytes{'p', 'l', 'y', '\n', 'f', 'o', 'r', 'm', 'a', 't'});
   writeMustFail(fail_dir, "unsupported_version-0", header(tet, 4, {0}));
   // An older version: never released, so no longer decodable (format-spec 1.3).
-  writeMustFail(fail_dir, "unsupported_version-3-older", header(tet, 4, {3}));
-  writeMustFail(fail_dir, "unsupported_version-5", header(tet, 4, {5}));
+  writeMustFail(fail_dir, "unsupported_version-4-older", header(tet, 4, {uint8_t(kCurrentVersion - 1)}));
+  writeMustFail(fail_dir, "unsupported_version-" + std::to_string(kCurrentVersion + 1), header(tet, 4, {uint8_t(kCurrentVersion + 1)}));
   writeMustFail(fail_dir, "unsupported_version-255", header(tet, 4, {255}));
   writeMustFail(fail_dir, "unsupported_version-reconstruction-2", header(tet, 7, {2}));
+  writeMustFail(fail_dir, "corrupt_stream-count-above-32-bits", [&] {
+    // vertex_count as the five-byte varint of 2^32 (the checksum fixed).
+    Bytes s(tet.begin(), tet.begin() + 8);
+    s.insert(s.end(), {0x80, 0x80, 0x80, 0x80, 0x10});
+    Bytes rest(tet.begin() + 9, tet.end() - 4);  // the tetrahedron's vertex_count is one byte
+    s.insert(s.end(), rest.begin(), rest.end());
+    const uint32_t crc = wfc::crc32(s.data(), s.size());
+    for (int i = 0; i < 4; ++i) s.push_back(uint8_t(crc >> (8 * i)));
+    return s;
+  }());
   writeMustFail(fail_dir, "checksum_mismatch-header", [&] {
     Bytes s = tet;
-    s[8] ^= 1;  // vertex_count, CRC not fixed
+    s[8] ^= 2;  // vertex_count 4 -> 6, checksum not fixed (the sizes still add up)
+    return s;
+  }());
+  writeMustFail(fail_dir, "checksum_mismatch-stream", [&] {
+    Bytes s = tet;
+    s[s.size() - 8] ^= 0x10;  // inside the last stream
+    return s;
+  }());
+  writeMustFail(fail_dir, "checksum_mismatch-checksum", [&] {
+    Bytes s = tet;
+    s.back() ^= 1;
     return s;
   }());
   writeMustFail(fail_dir, "reserved_bits_set-flags", header(tet, 5, {0x08}));
@@ -821,15 +842,12 @@ int main(int argc, char** argv) {
   writeMustFail(fail_dir, "corrupt_stream-quantization-bits-31", header(tet, 6, {31}));
   writeMustFail(fail_dir, "corrupt_stream-quantization-bits-0", header(tet, 6, {0}));
   writeMustFail(fail_dir, "corrupt_stream-float-positions-with-quantization-bits", header(tet_lossless, 6, {14}));
-  writeMustFail(fail_dir, "corrupt_stream-float-positions-with-grid", header(tet_lossless, 36, {0, 0, 0, 0, 0, 0, 0xf0, 0x3f}));
+  writeMustFail(fail_dir, "corrupt_stream-float-positions-with-explicit-grid", header(tet_lossless, 5, {0x06}));
   writeMustFail(fail_dir, "corrupt_stream-grid-origin-infinite", header(tet, 24, {0, 0, 0x80, 0x7f}));
   writeMustFail(fail_dir, "corrupt_stream-grid-step-nan", header(tet, 36, {0, 0, 0, 0, 0, 0, 0xf8, 0x7f}));
   writeMustFail(fail_dir, "corrupt_stream-grid-step-zero", header(tet, 36, {0, 0, 0, 0, 0, 0, 0, 0}));
   writeMustFail(fail_dir, "corrupt_stream-order-stream-without-keep-order", header(corr_keep, 5, {0x00}));
   writeMustFail(fail_dir, "corrupt_stream-hint-stream-for-paper-reconstruction", header(torus, 7, {0}));
-  writeMustFail(fail_dir, "corrupt_stream-stored-size-without-raw-size", headerU32(tet, 48 + 12 * kVertex, 0));
-  writeMustFail(fail_dir, "corrupt_stream-raw-size-beyond-zstd-expansion",
-                headerU32(tet, 48 + 12 * kVertex, (getU32(tet, 44) << 15) + 1));
   writeMustFail(fail_dir, "trailing_bytes", [&] {
     Bytes s = tet;
     s.push_back(0);
@@ -838,83 +856,26 @@ int main(int argc, char** argv) {
   writeMustFail(fail_dir, "limit_exceeded-vertices", headerU32(tet, 8, (1u << 28) + 1));
   writeMustFail(fail_dir, "limit_exceeded-triangles", headerU32(tet, 12, (1u << 29) + 1));
   writeMustFail(fail_dir, "limit_exceeded-edges", headerU32(tet, 16, (1u << 29) + 1));
-  // Raw sizes beyond what the header's counts let a stream hold, found
-  // before anything is decompressed (the allocation bound). The range-coded
-  // streams have their own bounds (V = 4, E = 6 here): vertex
-  // 8 + 195 V, edge 8 + 5 V + 66 E.
-  writeMustFail(fail_dir, "corrupt_stream-raw-size-beyond-counts-winding",
-                raw(tet, [](RawContainer& c) { c.raw[kWinding].assign(1000, 0); }));
-  writeMustFail(fail_dir, "corrupt_stream-raw-size-beyond-counts-vertex",
-                raw(tet, [](RawContainer& c) { c.raw[kVertex].assign(8 + 195 * 4 + 1, 0); }));
-  writeMustFail(fail_dir, "corrupt_stream-raw-size-beyond-counts-float-vertex",
-                raw(tet_lossless, [](RawContainer& c) { c.raw[kVertex].assign(12 * 4 + 1, 0); }));
-  writeMustFail(fail_dir, "corrupt_stream-raw-size-beyond-counts-edge",
-                raw(tet, [](RawContainer& c) { c.raw[kEdge].assign(8 + 5 * 4 + 66 * 6 + 1, 0); }));
-  writeMustFail(fail_dir, "corrupt_stream-raw-size-beyond-counts-correction-without-corrections",
-                raw(tet, [](RawContainer& c) { c.raw[kCorrection] = {0, 0, 1, 0, 0, 0}; }));
-  writeMustFail(fail_dir, "limit_exceeded-raw-size-beyond-candidate-limit-hint",
-                raw(tet, [](RawContainer& c) { c.raw[kHint].assign(300, 0); }));
-  writeMustFail(fail_dir, "limit_exceeded-correction-count-beyond-candidate-limit", headerU32(tet, 20, 2000));
-  writeMustFail(fail_dir, "checksum_mismatch-edge-stream", [&] {
-    Bytes s = tet;
-    s[streamOffset(s, kEdge) + 5] ^= 0x10;  // inside the frame, CRC not fixed
-    return s;
-  }());
-  writeMustFail(fail_dir, "checksum_mismatch-vertex-stream", [&] {
-    Bytes s = tet;
-    s[streamOffset(s, kVertex) + 5] ^= 0x10;
-    return s;
-  }());
-  writeMustFail(fail_dir, "checksum_mismatch-empty-stream-with-crc", headerU32(tet, 52 + 12 * kCorrection, 1));
-  writeMustFail(fail_dir, "decompression_failed-not-a-zstd-frame", [&] {
-    Bytes stored = storedStream(tet, kEdge);
-    stored[0] ^= 0xff;  // magic number
-    return withStoredStream(tet, kEdge, stored, getU32(tet, 48 + 12 * kEdge));
-  }());
-  writeMustFail(fail_dir, "decompression_failed-legacy-frame-magic", [&] {
-    Bytes stored = storedStream(tet, kEdge);
-    putU32(stored.data(), 0xFD2FB527u);  // zstd v0.7 frame magic
-    return withStoredStream(tet, kEdge, stored, getU32(tet, 48 + 12 * kEdge));
-  }());
-  writeMustFail(fail_dir, "decompression_failed-skippable-frame", [&] {
-    Bytes stored = {0x50, 0x2a, 0x4d, 0x18, 4, 0, 0, 0, 1, 2, 3, 4};
-    return withStoredStream(tet, kEdge, stored, 1);
-  }());
-  writeMustFail(fail_dir, "decompression_failed-content-size-differs", [&] {
-    Bytes stored = storedStream(tet, kEdge);
-    return withStoredStream(tet, kEdge, stored, getU32(tet, 48 + 12 * kEdge) + 1);
-  }());
-  writeMustFail(fail_dir, "decompression_failed-two-frames", [&] {
-    Bytes stored = storedStream(tet, kEdge);
-    Bytes twice = stored;
-    twice.insert(twice.end(), stored.begin(), stored.end());
-    return withStoredStream(tet, kEdge, twice, getU32(tet, 48 + 12 * kEdge));
-  }());
-  writeMustFail(fail_dir, "decompression_failed-frame-cut-short", [&] {
-    Bytes stored = storedStream(tet, kVertex);
-    stored.pop_back();
-    return withStoredStream(tet, kVertex, stored, getU32(tet, 48 + 12 * kVertex));
-  }());
-  writeMustFail(fail_dir, "decompression_failed-corrupt-block", [&] {
-    // A raw block whose header claims more bytes than the frame has.
-    const Bytes raw_edges = unpack(tet).raw[kEdge];
-    Bytes frame = {0x28, 0xb5, 0x2f, 0xfd, 0x20, uint8_t(raw_edges.size())};  // single segment, 1-byte FCS
-    const uint32_t block = 1u | (0u << 1) | (uint32_t(raw_edges.size() + 5) << 3);  // last, raw, too long
-    frame.insert(frame.end(), {uint8_t(block), uint8_t(block >> 8), uint8_t(block >> 16)});
-    frame.insert(frame.end(), raw_edges.begin(), raw_edges.end());
-    return withStoredStream(tet, kEdge, frame, uint32_t(raw_edges.size()));
-  }());
+  // Counts within the count limits whose working memory exceeds the
+  // default 2 GiB budget (format-spec 13): a few bytes may not make the
+  // decoder reserve gigabytes.
+  writeMustFail(fail_dir, "limit_exceeded-memory-budget", raw(tet, [](RawContainer& c) {
+    putU32(c.fixed + 8, 1u << 24);   // 16M vertices
+    putU32(c.fixed + 16, 3u << 23);  // 25M edges
+    putU32(c.fixed + 12, 1u << 25);  // 33M triangles
+  }));
 
-  // Streams, forged through raw containers so every CRC and frame is right.
-  // The edge stream (format-spec 10): range coded, so damage
-  // is found by the coder's exact-length rule and the first-byte rule, or
-  // by the counts the symbols add up to.
-  writeMustFail(fail_dir, "corrupt_stream-edge-stream-cut-short", raw(tet, [](RawContainer& c) { c.raw[kEdge].pop_back(); }));
-  writeMustFail(fail_dir, "corrupt_stream-edge-stream-trailing-byte",
+  // Streams, forged through raw containers so the checksum is right. The
+  // coded streams (format-spec 2.4) are found damaged by the coder's
+  // exact-end rule (the state back at its start, every byte read, an even
+  // size), its initial-state rule, or by the counts the symbols add up to.
+  writeMustFail(fail_dir, "corrupt_stream-edge-stream-cut-short", raw(tet, [](RawContainer& c) { c.raw[kEdge].resize(c.raw[kEdge].size() - 2); }));
+  writeMustFail(fail_dir, "corrupt_stream-edge-stream-odd-size",
                 raw(tet, [](RawContainer& c) { c.raw[kEdge].push_back(0); }));
-  writeMustFail(fail_dir, "corrupt_stream-edge-stream-first-byte-not-0", raw(tet, [](RawContainer& c) {
-    check(!c.raw[kEdge].empty() && c.raw[kEdge][0] == 0, "tetrahedron edge stream does not start with 0");
-    c.raw[kEdge][0] = 1;
+  writeMustFail(fail_dir, "corrupt_stream-edge-stream-trailing-word",
+                raw(tet, [](RawContainer& c) { c.raw[kEdge].insert(c.raw[kEdge].end(), {0, 0}); }));
+  writeMustFail(fail_dir, "corrupt_stream-edge-stream-bad-initial-state", raw(tet, [](RawContainer& c) {
+    c.raw[kEdge][2] = 0, c.raw[kEdge][3] = 0;  // a state below 2^16
   }));
   writeMustFail(fail_dir, "corrupt_stream-edge-stream-empty-with-vertices",
                 raw(tet, [](RawContainer& c) { c.raw[kEdge].clear(); }));
@@ -941,13 +902,14 @@ int main(int argc, char** argv) {
     putU32(c.fixed + 8, 30);
     putU32(c.fixed + 16, 435);
   }));
-  // The quantized vertex stream of version 4 (format-spec 9.1), read last.
-  writeMustFail(fail_dir, "corrupt_stream-vertex-stream-cut-short", raw(tet, [](RawContainer& c) { c.raw[kVertex].pop_back(); }));
-  writeMustFail(fail_dir, "corrupt_stream-vertex-stream-trailing-byte",
+  // The quantized vertex stream (format-spec 9.1), read last.
+  writeMustFail(fail_dir, "corrupt_stream-vertex-stream-cut-short", raw(tet, [](RawContainer& c) { c.raw[kVertex].resize(c.raw[kVertex].size() - 2); }));
+  writeMustFail(fail_dir, "corrupt_stream-vertex-stream-odd-size",
                 raw(tet, [](RawContainer& c) { c.raw[kVertex].push_back(0); }));
-  writeMustFail(fail_dir, "corrupt_stream-vertex-stream-first-byte-not-0", raw(tet, [](RawContainer& c) {
-    check(!c.raw[kVertex].empty() && c.raw[kVertex][0] == 0, "tetrahedron vertex stream does not start with 0");
-    c.raw[kVertex][0] = 1;
+  writeMustFail(fail_dir, "corrupt_stream-vertex-stream-trailing-word",
+                raw(tet, [](RawContainer& c) { c.raw[kVertex].insert(c.raw[kVertex].end(), {0, 0}); }));
+  writeMustFail(fail_dir, "corrupt_stream-vertex-stream-bad-initial-state", raw(tet, [](RawContainer& c) {
+    c.raw[kVertex][2] = 0, c.raw[kVertex][3] = 0;
   }));
   writeMustFail(fail_dir, "corrupt_stream-vertex-stream-empty-with-vertices",
                 raw(tet, [](RawContainer& c) { c.raw[kVertex].clear(); }));
@@ -975,112 +937,123 @@ int main(int argc, char** argv) {
   writeMustFail(fail_dir, "corrupt_stream-quantized-vertex-stream-with-float-flag", raw(tet, [&](RawContainer& c) {
     c.raw[kVertex] = unpack(tet_lossless).raw[kVertex];
   }));
-  // Corrections.
-  writeMustFail(fail_dir, "truncated-correction-varint", raw(tet, [](RawContainer& c) {
-    c.raw[kCorrection] = varints({1, 0, 0});
-    c.raw[kCorrection].push_back(0x80);  // the removed candidate's varint runs past the end
-    putU32(c.fixed + 20, 1);
+  // Corrections (the tetrahedron's four candidates are all faces).
+  auto corrections = [](std::vector<uint32_t> removed, std::vector<uint32_t> added,
+                        std::vector<wfc::CornerTriple> explicit_faces) {
+    wfc::Corrections c;
+    c.removed = std::move(removed);
+    c.added = std::move(added);
+    c.explicit_faces = std::move(explicit_faces);
+    return c;
+  };
+  writeMustFail(fail_dir, "corrupt_stream-correction-stream-cut-short", raw(withCorrections(tet, corrections({}, {1}, {}), 5), [](RawContainer& c) {
+    c.raw[kCorrection].resize(c.raw[kCorrection].size() - 2);
   }));
   writeMustFail(fail_dir, "corrupt_stream-correction-count-mismatch", headerU32(tet, 20, 1));
   writeMustFail(fail_dir, "corrupt_stream-triangle-count-mismatch", headerU32(tet, 12, 5));
-  writeMustFail(fail_dir, "corrupt_stream-correction-stream-without-entries",
-                raw(tet, [](RawContainer& c) { c.raw[kCorrection] = {0, 0, 0}; }));
-  writeMustFail(fail_dir, "corrupt_stream-correction-removed-not-accepted", raw(tet, [](RawContainer& c) {
-    c.raw[kCorrection] = varints({1, 0, 0, 4});  // candidate 4 of 4
-    putU32(c.fixed + 20, 1);
+  writeMustFail(fail_dir, "corrupt_stream-correction-stream-without-entries", raw(tet, [](RawContainer& c) {
+    wfc::RansEncoder e;  // three zero counts: "nothing" is said by an empty stream
+    wfc::AscendingListModels removed, added;
+    wfc::GammaModel explicit_count;
+    wfc::encodeAscending(e, removed, {}, true);
+    wfc::encodeAscending(e, added, {}, false);
+    wfc::encodeGamma(e, explicit_count, 0);
+    e.finish(c.raw[kCorrection]);
   }));
-  writeMustFail(fail_dir, "corrupt_stream-correction-removed-and-added", raw(tet, [](RawContainer& c) {
-    c.raw[kCorrection] = varints({1, 1, 0, 2, 2});
-    putU32(c.fixed + 20, 2);
-  }));
-  writeMustFail(fail_dir, "corrupt_stream-correction-added-out-of-range", raw(tet, [](RawContainer& c) {
-    c.raw[kCorrection] = varints({0, 1, 0, 4});
-    putU32(c.fixed + 20, 1);
-    putU32(c.fixed + 12, 5);
-  }));
-  writeMustFail(fail_dir, "corrupt_stream-correction-explicit-face-with-distinct-vertices", raw(tet, [](RawContainer& c) {
-    c.raw[kCorrection] = varints({0, 0, 1, 0, 1, 2});
-    putU32(c.fixed + 20, 1);
-    putU32(c.fixed + 12, 5);
-  }));
-  writeMustFail(fail_dir, "corrupt_stream-correction-explicit-face-not-smallest-rotation", raw(tet, [](RawContainer& c) {
-    c.raw[kCorrection] = varints({0, 0, 1, 1, 0, 1});
-    putU32(c.fixed + 20, 1);
-    putU32(c.fixed + 12, 5);
-  }));
-  writeMustFail(fail_dir, "corrupt_stream-correction-explicit-vertex-out-of-range", raw(tet, [](RawContainer& c) {
-    c.raw[kCorrection] = varints({0, 0, 1, 0, 0, 4});
-    putU32(c.fixed + 20, 1);
-    putU32(c.fixed + 12, 5);
-  }));
-  writeMustFail(fail_dir, "corrupt_stream-correction-explicit-faces-unsorted", raw(tet, [](RawContainer& c) {
-    c.raw[kCorrection] = varints({0, 0, 2, 1, 1, 2, 0, 0, 1});
-    putU32(c.fixed + 20, 2);
-    putU32(c.fixed + 12, 6);
-  }));
+  writeMustFail(fail_dir, "corrupt_stream-correction-removed-out-of-range", withCorrections(tet, corrections({4}, {}, {}), 3));
+  {
+    // A candidate the reconstruction rejected: the false triangle of the
+    // two-tetrahedra input, found by trying each.
+    bool found = false;
+    for (uint32_t t = 0; t < 64 && !found; ++t) {
+      const Bytes s = withCorrections(two_tet, corrections({t}, {}, {}), fixedU32(unpack(two_tet), 12) - 1);
+      const wfc::Status st = decodeStatus(s);
+      if (st.message.find("is not a reconstructed face") != std::string::npos) {
+        writeMustFail(fail_dir, "corrupt_stream-correction-removed-not-accepted", s);
+        found = true;
+      }
+    }
+    check(found, "no rejected candidate to remove in two-tetrahedra");
+  }
+  writeMustFail(fail_dir, "corrupt_stream-correction-removed-and-added", withCorrections(tet, corrections({2}, {2}, {}), 4));
+  writeMustFail(fail_dir, "corrupt_stream-correction-added-out-of-range", withCorrections(tet, corrections({}, {4}, {}), 5));
+  writeMustFail(fail_dir, "corrupt_stream-correction-explicit-face-with-distinct-vertices",
+                withCorrections(tet, corrections({}, {}, {{0, 1, 2}}), 5));
+  writeMustFail(fail_dir, "corrupt_stream-correction-explicit-face-not-smallest-rotation",
+                withCorrections(tet, corrections({}, {}, {{1, 3, 1}}), 5));  // (1, 1, 3) rotated
+  writeMustFail(fail_dir, "corrupt_stream-correction-explicit-vertex-out-of-range",
+                withCorrections(tet, corrections({}, {}, {{0, 0, 4}}), 5));
+  writeMustFail(fail_dir, "corrupt_stream-correction-explicit-faces-unsorted",
+                withCorrections(tet, corrections({}, {}, {{1, 1, 3}, {1, 1, 2}}), 6));
   // Winding stream: twisted edges, then flipped components.
-  writeMustFail(fail_dir, "corrupt_stream-winding-twisted-edge-out-of-range",
-                raw(tet, [](RawContainer& c) { c.raw[kWinding] = varints({1, 6, 0}); }));
-  writeMustFail(fail_dir, "corrupt_stream-winding-flipped-component-out-of-range",
-                raw(tet, [](RawContainer& c) { c.raw[kWinding] = varints({0, 1, 4}); }));
-  writeMustFail(fail_dir, "corrupt_stream-winding-stream-without-entries",
-                raw(tet, [](RawContainer& c) { c.raw[kWinding] = varints({0, 0}); }));
-  writeMustFail(fail_dir, "corrupt_stream-winding-unread-bytes",
-                raw(tet, [](RawContainer& c) { c.raw[kWinding] = varints({0, 1, 0, 0}); }));
+  auto winding = [](std::vector<uint32_t> twisted, std::vector<uint32_t> flipped) {
+    wfc::WindingHints w;
+    w.twisted_edges = std::move(twisted);
+    w.flipped_components = std::move(flipped);
+    return w;
+  };
+  writeMustFail(fail_dir, "corrupt_stream-winding-twisted-edge-out-of-range", withWinding(tet, winding({6}, {})));
+  writeMustFail(fail_dir, "corrupt_stream-winding-flipped-component-out-of-range", withWinding(tet, winding({}, {4})));
+  writeMustFail(fail_dir, "corrupt_stream-winding-stream-without-entries", raw(tet, [](RawContainer& c) {
+    wfc::RansEncoder e;
+    wfc::AscendingListModels twisted, flipped;
+    wfc::encodeAscending(e, twisted, {}, true);
+    wfc::encodeAscending(e, flipped, {}, true);
+    e.finish(c.raw[kWinding]);
+  }));
+  writeMustFail(fail_dir, "corrupt_stream-winding-trailing-word", raw(withWinding(tet, winding({}, {0})), [](RawContainer& c) {
+    c.raw[kWinding].insert(c.raw[kWinding].end(), {0, 0});
+  }));
   writeMustFail(fail_dir, "corrupt_stream-winding-twisted-edge-not-manifold",
-                raw(encodeOrDie(triangle(), plain), [](RawContainer& c) { c.raw[kWinding] = varints({1, 0, 0}); }));
-  writeMustFail(fail_dir, "corrupt_stream-winding-flipped-component-does-not-exist",
-                raw(tet, [](RawContainer& c) { c.raw[kWinding] = varints({0, 1, 1}); }));
-  writeMustFail(fail_dir, "corrupt_stream-winding-edge-contradicts", raw(mobius, [](RawContainer& c) {
+                withWinding(encodeOrDie(triangle(), plain), winding({0}, {})));
+  writeMustFail(fail_dir, "corrupt_stream-winding-flipped-component-does-not-exist", withWinding(tet, winding({}, {1})));
+  {
     // A Moebius strip has no consistent orientation: without its twisted
     // edges the joins around the strip contradict.
-    std::vector<uint8_t>& w = c.raw[kWinding];
-    check(w.size() >= 2 && w[0] >= 1 && w[0] < 0x80, "mobius winding stream: expected twisted edges");
-    // Drop every twisted edge (single-byte gaps for this small mesh), keep the flipped components.
-    const size_t twisted = w[0];
-    w.erase(w.begin() + 1, w.begin() + 1 + long(twisted));
-    w[0] = 0;
-    if (w == Bytes{0, 0}) w.clear();
-  }));
-  writeMustFail(fail_dir, "corrupt_stream-order-vertex-order-not-a-permutation", raw(corr_keep, [](RawContainer& c) {
-    std::vector<uint8_t>& o = c.raw[kOrder];
-    o[1] = o[0];  // the first two vertex_order values (single-byte varints for 13 vertices)
-  }));
-  writeMustFail(fail_dir, "corrupt_stream-order-face-order-not-a-permutation", raw(corr_keep, [](RawContainer& c) {
-    std::vector<uint8_t>& o = c.raw[kOrder];
-    check(o.size() == 13 + 10, "order stream of corrections-keep-order is not 23 single-byte varints");
-    o[14] = o[13];  // the first two face codes
-  }));
-  writeMustFail(fail_dir, "corrupt_stream-order-face-code-out-of-range", raw(corr_keep, [](RawContainer& c) {
-    c.raw[kOrder][13] = 30;  // 3 T = 30
-  }));
+    wfc::WindingHints w = windingOf(mobius);
+    check(!w.twisted_edges.empty(), "mobius winding stream: expected twisted edges");
+    w.twisted_edges.clear();
+    writeMustFail(fail_dir, "corrupt_stream-winding-edge-contradicts", withWinding(mobius, w));
+  }
+  // Order stream (format-spec 11).
   writeMustFail(fail_dir, "corrupt_stream-order-stream-missing", raw(corr_keep, [](RawContainer& c) { c.raw[kOrder].clear(); }));
-  writeMustFail(fail_dir, "corrupt_stream-hint-stream-without-hints", raw(tet, [](RawContainer& c) { c.raw[kHint] = {0, 0}; }));
-  writeMustFail(fail_dir, "corrupt_stream-hint-decisions-left-unused", raw(torus, [](RawContainer& c) {
-    // One decision more in the same bytes (the reconstruction asks for as many as before).
-    std::vector<uint8_t>& h = c.raw[kHint];
-    check(h.size() >= 3 && h[0] == 0 && h[1] % 8 != 0, "torus hint stream: unexpected layout");
-    h[1] += 1;
+  writeMustFail(fail_dir, "corrupt_stream-order-stream-cut-short",
+                raw(corr_keep, [](RawContainer& c) { c.raw[kOrder].resize(c.raw[kOrder].size() - 2); }));
+  writeMustFail(fail_dir, "corrupt_stream-order-stream-trailing-word",
+                raw(corr_keep, [](RawContainer& c) { c.raw[kOrder].insert(c.raw[kOrder].end(), {0, 0}); }));
+  {
+    Bytes s;
+    check(searchByteChange(corr_keep, kOrder, wfc::Error::kCorruptStream, "names no", s),
+          "no single-byte change of the corrections keep-order stream names a placed vertex or face");
+    writeMustFail(fail_dir, "corrupt_stream-order-names-nothing-left", s);
+  }
+  // Hint stream.
+  writeMustFail(fail_dir, "corrupt_stream-hint-stream-without-hints", raw(torus, [](RawContainer& c) {
+    wfc::RansEncoder e;
+    wfc::AscendingListModels listed;
+    wfc::GammaModel decision_count;
+    wfc::encodeAscending(e, listed, {}, true);
+    wfc::encodeGamma(e, decision_count, 0);
+    e.finish(c.raw[kHint]);
   }));
-  writeMustFail(fail_dir, "corrupt_stream-hint-decisions-run-short", raw(torus, [](RawContainer& c) {
-    std::vector<uint8_t>& h = c.raw[kHint];
-    uint8_t n = h[1];
-    h[1] = uint8_t(n - 1);
-    h.back() &= uint8_t((1u << ((n - 1) % 8)) - 1);  // clear the dropped bit (now padding)
-    if ((n - 1) % 8 == 0) h.pop_back();
-  }));
-  writeMustFail(fail_dir, "reserved_bits_set-hint-decision-padding", raw(torus, [](RawContainer& c) {
-    c.raw[kHint].back() |= 0x80;
-  }));
-  writeMustFail(fail_dir, "corrupt_stream-hint-bytes-for-decisions", raw(torus, [](RawContainer& c) { c.raw[kHint].push_back(0); }));
-  writeMustFail(fail_dir, "corrupt_stream-hint-listed-edge-out-of-range", raw(strip, [](RawContainer& c) {
-    // Replace the hints by one listed edge id E (out of range) and no decision.
-    uint32_t e = uint32_t(c.fixed[16]) | uint32_t(c.fixed[17]) << 8;
-    c.raw[kHint] = varints({1, e, 1, 0});
-  }));
-  writeMustFail(fail_dir, "corrupt_stream-hint-edge-face-count-too-large", raw(strip, [](RawContainer& c) {
-    c.raw[kHint] = varints({1, 0, uint64_t(UINT32_MAX) - 1, 0});
-  }));
+  {
+    wfc::Hints h = hintsOf(torus);
+    check(!h.decisions.empty(), "torus hint stream: expected decisions");
+    wfc::Hints more = h, fewer = h;
+    more.decisions.push_back(0);
+    fewer.decisions.pop_back();
+    writeMustFail(fail_dir, "corrupt_stream-hint-decisions-left-unused", withHints(torus, more));
+    writeMustFail(fail_dir, "corrupt_stream-hint-decisions-run-short", withHints(torus, fewer));
+  }
+  writeMustFail(fail_dir, "corrupt_stream-hint-trailing-word",
+                raw(torus, [](RawContainer& c) { c.raw[kHint].insert(c.raw[kHint].end(), {0, 0}); }));
+  {
+    wfc::Hints h;
+    h.edge_face_counts = {{fixedU32(unpack(strip), 16), 1}};  // edge id E: out of range
+    writeMustFail(fail_dir, "corrupt_stream-hint-listed-edge-out-of-range", withHints(strip, h));
+    h.edge_face_counts = {{0, 0}};  // written as the code 2^32 - 2, one past the largest count
+    writeMustFail(fail_dir, "corrupt_stream-hint-edge-face-count-too-large", withHints(strip, h));
+  }
 
   if (failures) {
     std::fprintf(stderr, "make_golden: %d failure(s)\n", failures);

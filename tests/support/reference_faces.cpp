@@ -8,7 +8,7 @@ ReferenceFaces referenceFaces(const std::vector<uint32_t>& triangles, const wfc:
   ReferenceFaces faces;
   auto edgeId = [&](uint32_t a, uint32_t b, uint32_t& id) {
     const wfc::Edge key(std::min(a, b), std::max(a, b));
-    const auto it = std::lower_bound(edges.begin(), edges.end(), key);
+    const auto it = std::lower_bound(edges.begin(), edges.end(), key, wfc::edgeOrderLess);
     id = uint32_t(it - edges.begin());
     return it != edges.end() && *it == key;
   };

@@ -43,7 +43,7 @@ enum class Error : int {
   kCorruptStream = 9,        // bytes that no encoder writes (bad varint, bad index, ...)
   kTrailingBytes = 10,       // bytes after the last stream
   kLimitExceeded = 11,       // a count is above the caller's DecodeLimits
-  kDecompressionFailed = 12, // zstd refused a stream frame
+  kDecompressionFailed = 12, // format 4 only (zstd frames); no longer returned
   kIoError = 13,             // a file could not be read or written
   kUnsupportedFileFormat = 14, // unknown mesh file extension
   kMalformedFile = 15,       // a mesh file that cannot be parsed
@@ -91,13 +91,19 @@ struct EncodeOptions {
   Reconstruction reconstruction = Reconstruction::kPropagate;
 };
 
-// Caller limits checked before any allocation the stream asks for.
+// Caller limits, checked against the header before anything is decoded.
+// The defaults suit a service that decodes untrusted streams: a stream that
+// asks for more than 2 GiB of working memory is refused with
+// kLimitExceeded before any allocation.
 struct DecodeLimits {
   uint64_t max_vertices = uint64_t(1) << 28;
   uint64_t max_triangles = uint64_t(1) << 29;
   uint64_t max_edges = uint64_t(1) << 29;
-  // Bytes of all decompressed streams together.
-  uint64_t max_stream_bytes = uint64_t(1) << 32;
+  // The decoder's working memory, at most, as the header's counts bound it
+  // (format-spec 13): about 96 bytes per vertex, 72 per edge, 40 per
+  // triangle and 40 per candidate the listing may find. A mesh of 4M
+  // triangles needs about 0.7 GB.
+  uint64_t max_memory_bytes = uint64_t(2) << 30;
   // 3-cycles of the edge graph the decoder may list; 0 means the default,
   // 4 * edge_count + 1024, far above any real mesh (false triangles are rare)
   // and far below what a hostile dense graph would ask for.
@@ -123,8 +129,9 @@ struct StreamInfo {
   uint64_t correction_count = 0;  // triangles removed + triangles added
   float grid_origin[3] = {0, 0, 0};
   double grid_step = 0;
-  // Per stream (order: vertex, edge, correction, winding, order, hint):
-  // bytes as stored in the file (zstd frames) and after decompression.
+  // Per stream (order: vertex, edge, correction, winding, order, hint): its
+  // bytes in the file. Streams are stored as coded, so the two are equal
+  // (raw_bytes stays for callers of format 4's split).
   const char* stream_names[kStreamCount] = {"vertex", "edge", "correction", "winding", "order", "hint"};
   uint64_t stored_bytes[kStreamCount] = {0, 0, 0, 0, 0, 0};
   uint64_t raw_bytes[kStreamCount] = {0, 0, 0, 0, 0, 0};

@@ -1,5 +1,12 @@
-// The container (format-spec section 3): header, stream table, and the
-// streams as zstd frames. The only file that talks to zstd.
+// The container (format-spec section 3): a compact header, the six streams
+// as they are, and one CRC-32 over everything before it.
+//
+// Why no zstd frame around the streams any more: every stream is entropy
+// coded by the codec itself (common/rans_coder.h), so a general-purpose
+// compressor finds nothing left to take (the vertex and edge streams of
+// format 4 grew by a few bytes in their frames), while its frames, its
+// per-stream table entries and its 90 KB decoder context cost more than
+// the smallest meshes' streams. Decoding needs no third-party library.
 #pragma once
 
 #include <array>
@@ -14,7 +21,7 @@ constexpr uint8_t kMagic[4] = {'W', 'F', 'C', 0x1A};
 // The one format version this code writes and reads. Until a release is
 // tagged, a format change replaces it (format-spec 1.3): the decoder reads
 // no other version.
-constexpr uint8_t kFormatVersion = 4;
+constexpr uint8_t kFormatVersion = 5;
 constexpr int kStreamCount = StreamInfo::kStreamCount;
 enum StreamId {
   kVertexStream = 0,
@@ -24,8 +31,6 @@ enum StreamId {
   kOrderStream = 4,
   kHintStream = 5
 };
-// Header bytes: 44 fixed, 12 per stream table entry, 4 of checksum.
-constexpr size_t kHeaderBytes = 44 + 12 * size_t(kStreamCount) + 4;
 
 // Header flags (format-spec 3.2).
 constexpr uint8_t kFlagKeepOrder = 1 << 0;
@@ -33,9 +38,11 @@ constexpr uint8_t kFlagFloatPositions = 1 << 1;
 constexpr uint8_t kFlagExplicitGrid = 1 << 2;
 constexpr uint8_t kReservedFlags = 0xF8;
 
-// A zstd frame inflates at most 2^15 times (RLE blocks: 4 bytes per 128 KiB).
-constexpr uint32_t kZstdFrameMagic = 0xFD2FB528u;
-constexpr uint64_t kMaxExpansion = uint64_t(1) << 15;
+// The fixed part of the header (magic, version, flags, quantization bits,
+// reconstruction), the grid (quantized positions only) and the checksum.
+constexpr size_t kFixedHeaderBytes = 8;
+constexpr size_t kGridBytes = 20;
+constexpr size_t kChecksumBytes = 4;
 
 struct Header {
   uint8_t version = kFormatVersion;
@@ -48,28 +55,33 @@ struct Header {
   uint32_t correction_count = 0;
   float grid_origin[3] = {0, 0, 0};
   double grid_step = 0;
-  uint32_t stored_size[kStreamCount] = {};
-  uint32_t raw_size[kStreamCount] = {};
-  uint32_t crc32[kStreamCount] = {};
+  uint32_t stream_size[kStreamCount] = {};
+  // Filled by readHeader: bytes of the header (fields up to the last
+  // stream size) and of the whole stream.
+  size_t header_bytes = 0;
+  size_t total_bytes = 0;
 };
 
+// A view of the streams inside the caller's buffer (no copy).
+struct StreamView {
+  const uint8_t* data = nullptr;
+  size_t size = 0;
+};
+using Streams = std::array<StreamView, kStreamCount>;
 using RawStreams = std::array<std::vector<uint8_t>, kStreamCount>;
 
-// zstd_level: 1..22. Fills the header's stream table.
-Status writeContainer(Header header, const RawStreams& streams, int zstd_level, std::vector<uint8_t>& out);
+// Fills the header's stream sizes and writes header, streams and checksum.
+Status writeContainer(Header header, const RawStreams& streams, std::vector<uint8_t>& out);
 
-// Parses and validates the header alone (magic, version, reserved bits,
-// field ranges, header checksum, total size).
+// Parses and validates the header (magic, version, field ranges, the total
+// size, the checksum over the whole stream, reserved bits).
 Status readHeader(const uint8_t* data, size_t size, Header& header);
 
-// readHeader, then checks every stream's checksum and decompresses it.
+// readHeader, then the caller's limits and the stream sizes the header's
+// counts allow; streams point into data.
 Status readContainer(const uint8_t* data, size_t size, const DecodeLimits& limits, Header& header,
-                     RawStreams& streams);
+                     Streams& streams);
 
 StreamInfo streamInfoOf(const Header& header);
-
-// Bytes a raw stream takes as stored (0 for an empty one): what the encoder
-// weighs when it chooses between equivalent ways to say something.
-uint64_t compressedSize(const std::vector<uint8_t>& raw, int zstd_level);
 
 }  // namespace wfc

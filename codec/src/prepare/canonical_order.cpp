@@ -36,26 +36,26 @@ std::vector<uint32_t> mortonVertexOrder(const std::vector<uint32_t>& keys) {
 
 namespace {
 
-// (a, b) pairs, a < b, sorted and unique, from forEachEdge(visit), which
-// calls visit(a, b) with a < b and is run twice: bucketed by the smaller end,
-// then each (short) bucket sorted, linear where one sort of all pairs was the
-// encoder's largest cost.
+// (a, b) pairs, a < b, unique and in the edge list's order (by b, then a),
+// from forEachEdge(visit), which calls visit(a, b) with a < b and is run
+// twice: bucketed by the larger end, then each (short) bucket sorted, linear
+// where one sort of all pairs was the encoder's largest cost.
 template <typename ForEachEdge>
 EdgeList sortedUniqueEdges(size_t n, ForEachEdge forEachEdge) {
   std::vector<uint32_t> start(n + 1, 0);
-  forEachEdge([&](uint32_t a, uint32_t) { ++start[a + 1]; });
+  forEachEdge([&](uint32_t, uint32_t b) { ++start[b + 1]; });
   for (size_t v = 0; v < n; ++v) start[v + 1] += start[v];
-  std::vector<uint32_t> upper(start[n]);
+  std::vector<uint32_t> lower(start[n]);
   std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-  forEachEdge([&](uint32_t a, uint32_t b) { upper[fill[a]++] = b; });
+  forEachEdge([&](uint32_t a, uint32_t b) { lower[fill[b]++] = a; });
   EdgeList edges;
-  edges.reserve(upper.size() / 2 + 1);
-  for (size_t a = 0; a < n; ++a) {
-    uint32_t* first = upper.data() + start[a];
-    uint32_t* last = upper.data() + start[a + 1];
+  edges.reserve(lower.size() / 2 + 1);
+  for (size_t b = 0; b < n; ++b) {
+    uint32_t* first = lower.data() + start[b];
+    uint32_t* last = lower.data() + start[b + 1];
     std::sort(first, last);
     for (uint32_t* p = first; p != last; ++p)
-      if (p == first || *p != p[-1]) edges.emplace_back(uint32_t(a), *p);
+      if (p == first || *p != p[-1]) edges.emplace_back(*p, uint32_t(b));
   }
   return edges;
 }

@@ -1,11 +1,19 @@
 #include "reconstruction/candidate_listing.h"
 
 #include <algorithm>
+#include <string>
 
 namespace wfc {
+namespace {
 
-Status listThreeCycles(const EdgeGraph& g, uint64_t max_candidates, std::vector<Candidate>& out,
-                          uint64_t max_work, std::vector<uint32_t>* edge_share) {
+// Where b has more than this many times the lower edges that c has below b,
+// c's are searched in b's instead of b's scanned against c's marks.
+constexpr uint32_t kSearchRatio = 8;
+
+}  // namespace
+
+Status listThreeCycles(const EdgeGraph& g, const EdgeList& edges, uint64_t max_candidates,
+                       std::vector<Candidate>& out, uint64_t max_work, std::vector<uint32_t>* edge_share) {
   out.clear();
   uint32_t* share_of = nullptr;
   if (edge_share) {
@@ -15,46 +23,52 @@ Status listThreeCycles(const EdgeGraph& g, uint64_t max_candidates, std::vector<
   const uint32_t n = g.vertex_count;
   // A mesh has about as many triangles as 2/3 of its edges.
   out.reserve(std::min<uint64_t>(max_candidates, g.edge_count));
-  // mark[w] = 1 + id of edge {u, w} while u is being processed.
+  // mark[a] = 1 + id of edge {a, c} while c is being processed.
   std::vector<uint32_t> mark(n, 0);
   uint64_t work = 0;
-  const uint32_t* offsets = g.out_offsets.data();
-  const uint32_t* out_vertex = g.out_vertex.data();
-  const uint32_t* out_edge = g.out_edge.data();
-  for (uint32_t u = 0; u < n; ++u) {
-    const uint32_t begin = offsets[u], end = offsets[u + 1];
-    if (end - begin < 2) continue;  // a 3-cycle's lowest-ranked vertex has two out-edges in it
-    for (uint32_t k = begin; k < end; ++k) mark[out_vertex[k]] = out_edge[k] + 1;
-    uint64_t steps = 0;
-    for (uint32_t k = begin; k < end; ++k) steps += offsets[out_vertex[k] + 1] - offsets[out_vertex[k]];
-    if (steps > max_work - std::min(max_work, work))
-      return Status::failure(Error::kLimitExceeded, "listing the 3-cycles takes more than " +
-                                                        std::to_string(max_work) + " steps (decode limit)");
-    work += steps;
-    for (uint32_t k = begin; k < end; ++k) {
-      const uint32_t v = out_vertex[k], e_uv = out_edge[k];
-      for (uint32_t j = offsets[v]; j < offsets[v + 1]; ++j) {
-        const uint32_t w = out_vertex[j];
-        const uint32_t e_uw_plus_one = mark[w];
-        if (!e_uw_plus_one) continue;
-        if (out.size() >= max_candidates)
-          return Status::failure(Error::kLimitExceeded, "edge graph has more than " + std::to_string(max_candidates) +
-                                                            " 3-cycles (decode limit)");
-        // Sort the three vertices, carrying the edge opposite each.
-        uint32_t vs[3] = {u, v, w};
-        uint32_t opposite[3] = {out_edge[j], e_uw_plus_one - 1, e_uv};
-        if (vs[0] > vs[1]) std::swap(vs[0], vs[1]), std::swap(opposite[0], opposite[1]);
-        if (vs[1] > vs[2]) std::swap(vs[1], vs[2]), std::swap(opposite[1], opposite[2]);
-        if (vs[0] > vs[1]) std::swap(vs[0], vs[1]), std::swap(opposite[0], opposite[1]);
-        out.push_back(Candidate{{vs[0], vs[1], vs[2]}, {opposite[2], opposite[0], opposite[1]}});
-        if (share_of) {
-          ++share_of[out_edge[j]];
-          ++share_of[e_uw_plus_one - 1];
-          ++share_of[e_uv];
+  const uint32_t* lower = g.lower_begin.data();
+  auto emit = [&](uint32_t a, uint32_t b, uint32_t c, uint32_t e_ab, uint32_t e_bc, uint32_t e_ac) -> bool {
+    if (out.size() >= max_candidates) return false;
+    out.push_back(Candidate{{a, b, c}, {e_ab, e_bc, e_ac}});
+    if (share_of) ++share_of[e_ab], ++share_of[e_bc], ++share_of[e_ac];
+    return true;
+  };
+  auto tooMany = [&] {
+    return Status::failure(Error::kLimitExceeded, "edge graph has more than " + std::to_string(max_candidates) +
+                                                      " 3-cycles (decode limit)");
+  };
+  for (uint32_t c = 0; c < n; ++c) {
+    const uint32_t begin = lower[c], end = lower[c + 1];
+    if (end - begin < 2) continue;  // a 3-cycle's largest vertex has two lower edges in it
+    for (uint32_t k = begin; k < end; ++k) mark[edges[k].first] = k + 1;
+    for (uint32_t k = begin + 1; k < end; ++k) {
+      const uint32_t b = edges[k].first, below = k - begin;
+      const uint32_t b_begin = lower[b], b_end = lower[b + 1];
+      if (b_end - b_begin <= kSearchRatio * below) {
+        work += b_end - b_begin;
+        for (uint32_t j = b_begin; j < b_end; ++j) {
+          const uint32_t mark_a = mark[edges[j].first];
+          if (mark_a && !emit(edges[j].first, b, c, j, k, mark_a - 1)) return tooMany();
+        }
+      } else {
+        for (uint32_t i = begin; i < k; ++i) {
+          const uint32_t a = edges[i].first;
+          // b's lower edges ascend by their smaller end.
+          uint32_t lo = b_begin, hi = b_end;
+          while (lo < hi) {
+            const uint32_t mid = lo + (hi - lo) / 2;
+            if (edges[mid].first < a) lo = mid + 1;
+            else hi = mid;
+            ++work;
+          }
+          if (lo < b_end && edges[lo].first == a && !emit(a, b, c, lo, k, i)) return tooMany();
         }
       }
+      if (work > max_work)
+        return Status::failure(Error::kLimitExceeded, "listing the 3-cycles takes more than " +
+                                                          std::to_string(max_work) + " steps (decode limit)");
     }
-    for (uint32_t k = begin; k < end; ++k) mark[out_vertex[k]] = 0;
+    for (uint32_t k = begin; k < end; ++k) mark[edges[k].first] = 0;
   }
   return Status::success();
 }

@@ -4,7 +4,7 @@ namespace wfc {
 
 Status listCandidates(uint32_t vertex_count, uint64_t max_candidates, uint64_t max_work, FaceModel& model) {
   model.graph = buildEdgeGraph(vertex_count, model.edges);
-  return listThreeCycles(model.graph, max_candidates, model.candidates, max_work, &model.edge_share);
+  return listThreeCycles(model.graph, model.edges, max_candidates, model.candidates, max_work, &model.edge_share);
 }
 
 Status reconstructModel(Reconstruction method, const std::vector<uint32_t>& edge_faces, DecisionSource& decisions,

@@ -20,7 +20,7 @@
 namespace wfc {
 
 struct FaceModel {
-  EdgeList edges;  // (a, b), a < b, sorted unique
+  EdgeList edges;  // (a, b), a < b, unique, by b then a (format-spec 6.1)
   EdgeGraph graph;
   std::vector<Candidate> candidates;
   std::vector<uint32_t> edge_share;  // candidates per edge id, counted by the listing

@@ -3,14 +3,13 @@
 #include <algorithm>
 #include <string>
 
-#include "common/range_coder.h"
+#include "common/rans_coder.h"
 
 namespace wfc {
 namespace {
 
 // Models (format-spec 10.3), all starting at probability 1/2.
 constexpr uint32_t kEarlierContexts = 8;   // earlier-neighbour count of the new vertex, capped
-constexpr uint32_t kUnaryPositions = 16;   // unary position, capped
 constexpr uint32_t kStepContexts = 3;      // chain step, capped
 constexpr uint32_t kRankPositions = 4;
 // A chain step looks at no more than this many neighbours of the chain's
@@ -19,8 +18,16 @@ constexpr uint32_t kChainScan = 32;
 
 enum Side { kLeft = 0, kRight = 1 };
 
+// A vertex's later-neighbour count, per earlier count: 0 .. kLaterEscape - 1
+// directly, larger counts as kLaterEscape and a gamma of the excess.
+constexpr uint32_t kLaterEscape = 15;
+
 struct FrontModels {
-  BitModel later[kEarlierContexts][kUnaryPositions];
+  FrontModels() {
+    for (SymbolModel& model : later) model.reset(kLaterEscape + 1);
+  }
+  SymbolModel later[kEarlierContexts];
+  GammaModel later_excess;
   BitModel more[2][2][2][kStepContexts];  // [side][end is the focus][end just filled][step]
   BitModel rank[2][kRankPositions];       // [side][position]
   BitModel extra[4];
@@ -28,18 +35,6 @@ struct FrontModels {
 };
 
 inline uint32_t capped(uint32_t v, uint32_t count) { return v < count ? v : count - 1; }
-
-// Truncated unary over [0, max]: value ones, then a zero unless value == max.
-void encodeUnary(RangeEncoder& rc, BitModel* models, uint32_t model_count, uint32_t value, uint32_t max) {
-  for (uint32_t i = 0; i < value; ++i) rc.bit(models[capped(i, model_count)], 1);
-  if (value < max) rc.bit(models[capped(value, model_count)], 0);
-}
-
-uint32_t decodeUnary(RangeDecoder& rc, BitModel* models, uint32_t model_count, uint32_t max) {
-  uint32_t value = 0;
-  while (value < max && rc.bit(models[capped(value, model_count)]) == 1) ++value;
-  return value;
-}
 
 // The graph as the decoder knows it while it creates vertex after vertex
 // (format-spec 10.1): each vertex's earlier neighbours (ascending), its
@@ -50,7 +45,15 @@ class Front {
  public:
   // Grows with the vertices created, so that a stream that claims many
   // vertices costs memory only for those its bytes really create.
-  explicit Front(uint32_t edge_count) : edge_count_(edge_count) { earlier_offsets_.push_back(0); }
+  // The header's counts (checked against the caller's memory budget) size
+  // every array once.
+  Front(uint32_t vertex_count, uint32_t edge_count) : edge_count_(edge_count) {
+    earlier_offsets_.reserve(size_t(vertex_count) + 1);
+    earlier_offsets_.push_back(0);
+    earlier_.reserve(edge_count);
+    later_slots_.reserve(edge_count);
+    for (std::vector<uint32_t>* v : {&later_begin_, &later_size_, &open_, &chosen_}) v->reserve(vertex_count);
+  }
 
   uint32_t open(uint32_t x) const { return open_[x]; }
   bool chosen(uint32_t x, uint32_t v) const { return chosen_[x] == v; }
@@ -161,8 +164,8 @@ Status writeFrontEdges(uint32_t n, const EdgeList& edges, std::vector<uint8_t>& 
                            "edge stream: vertex " + std::to_string(v) + " is not in breadth-first traversal order");
   };
   FrontModels m;
-  RangeEncoder rc(out);
-  Front front(uint32_t(edges.size()));
+  RansEncoder rc;
+  Front front(n, uint32_t(edges.size()));
   std::vector<uint32_t> in_list(n, UINT32_MAX);  // in_list[x] == v: x is an earlier neighbour of v
   std::vector<uint32_t> chain;
   uint32_t cand[kChainScan];
@@ -184,7 +187,7 @@ Status writeFrontEdges(uint32_t n, const EdgeList& edges, std::vector<uint8_t>& 
           if (c == 0) break;
           uint32_t r = 0;
           while (r < c && in_list[cand[r]] != v) ++r;
-          rc.bit(moreModel(m, front, side, end, f, step), r < c);
+          moreModel(m, front, side, end, f, step).encode(rc, r < c);
           if (r == c) break;
           encodeUnary(rc, m.rank[side], kRankPositions, r, c - 1);
           end = cand[r];
@@ -206,7 +209,9 @@ Status writeFrontEdges(uint32_t n, const EdgeList& edges, std::vector<uint8_t>& 
       }
     }
     const uint32_t later = b.degree[v] - count;
-    encodeUnary(rc, m.later[capped(count, kEarlierContexts)], kUnaryPositions, later, n - 1 - v);
+    SymbolModel& later_model = m.later[capped(count, kEarlierContexts)];
+    later_model.encode(rc, std::min(later, kLaterEscape));
+    if (later >= kLaterEscape) encodeGamma(rc, m.later_excess, later - kLaterEscape);
     return front.create(v, chain.data(), chain.data() + chain.size(), later);
   };
 
@@ -227,7 +232,7 @@ Status writeFrontEdges(uint32_t n, const EdgeList& edges, std::vector<uint8_t>& 
     created += children;
   }
   if (created != n || front.edgesCreated() != edges.size()) return notTraversal(created);
-  rc.finish();
+  rc.finish(out);
   return Status::success();
 }
 
@@ -243,8 +248,8 @@ Status readFrontEdges(const uint8_t* data, size_t size, uint32_t n, uint32_t edg
     return Status::success();
   }
   FrontModels m;
-  RangeDecoder rc(data, size);
-  Front front(edge_count);
+  RansDecoder rc(data, size);
+  Front front(n, edge_count);
   std::vector<uint32_t> chain;
   uint32_t cand[kChainScan];
 
@@ -259,7 +264,7 @@ Status readFrontEdges(const uint8_t* data, size_t size, uint32_t n, uint32_t edg
         for (uint32_t step = 0;; ++step) {
           const uint32_t c = front.candidates(side, end, f, v, cand);
           if (c == 0) break;
-          if (rc.bit(moreModel(m, front, side, end, f, step)) == 0) break;
+          if (moreModel(m, front, side, end, f, step).decode(rc) == 0) break;
           end = cand[decodeUnary(rc, m.rank[side], kRankPositions, c - 1)];
           front.choose(end, v);
           chain.push_back(end);
@@ -280,9 +285,10 @@ Status readFrontEdges(const uint8_t* data, size_t size, uint32_t n, uint32_t edg
       }
     }
     if (chain.size() > edge_count - front.edgesCreated()) return false;
-    const uint32_t later =
-        decodeUnary(rc, m.later[capped(uint32_t(chain.size()), kEarlierContexts)], kUnaryPositions, n - 1 - v);
-    return front.create(v, chain.data(), chain.data() + chain.size(), later);
+    uint64_t later = m.later[capped(uint32_t(chain.size()), kEarlierContexts)].decode(rc);
+    if (later == kLaterEscape) later += decodeGamma(rc, m.later_excess);
+    if (later > n - 1 - v) return false;  // more later neighbours than vertices after v
+    return front.create(v, chain.data(), chain.data() + chain.size(), uint32_t(later));
   };
 
   uint32_t created = 0;
@@ -305,15 +311,13 @@ Status readFrontEdges(const uint8_t* data, size_t size, uint32_t n, uint32_t edg
   if (!rc.finishedExactly()) return corrupt("bytes left over after the last vertex");
   if (front.edgesCreated() != edge_count)
     return corrupt(std::to_string(front.edgesCreated()) + " edges, header says " + std::to_string(edge_count));
-  // (a, b) sorted: count by a, then place with b ascending.
+  // The edges in the order the vertices created them: by b, then a (each
+  // vertex's earlier neighbours are kept sorted), the edge list's order.
   const std::vector<uint32_t>& lists = front.earlierLists();
   const std::vector<uint32_t>& offsets = front.earlierOffsets();
-  std::vector<uint32_t> first(size_t(n) + 1, 0);
-  for (uint32_t a : lists) ++first[a + 1];
-  for (uint32_t v = 0; v < n; ++v) first[v + 1] += first[v];
   edges.resize(lists.size());
   for (uint32_t v = 0; v < n; ++v)
-    for (uint32_t k = offsets[v]; k < offsets[v + 1]; ++k) edges[first[lists[k]]++] = {lists[k], v};
+    for (uint32_t k = offsets[v]; k < offsets[v + 1]; ++k) edges[k] = {lists[k], v};
   return Status::success();
 }
 

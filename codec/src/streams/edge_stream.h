@@ -23,13 +23,13 @@
 
 namespace wfc {
 
-// edges: (a, b), a < b, sorted and unique, over vertices already numbered in
+// edges: the edge list ((a, b), a < b, by b then a, unique) over vertices numbered in
 // a traversal order (traversalOrder). kInvalidArgument when the numbering is
 // not a breadth-first order the decoder can follow.
 Status writeFrontEdges(uint32_t vertex_count, const EdgeList& edges,
                        std::vector<uint8_t>& out);
 
-// Fills edges sorted (a, b), a < b. kCorruptStream on anything an encoder
+// Fills edges in the edge list's order. kCorruptStream on anything an encoder
 // cannot write: counts beyond the vertices left, more edges than edge_count,
 // truncated or padded bytes.
 Status readFrontEdges(const uint8_t* data, size_t size, uint32_t vertex_count, uint32_t edge_count,

@@ -12,10 +12,10 @@ constexpr uint32_t kTopDegree = 3;
 
 std::vector<uint32_t> predictionOrder(uint32_t n, const EdgeList& edges,
                                       const std::vector<uint32_t>& face_offsets, const std::vector<uint32_t>& apex) {
-  // Each vertex's neighbours in ascending order, with their edge ids, without
-  // copying the sorted edge list: first its lower neighbours a (the edges
-  // (a, v), listed per v below), then its higher ones (the edges (v, b),
-  // contiguous in the list).
+  // Each vertex's neighbours in ascending order, with their edge ids: first
+  // its lower neighbours a (the edges (a, v), contiguous in the edge list,
+  // 6.1), then its higher ones (the edges (v, b), listed per v below in
+  // ascending b, since the list is ordered by b).
   std::vector<uint32_t> up(size_t(n) + 1, 0), down(size_t(n) + 1, 0);
   for (const auto& e : edges) {
     ++up[e.first + 1];
@@ -25,15 +25,14 @@ std::vector<uint32_t> predictionOrder(uint32_t n, const EdgeList& edges,
     up[v + 1] += up[v];
     down[v + 1] += down[v];
   }
-  std::vector<uint32_t> down_edge(edges.size());
+  std::vector<uint32_t> up_edge(edges.size());
   {
-    // Edges ascend by (a, b): each v's lower edges arrive by ascending a.
-    std::vector<uint32_t> fill(down.begin(), down.end() - 1);
-    for (uint32_t id = 0; id < uint32_t(edges.size()); ++id) down_edge[fill[edges[id].second]++] = id;
+    std::vector<uint32_t> fill(up.begin(), up.end() - 1);
+    for (uint32_t id = 0; id < uint32_t(edges.size()); ++id) up_edge[fill[edges[id].first]++] = id;
   }
   auto forEachNeighbour = [&](uint32_t v, auto&& f) {
-    for (uint32_t k = down[v]; k < down[v + 1]; ++k) f(edges[down_edge[k]].first, down_edge[k]);
-    for (uint32_t id = up[v]; id < up[v + 1]; ++id) f(edges[id].second, id);
+    for (uint32_t id = down[v]; id < down[v + 1]; ++id) f(edges[id].first, id);
+    for (uint32_t k = up[v]; k < up[v + 1]; ++k) f(edges[up_edge[k]].second, up_edge[k]);
   };
 
   std::vector<uint8_t> done(n, 0), waiting(n, 0);  // waiting: pushed onto stack 0 once

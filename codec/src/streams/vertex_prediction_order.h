@@ -15,7 +15,7 @@
 
 namespace wfc {
 
-// edges: (a, b), a < b, sorted and unique, ids < vertex_count.
+// edges: the edge list (a, b), a < b, by b then a, unique, ids < vertex_count.
 // face_offsets (edge_count + 1 entries) and apex: per edge id, the third
 // vertex of each face on it, in face-list order. Returns the vertices in
 // prediction order, each once. Work and memory O(V + E + faces on edges).

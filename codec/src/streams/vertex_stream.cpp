@@ -9,7 +9,7 @@
 #include <string>
 
 #include "common/byte_io.h"
-#include "common/range_coder.h"
+#include "common/rans_coder.h"
 #include "streams/vertex_prediction_order.h"
 
 namespace wfc {
@@ -93,7 +93,8 @@ class Predictor {
 
   // The distinct values of axis d among the first kSnapScan earlier
   // neighbours of place p (latest first) other than prediction, at most
-  // kMaxSnapValues, in that order (spec 9.1.6). cells by place. Returns how many.
+  // kMaxSnapValues, in that order (spec 9.1.6). cells by place. Returns how
+  // many.
   uint32_t snapValues(uint32_t p, int d, int64_t prediction, const int32_t* cells, int32_t* out) const {
     uint32_t count = 0;
     const uint32_t end = std::min(earlier_offsets_[p + 1], earlier_offsets_[p] + kSnapScan);
@@ -248,7 +249,7 @@ class Predictor {
         earlier_[--fill[std::max(a, b)]] = std::min(a, b);
       }
     }
-    // Edges ascend, so in vertex id order the lists filled from the top are
+    // Each vertex's lower edges ascend (6.1), so in vertex id order the lists filled from the top are
     // already descending; in prediction order each is sorted.
     if (!in_id_order)
       for (uint32_t v = 0; v < n; ++v)
@@ -276,11 +277,22 @@ class Predictor {
 // they gain on the small meshes.
 constexpr int kBuckets = 6;
 
+// Per context, the residual's size class: 0 for a zero residual, else the
+// bit length of |residual| (spec 9.1.6); then the sign, the bit below the
+// top one (modelled per class) and the rest raw.
 struct ResidualModel {
-  BitModel zero;
+  explicit ResidualModel(int classes) : size_class(classes - 1) {}
+  BitModel nonzero;
+  SymbolModel size_class;  // class - 1
   BitModel sign;
-  GammaModel magnitude;
+  BitModel below_top[34];
 };
+
+// Size classes a residual can have: |residual| <= 2 (max_cell - min_cell),
+// since every prediction is a median of values a + b - c of cells in range.
+inline int sizeClasses(int64_t min_cell, int64_t max_cell) {
+  return std::min(33, bitLength(uint64_t(2 * (max_cell - min_cell))) + 1);
+}
 
 // The snap decision (spec 9.1.6): [rule][axis][an earlier axis of this
 // vertex snapped], and the value's rank.
@@ -291,7 +303,7 @@ struct SnapModels {
 
 class Contexts {
  public:
-  explicit Contexts(uint32_t n) : bits_(size_t(n) * 3, 0), models_(kRuleCount * 3 * kBuckets) {}
+  Contexts(uint32_t n, int classes) : bits_(size_t(n) * 3, 0), models_(kRuleCount * 3 * kBuckets, ResidualModel(classes)) {}
 
   ResidualModel& model(const Prediction& p, int axis, const int current_bits[3]) const {
     int neighbours = 0;
@@ -336,16 +348,14 @@ const std::vector<int32_t>& cellsByPlace(const Predictor& predictor, const std::
 // One stream: the order decision (spec 9.1.1), the snapping decision, the
 // cells. cells: by place.
 void writeWithPredictor(const Predictor& predictor, const std::vector<int32_t>& cells, bool snapping,
-                        int order_decision, std::vector<uint8_t>& out) {
+                        int order_decision, int classes, std::vector<uint8_t>& out) {
   out.clear();
   const uint32_t n = uint32_t(cells.size() / 3);
-  Contexts contexts(n);
+  Contexts contexts(n, classes);
   SnapModels snap;
-  RangeEncoder rc(out);
-  BitModel order_model;
-  rc.bit(order_model, order_decision != 0);
-  BitModel snapping_model;
-  rc.bit(snapping_model, snapping);
+  RansEncoder rc;
+  rc.putBits(uint32_t(order_decision != 0), 1);
+  rc.putBits(snapping, 1);
   for (uint32_t v = 0; v < n; ++v) {  // v: a place
     Prediction p;
     predictor.predict(v, cells.data(), p);
@@ -355,39 +365,45 @@ void writeWithPredictor(const Predictor& predictor, const std::vector<int32_t>& 
       ResidualModel& m = contexts.model(p, d, current_bits);
       const int64_t r = int64_t(cells[3 * size_t(v) + d]) - p.cell[d];
       const uint64_t magnitude = uint64_t(r < 0 ? -r : r);  // < 2^32: both sides are in int32
-      rc.bit(m.zero, r != 0);
-      if (r != 0) {
+      const int size_class = bitLength(magnitude);
+      m.nonzero.encode(rc, size_class != 0);
+      if (size_class != 0) {
         int32_t values[kMaxSnapValues];
         const uint32_t count = snapping ? predictor.snapValues(v, d, p.cell[d], cells.data(), values) : 0;
         uint32_t rank = 0;
         while (rank < count && values[rank] != cells[3 * size_t(v) + d]) ++rank;
-        if (count > 0) rc.bit(snap.snap[p.rule][d][snapped], rank < count);
+        if (count > 0) snap.snap[p.rule][d][snapped].encode(rc, rank < count);
         if (rank < count) {
-          for (uint32_t i = 0; i < rank; ++i) rc.bit(snap.rank[std::min<uint32_t>(i, 3)], 1);
-          if (rank + 1 < count) rc.bit(snap.rank[std::min<uint32_t>(rank, 3)], 0);
+          for (uint32_t i = 0; i < rank; ++i) snap.rank[std::min<uint32_t>(i, 3)].encode(rc, 1);
+          if (rank + 1 < count) snap.rank[std::min<uint32_t>(rank, 3)].encode(rc, 0);
           snapped = 1;
         } else {
-          rc.bit(m.sign, r < 0);
-          encodeGamma(rc, m.magnitude, uint32_t(magnitude - 1));
+          m.size_class.encode(rc, uint32_t(size_class - 1));
+          m.sign.encode(rc, r < 0);
+          if (size_class > 1) {
+            m.below_top[size_class].encode(rc, uint32_t(magnitude >> (size_class - 2)) & 1);
+            rc.putWideBits(uint32_t(magnitude) & ((uint32_t(1) << (size_class - 2)) - 1), size_class - 2);
+          }
         }
       }
       current_bits[d] = contexts.record(v, d, magnitude);
     }
   }
-  rc.finish();
+  rc.finish(out);
 }
 
 // A decision says whether snapping is on (spec 9.1.6): the encoder writes
 // both and keeps the smaller, so meshes without axis-aligned structure pay
 // one bit, not a snap flag per coordinate.
 void writeSmaller(const Predictor& predictor, const std::vector<int32_t>& cells_by_id, int order_decision,
-                  bool try_snapping, std::vector<uint8_t>& out) {
+                  const VertexStreamOptions& options, std::vector<uint8_t>& out) {
   std::vector<int32_t> copy;
   const std::vector<int32_t>& cells = cellsByPlace(predictor, cells_by_id, copy);
+  const int classes = sizeClasses(options.min_cell, options.max_cell);
   std::vector<uint8_t> snapped;
-  writeWithPredictor(predictor, cells, false, order_decision, out);
-  if (!try_snapping) return;
-  writeWithPredictor(predictor, cells, true, order_decision, snapped);
+  writeWithPredictor(predictor, cells, false, order_decision, classes, out);
+  if (!options.try_snapping) return;
+  writeWithPredictor(predictor, cells, true, order_decision, classes, snapped);
   if (snapped.size() < out.size()) out.swap(snapped);
 }
 
@@ -405,20 +421,19 @@ void writeSmallest(const std::vector<int32_t>& cells, const VertexStreamOptions&
     Predictor predictor;
     build(predictor, order);
     std::vector<uint8_t> stream;
-    writeSmaller(predictor, cells, int(prediction), options.try_snapping, stream);
+    writeSmaller(predictor, cells, int(prediction), options, stream);
     if (!written || stream.size() < out.size()) out.swap(stream);
     written = true;
   }
 }
 
 // rc: positioned after the order decision.
-Status readWithPredictor(const Predictor& predictor, RangeDecoder& rc, uint32_t vertex_count, int64_t min_cell,
+Status readWithPredictor(const Predictor& predictor, RansDecoder& rc, uint32_t vertex_count, int64_t min_cell,
                          int64_t max_cell, std::vector<int32_t>& cells) {
-  Contexts contexts(vertex_count);
+  Contexts contexts(vertex_count, sizeClasses(min_cell, max_cell));
   SnapModels snap;
   cells.resize(size_t(vertex_count) * 3);
-  BitModel snapping_model;
-  const bool snapping = rc.bit(snapping_model) != 0;
+  const bool snapping = rc.bits(1) != 0;
   for (uint32_t v = 0; v < vertex_count; ++v) {  // v: a place; cells by place until the end
     Prediction p;
     predictor.predict(v, cells.data(), p);
@@ -428,18 +443,24 @@ Status readWithPredictor(const Predictor& predictor, RangeDecoder& rc, uint32_t 
       ResidualModel& m = contexts.model(p, d, current_bits);
       uint64_t magnitude = 0;
       int64_t c = p.cell[d];
-      if (rc.bit(m.zero)) {
+      if (m.nonzero.decode(rc)) {
         int32_t values[kMaxSnapValues];
         const uint32_t count = snapping ? predictor.snapValues(v, d, p.cell[d], cells.data(), values) : 0;
-        if (count > 0 && rc.bit(snap.snap[p.rule][d][snapped])) {
+        if (count > 0 && snap.snap[p.rule][d][snapped].decode(rc)) {
           uint32_t rank = 0;
-          while (rank + 1 < count && rc.bit(snap.rank[std::min<uint32_t>(rank, 3)])) ++rank;
+          while (rank + 1 < count && snap.rank[std::min<uint32_t>(rank, 3)].decode(rc)) ++rank;
           c = values[rank];
           magnitude = uint64_t(c < p.cell[d] ? p.cell[d] - c : c - p.cell[d]);
           snapped = 1;
         } else {
-          const bool negative = rc.bit(m.sign) != 0;
-          magnitude = uint64_t(decodeGamma(rc, m.magnitude)) + 1;  // <= 2^32 - 1: c stays far inside int64
+          const int size_class = int(m.size_class.decode(rc)) + 1;
+          const bool negative = m.sign.decode(rc) != 0;
+          // The top bit is implied by the class: < 2^32, c stays far inside int64.
+          magnitude = uint64_t(1) << (size_class - 1);
+          if (size_class > 1) {
+            magnitude |= uint64_t(m.below_top[size_class].decode(rc)) << (size_class - 2);
+            magnitude |= rc.wideBits(size_class - 2);
+          }
           c = negative ? c - int64_t(magnitude) : c + int64_t(magnitude);
         }
       }
@@ -458,8 +479,8 @@ Status readWithPredictor(const Predictor& predictor, RangeDecoder& rc, uint32_t 
   if (!rc.finishedExactly()) {
     cells.clear();
     return Status::failure(Error::kCorruptStream, rc.overrun()
-                                                      ? "vertex stream: truncated (range coder read past the end)"
-                                                      : "vertex stream: bytes left after the last vertex, or a bad first byte");
+                                                      ? "vertex stream: truncated (read past the end)"
+                                                      : "vertex stream: bytes left after the last vertex, or a bad coder state");
   }
   if (!predictor.inIdOrder()) {
     std::vector<int32_t> by_id(cells.size());
@@ -495,10 +516,9 @@ Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_coun
   Status st = checkCellRange(min_cell, max_cell, vertex_count);
   if (!st.ok()) return st;
   // The first decision names the prediction order (spec 9.1.1).
-  RangeDecoder rc(data, size);
-  BitModel order_model;
+  RansDecoder rc(data, size);
   const VertexPredictionOrder order =
-      rc.bit(order_model) ? VertexPredictionOrder::kPredictionDegree : VertexPredictionOrder::kVertexIds;
+      rc.bits(1) ? VertexPredictionOrder::kPredictionDegree : VertexPredictionOrder::kVertexIds;
   Predictor predictor;
   predictor.build(vertex_count, candidates, instances, edges, order);
   return readWithPredictor(predictor, rc, vertex_count, min_cell, max_cell, cells);

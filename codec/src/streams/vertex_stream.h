@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cstddef>
+#include <climits>
 #include <cstdint>
 #include <vector>
 
@@ -41,6 +42,10 @@ struct VertexStreamOptions {
   bool id_order = true;          // try the vertex id order
   bool prediction_order = true;  // try the prediction order
   bool try_snapping = true;      // try snapping on as well as off (9.1.6)
+  // The range every cell lies in (the grid's): it bounds the residuals'
+  // size classes, as the decoder's min_cell and max_cell do.
+  int64_t min_cell = INT32_MIN;
+  int64_t max_cell = INT32_MAX;
 };
 
 // cells: x y z per vertex. The faces are the decoder's face instances (the
