@@ -44,8 +44,15 @@ target_include_directories(wfc_objects PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
 # -ffp-contract=off: dequantization is two roundings (format-spec 4); a fused
 # multiply-add would decode other floats on FMA targets.
 target_compile_options(wfc_objects PRIVATE -Wall -Wextra -ffp-contract=off)
+# Position-independent for a shared build, and for a static one that goes
+# into a shared object (the Python extension sets CMAKE_POSITION_INDEPENDENT_CODE).
+if(BUILD_SHARED_LIBS OR CMAKE_POSITION_INDEPENDENT_CODE)
+  set(wfc_pic ON)
+else()
+  set(wfc_pic OFF)
+endif()
 set_target_properties(wfc_objects PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
-                                             POSITION_INDEPENDENT_CODE ${BUILD_SHARED_LIBS})
+                                             POSITION_INDEPENDENT_CODE ${wfc_pic})
 if(BUILD_SHARED_LIBS)
   target_compile_definitions(wfc_objects PRIVATE WFC_BUILDING_SHARED)
 endif()
