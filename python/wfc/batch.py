@@ -24,7 +24,8 @@ back, decoded and compared with the input before the rename. An output already p
 older than its input and valid (for ``encode``: it decodes to the input; for ``decode``: it
 reads back as the decoded mesh) is skipped, so an interrupted run resumes where it stopped. A
 file that fails, a worker that dies on it included, is reported as that file's error and the
-others go on. Each file's row is appended to the summary CSV (``--summary``, default
+others go on. (The results of the other tasks a dead worker held are computed again; such a
+file may then report "skipped" for the output its first run wrote.) Each file's row is appended to the summary CSV (``--summary``, default
 OUT_DIR/summary.csv) as it finishes; after several runs a file's last row is its state. The exit
 code is 0 when every file is encoded or skipped, 1 when one failed, 2 for a usage error.
 """

@@ -1,0 +1,96 @@
+"""wfc.encode gives the same bytes as `wfc encode` of the CLI built from the same tree, for the
+same mesh and options; wfc.info and wfc.check give what `wfc info --json` and `wfc check --json`
+print."""
+
+import json
+import subprocess
+
+import numpy as np
+import pytest
+
+import wfc
+from meshes import ALL
+
+# (keyword arguments of wfc.encode, the CLI's flags)
+OPTIONS = [
+    ({}, []),
+    ({"quantization_bits": 11}, ["-q", "11"]),
+    ({"quantization_bits": 8, "level": 3, "keep_order": True}, ["-q", "8", "--level", "3", "--keep-order"]),
+    ({"level": 0}, ["--level", "0"]),
+    ({"level": 10}, ["--level", "10"]),
+    ({"lossless": True}, ["--lossless"]),
+    ({"lossless": True, "keep_order": True, "level": 9}, ["--lossless", "--keep-order", "--level", "9"]),
+    ({"reconstruction": "paper"}, ["--reconstruct=paper"]),
+    ({"grid": (-4.25, -3.5, -9.125, 0.0007)}, ["--grid", "-4.25,-3.5,-9.125,0.0007"]),
+    ({"grid": (0.1, 0.2, 0.3, 1 / 3)}, ["--grid", f"{0.1!r},{0.2!r},{0.3!r},{1 / 3!r}"]),
+]
+
+
+@pytest.fixture(scope="module")
+def mesh_files(tmp_path_factory):
+    d = tmp_path_factory.mktemp("cli-meshes")
+    files = {}
+    for name, make in ALL.items():
+        v, f = make()
+        path = d / f"{name}.ply"
+        wfc.save(path, wfc.Mesh(v, f))
+        back = wfc.load(path)  # the CLI reads exactly these arrays
+        assert np.array_equal(back.vertices, v) and np.array_equal(back.faces, f)
+        files[name] = (path, v, f)
+    return files
+
+
+@pytest.mark.parametrize("name", sorted(ALL))
+@pytest.mark.parametrize("options, flags", OPTIONS, ids=lambda x: " ".join(x) if isinstance(x, list) else None)
+def test_encode_gives_the_cli_bytes(wfc_cli, mesh_files, tmp_path, name, options, flags):
+    path, v, f = mesh_files[name]
+    out = tmp_path / "cli.wfc"
+    subprocess.run([wfc_cli, "encode", "-i", str(path), "-o", str(out), "--quiet", *flags], check=True)
+    assert wfc.encode(v, f, **options) == out.read_bytes()
+
+
+def test_encode_of_the_largest_mesh_gives_the_cli_bytes(wfc_cli, tmp_path):
+    v, f = ALL["torus"](256, 128)  # 65536 faces
+    path, out = tmp_path / "big.obj", tmp_path / "big.wfc"
+    wfc.save(path, wfc.Mesh(v, f))
+    subprocess.run([wfc_cli, "encode", "-i", str(path), "-o", str(out), "--quiet"], check=True)
+    assert wfc.encode(v.astype(np.float64), f.astype(np.int64)) == out.read_bytes()
+
+
+def test_cli_decodes_what_python_encodes(wfc_cli, tmp_path):
+    v, f = ALL["nonmanifold"]()
+    wfc.save(tmp_path / "m.wfc", wfc.Mesh(v, f), keep_order=True, lossless=True)
+    subprocess.run([wfc_cli, "decode", "-i", str(tmp_path / "m.wfc"), "-o", str(tmp_path / "m.ply")], check=True)
+    back = wfc.load(tmp_path / "m.ply")
+    assert np.array_equal(back.vertices, v) and np.array_equal(back.faces, f)
+
+
+def test_info_matches_the_cli_json(wfc_cli, mesh_files, tmp_path):
+    path, v, f = mesh_files["nonmanifold"]
+    wfc.save(tmp_path / "m.wfc", wfc.Mesh(v, f), quantization_bits=12)
+    cli = json.loads(subprocess.run([wfc_cli, "info", "-i", str(tmp_path / "m.wfc"), "--json"], check=True,
+                                    capture_output=True, text=True).stdout)
+    i = wfc.info(tmp_path / "m.wfc")
+    assert (i.format_version, i.keep_order, i.lossless, i.quantization_bits, i.reconstruction) == (
+        cli["format_version"], cli["keep_order"], cli["lossless_positions"], cli["quantization_bits"],
+        cli["reconstruction"])
+    assert (i.vertex_count, i.triangle_count, i.edge_count, i.correction_count) == (
+        cli["vertices"], cli["triangles"], cli["edges"], cli["corrections"])
+    assert (i.header_bytes, i.total_bytes) == (cli["header_bytes"], cli["total_bytes"])
+    assert i.grid_step == cli["grid_step"] and i.grid_origin == pytest.approx(cli["grid_origin"], rel=1e-8)
+    assert {k: (s.stored_bytes, s.raw_bytes) for k, s in i.streams.items()} == {
+        k: (s["bytes"], s["raw_bytes"]) for k, s in cli["streams"].items()}
+
+
+@pytest.mark.parametrize("name", ["soup", "nonmanifold", "icosphere"])
+@pytest.mark.parametrize("options, flags", [({}, []), ({"reconstruction": "paper"}, ["--reconstruct=paper"]),
+                                            ({"lossless": True}, ["--lossless"])])
+def test_check_matches_the_cli_json(wfc_cli, mesh_files, name, options, flags):
+    path, v, f = mesh_files[name]
+    cli = json.loads(subprocess.run([wfc_cli, "check", "-i", str(path), "--json", *flags], check=True,
+                                    capture_output=True, text=True).stdout)
+    report = wfc.check(v, f, **options).__dict__
+    for key in ("file", "seconds"):
+        cli.pop(key)
+    report.pop("seconds")
+    assert report == cli
