@@ -61,3 +61,9 @@ set_source_files_properties(subdivision.cpp PROPERTIES COMPILE_OPTIONS -Wno-mayb
 target_include_directories(wfc_reconstruction_speed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(wfc_reconstruction_speed PRIVATE -Wall -Wextra)
 target_link_libraries(wfc_reconstruction_speed PRIVATE wfc_internal wfc_io OpenMeshCore OpenMeshTools)
+
+# The large meshes as PLY files, for the browser race (web/bench/race.mjs).
+add_executable(wfc_write_subdivided write_subdivided.cpp corpus.cpp subdivision.cpp)
+target_include_directories(wfc_write_subdivided PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(wfc_write_subdivided PRIVATE -Wall -Wextra)
+target_link_libraries(wfc_write_subdivided PRIVATE wfc_io wfc OpenMeshCore OpenMeshTools)
