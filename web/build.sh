@@ -2,7 +2,7 @@
 # Builds the browser package from a fresh clone:
 #   web/dist/wfc.mjs      the ES module (emscripten glue + web/src/wfc_api.js): createDecoder, info, WfcError, DecoderPool
 #   web/dist/wfc.wasm     the decoder, compiled from codec/ by the codec's own CMake (WFC_CODEC_ONLY)
-#   web/dist/wfc_worker.mjs, wfc.d.ts, demo.wfc (the demo's default stream, encoded by this tree)
+#   web/dist/wfc_worker.mjs, wfc.d.mts, demo.wfc (the demo's default stream, encoded by this tree)
 # and installs the node packages of web/package-lock.json (npm ci) when node_modules is missing or stale.
 #
 # Needs Debian's emscripten (3.1.6), cmake, xz-utils and node + npm; installs the Debian ones
@@ -118,7 +118,7 @@ em++ -std=c++17 -O3 -Wall -Wextra -I"$repo/codec/include" -I"$repo/codec/src" "$
   -sEXPORTED_FUNCTIONS="$exported" -sEXPORTED_RUNTIME_METHODS=[] \
   -sINCOMING_MODULE_JS_API=[instantiateWasm,print,printErr,onAbort] \
   --extern-post-js "$web/src/wfc_api.js"
-cp "$web/src/wfc_worker.mjs" "$web/src/wfc.d.ts" "$dist/"
+cp "$web/src/wfc_worker.mjs" "$web/src/wfc.d.mts" "$dist/"
 
 # The demo's default stream: the codec's built-in mesh (a trefoil knot tube),
 # encoded by this tree's encoder (compiled to wasm and run in node), so that it

@@ -9,7 +9,9 @@ let pending = [];
 function run(msg) {
   try {
     if (msg.type === 'decode') {
+      const t0 = performance.now();
       const result = decoder.decode(msg.bytes, { limits: msg.limits });
+      result.decodeMs = performance.now() - t0;  // in the worker: bytes in to arrays out
       self.postMessage({ id: msg.id, result }, [result.positions.buffer, result.indices.buffer]);
     } else if (msg.type === 'info') {
       self.postMessage({ id: msg.id, result: decoder.info(msg.bytes) });

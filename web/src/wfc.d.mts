@@ -118,8 +118,9 @@ export class DecoderPool {
   constructor(options?: DecoderPoolOptions);
   workerLimit: number;
   setWorkerLimit(workerLimit: number): this;
-  /** Rejects with WfcError. The result's arrays are transferred from the worker. */
-  decode(bytes: Bytes, options?: PoolDecodeOptions): Promise<DecodedMesh>;
+  /** Rejects with WfcError. The result's arrays are transferred from the worker;
+   *  decodeMs is the decode's time in the worker. */
+  decode(bytes: Bytes, options?: PoolDecodeOptions): Promise<DecodedMesh & { decodeMs: number }>;
   info(bytes: Bytes): Promise<StreamInfo>;
   /** Terminates the workers; pending tasks are rejected. */
   dispose(): this;
