@@ -13,7 +13,9 @@ const kTypes = {
 };
 
 // mounts: { '/prefix/': '/abs/dir', ... }; '/' is web/ unless given.
-export function startServer({ port = 0, mounts = {} } = {}) {
+// isolated: serve with COOP/COEP, so that the page is cross-origin isolated
+// and performance.now() keeps its fine resolution (the race).
+export function startServer({ port = 0, mounts = {}, isolated = false } = {}) {
   const table = Object.entries({ '/golden/': resolve(web, '../tests/golden'), ...mounts, '/': web })
     .sort((a, b) => b[0].length - a[0].length);
   const server = createServer(async (req, res) => {
@@ -24,7 +26,9 @@ export function startServer({ port = 0, mounts = {} } = {}) {
       if (file !== dir && !file.startsWith(dir.endsWith(sep) ? dir : dir + sep)) throw Object.assign(new Error(), { code: 'ENOENT' });
       if ((await stat(file)).isDirectory()) file = join(file, 'index.html');
       const body = await readFile(file);
-      res.writeHead(200, { 'Content-Type': kTypes[extname(file)] ?? 'application/octet-stream', 'Cache-Control': 'no-store' });
+      const headers = { 'Content-Type': kTypes[extname(file)] ?? 'application/octet-stream', 'Cache-Control': 'no-store' };
+      if (isolated) Object.assign(headers, { 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp' });
+      res.writeHead(200, headers);
       res.end(body);
     } catch (e) {
       res.writeHead(e.code === 'ENOENT' || e.code === 'EISDIR' ? 404 : 500, { 'Content-Type': 'text/plain' });
