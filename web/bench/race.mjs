@@ -17,6 +17,7 @@ import { execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, writeFileSync, statSync, rmSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { basename, join, resolve } from 'node:path';
+import { cpus, loadavg } from 'node:os';
 import { fileURLToPath } from 'node:url';
 
 import { startServer } from '../tools/serve.mjs';
@@ -146,6 +147,7 @@ async function main() {
   const raceable = meshes.filter((m) => !m.skip);
 
   const { server, url } = await startServer({ isolated: true, mounts: { '/streams/': streams, '/draco3d/': join(web, 'node_modules/draco3d') } });
+  const loadBefore = loadavg()[0];
   const browser = await launchChromium();
   const errors = [];
   const rows = [];
@@ -177,6 +179,7 @@ async function main() {
     server.close();
   }
   if (errors.length) throw new Error(`page errors: ${errors.join('; ')}`);
+  notes.push(`Machine load (1-minute load average) ${loadBefore.toFixed(1)} at the start of the timing and ${loadavg()[0].toFixed(1)} at its end, on ${cpus().length} cores shared with other builds: single samples are noisy, the alternation of the codecs spreads the drift over both.`);
   report(args, setup, rows, failed, notes);
 }
 
