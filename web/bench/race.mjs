@@ -171,6 +171,9 @@ async function main() {
         samples: r.times.wfc.length, wfc_batch: r.batch.wfc, draco_batch: r.batch.draco,
       };
       row.ratio = row.wfc_median_ms / row.draco_median_ms;
+      row.min_ratio = row.wfc_min_ms / row.draco_min_ms;
+      row.wfc_samples_ms = r.times.wfc.map((t) => t.toFixed(4)).join(' ');
+      row.draco_samples_ms = r.times.draco.map((t) => t.toFixed(4)).join(' ');
       rows.push(row);
       log(`${i + 1}/${raceable.length} ${m.name}: wfc ${row.wfc_median_ms.toFixed(3)} ms, Draco ${row.draco_median_ms.toFixed(3)} ms, ratio ${row.ratio.toFixed(2)}`);
     }
@@ -208,28 +211,28 @@ function report(args, setup, rows, failed, notes) {
   for (const n of notes) lines.push(`- ${n}`);
   if (failed.length) lines.push(`- Left out (a stream could not be made): ${failed.join('; ')}.`);
   lines.push('', '## Summary', '');
-  lines.push('ratio = wfc median decode time / Draco median decode time (below 1: wfc is faster).', '');
-  lines.push('| meshes | count | geometric mean ratio | min ratio | max ratio |', '| --- | ---: | ---: | ---: | ---: |');
+  lines.push('ratio = wfc median decode time / Draco median decode time (below 1: wfc is faster); the ratio of the minimum times is less exposed to the other jobs on the machine.', '');
+  lines.push('| meshes | count | geometric mean ratio | lowest | highest | geometric mean ratio of minimum times |', '| --- | ---: | ---: | ---: | ---: | ---: |');
   for (const [label, set] of [[`corpus, at least ${args.minFaces} faces`, corpus], ['large (Loop subdivisions)', large], ['all', rows]]) {
     if (!set.length) continue;
     const rs = set.map((r) => r.ratio);
-    lines.push(`| ${label} | ${set.length} | ${geomean(rs).toFixed(2)} | ${Math.min(...rs).toFixed(2)} | ${Math.max(...rs).toFixed(2)} |`);
+    lines.push(`| ${label} | ${set.length} | ${geomean(rs).toFixed(2)} | ${Math.min(...rs).toFixed(2)} | ${Math.max(...rs).toFixed(2)} | ${geomean(set.map((r) => r.min_ratio)).toFixed(2)} |`);
   }
   lines.push('', '## Sizes of the decoders', '');
   lines.push('gzip -9 of the files (node zlib, level 9), as a server would send them.', '');
   lines.push('| decoder | files | bytes | gzipped |', '| --- | --- | ---: | ---: |');
   for (const e of s) lines.push(`| ${e.label} | ${e.files.join(' + ')} | ${e.raw} | ${e.gz} |`);
   lines.push('', '## Per mesh', '');
-  lines.push('| mesh | faces | wfc bytes | Draco bytes | wfc median ms | wfc min ms | Draco median ms | Draco min ms | ratio | wfc Mtri/s | Draco Mtri/s |');
-  lines.push('| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
+  lines.push('| mesh | faces | wfc bytes | Draco bytes | wfc median ms | wfc min ms | Draco median ms | Draco min ms | ratio | min ratio | wfc Mtri/s | Draco Mtri/s |');
+  lines.push('| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
   for (const r of rows) {
-    lines.push(`| ${r.mesh} | ${r.faces} | ${r.wfc_bytes} | ${r.draco_bytes} | ${r.wfc_median_ms.toFixed(3)} | ${r.wfc_min_ms.toFixed(3)} | ${r.draco_median_ms.toFixed(3)} | ${r.draco_min_ms.toFixed(3)} | ${r.ratio.toFixed(2)} | ${mtri(r, 'wfc')} | ${mtri(r, 'draco')} |`);
+    lines.push(`| ${r.mesh} | ${r.faces} | ${r.wfc_bytes} | ${r.draco_bytes} | ${r.wfc_median_ms.toFixed(3)} | ${r.wfc_min_ms.toFixed(3)} | ${r.draco_median_ms.toFixed(3)} | ${r.draco_min_ms.toFixed(3)} | ${r.ratio.toFixed(2)} | ${r.min_ratio.toFixed(2)} | ${mtri(r, 'wfc')} | ${mtri(r, 'draco')} |`);
   }
   const differ = rows.filter((r) => r.wfc_triangles !== r.draco_triangles);
   if (differ.length) {
     lines.push('', `Triangle counts that differ between the two decodes (Draco drops degenerate faces; wfc keeps every face): ${differ.map((r) => `${r.mesh} (wfc ${r.wfc_triangles}, Draco ${r.draco_triangles})`).join(', ')}.`);
   }
-  lines.push('', 'Every sample is in results.csv beside this file.', '');
+  lines.push('', 'Mtri/s: faces / median time. Every sample (per-decode milliseconds) is in results.csv beside this file.', '');
   writeFileSync(join(args.out, 'RESULTS.md'), lines.join('\n'));
   log(`wrote ${join(args.out, 'RESULTS.md')} and results.csv`);
 }
