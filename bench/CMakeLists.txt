@@ -70,3 +70,9 @@ add_executable(wfc_decode_profile decode_profile.cpp peers/draco_peer.cpp cell_g
 target_include_directories(wfc_decode_profile PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(wfc_decode_profile PRIVATE -Wall -Wextra)
 target_link_libraries(wfc_decode_profile PRIVATE wfc_internal wfc_io draco::draco)
+
+# The large meshes as PLY files, for the browser race (web/bench/race.mjs).
+add_executable(wfc_write_subdivided write_subdivided.cpp corpus.cpp subdivision.cpp)
+target_include_directories(wfc_write_subdivided PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(wfc_write_subdivided PRIVATE -Wall -Wextra)
+target_link_libraries(wfc_write_subdivided PRIVATE wfc_io wfc OpenMeshCore OpenMeshTools)
