@@ -32,6 +32,7 @@ set(wfc_codec_sources
   src/decoder.cpp
   src/verify.cpp
   src/default_mesh.cpp
+  src/version.cpp
 )
 
 # One compilation of the sources, linked twice: into wfc (static or shared,
@@ -96,6 +97,8 @@ if(WFC_BUILD_IO)
   add_executable(wfc_cli cli/main.cpp cli/file_io.cpp)
   set_target_properties(wfc_cli PROPERTIES OUTPUT_NAME wfc)
   target_link_libraries(wfc_cli PRIVATE wfc_io wfc)
+  # `wfc --version`: the project's version from here, the format's from the library.
+  target_compile_definitions(wfc_cli PRIVATE WFC_VERSION="${PROJECT_VERSION}")
   target_compile_options(wfc_cli PRIVATE -Wall -Wextra)
   list(APPEND wfc_install_targets wfc_io wfc_cli)
 endif()

@@ -64,6 +64,11 @@ add_test(NAME cli_bad_inputs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_inputs.sh $<TARGET_FILE:wfc_cli>
                  ${CMAKE_CURRENT_SOURCE_DIR}/golden)
 
+# The CLI's usage contract: --version, --help against README.md, usage exit
+# codes, stdin and stdout, warnings and --strict, messages, progress.
+add_test(NAME cli_usage
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage.sh $<TARGET_FILE:wfc_cli> ${PROJECT_SOURCE_DIR})
+
 # A downstream project against an installed tree (find_package(wfc CONFIG)),
 # configured with OpenMesh disabled: it must round-trip a mesh through
 # wfc::wfc alone, and nothing it links may name OpenMesh.

@@ -657,6 +657,15 @@ TEST(RoundTrip, emptyMeshRoundTripsToEmpty) {
   }
 }
 
+TEST(RoundTrip, formatVersionIsTheVersionEncodeWrites) {
+  std::vector<uint8_t> stream;
+  ASSERT_TRUE(wfc::encode(testMesh("icosphere5").mesh, wfc::EncodeOptions{}, stream).ok());
+  wfc::StreamInfo info;
+  ASSERT_TRUE(wfc::readInfo(stream.data(), stream.size(), info).ok());
+  EXPECT_EQ(info.format_version, wfc::formatVersion());
+  EXPECT_GT(wfc::formatVersion(), 0u);
+}
+
 TEST(RoundTrip, largeIcosphereRoundTrips) {
   const wfc::Mesh& mesh = testMesh("icosphere5").mesh;
   ASSERT_EQ(mesh.vertexCount(), 10242u);

@@ -23,8 +23,13 @@ using namespace wfc;
 constexpr int kExitUsage = 2;
 int exitCodeOf(Error e) { return 10 + int(e); }
 
+#ifndef WFC_VERSION
+#error "WFC_VERSION (the project version) comes from codec/CMakeLists.txt"
+#endif
+
 const char* kUsage =
     "usage: wfc COMMAND [options]\n"
+    "       wfc --version | --help\n"
     "\n"
     "commands:\n"
     "  encode -i IN -o OUT.wfc [-q BITS] [--level N] [--keep-order] [--lossless]\n"
@@ -489,7 +494,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (command == "--version") {
-    std::printf("wfc 0.1.0 (format version 2; decodes 1 and 2)\n");
+    // The format version is the one encode() writes, the only one decode() reads.
+    std::printf("wfc %s (format version %u)\n", WFC_VERSION, formatVersion());
     return 0;
   }
   if (kCommandHelp.count(command) == 0) return usageError("", "unknown command '" + command + "'");

@@ -50,7 +50,7 @@ for kind in static shared; do
     lib=$(ls "$prefix"/lib/libwfc.so.* | head -n 1)
     exported=$(nm -DC --defined-only "$lib" | grep ' T ' | sed 's/^.* T //' | grep '^wfc::' | sed 's/(.*//' | sort -u)
     expected=$(printf '%s\n' wfc::analyze wfc::decode wfc::defaultMesh wfc::encode wfc::errorName \
-                 wfc::gridStep wfc::maxPositionError wfc::readInfo wfc::verifyDecoded | sort -u)
+                 wfc::formatVersion wfc::gridStep wfc::maxPositionError wfc::readInfo wfc::verifyDecoded | sort -u)
     [ "$exported" = "$expected" ] || fail "shared: exported functions differ from the public API:
 $exported"
     if nm -DC --defined-only "$lib" | grep -qi 'zstd'; then fail "shared: libwfc.so exports zstd symbols"; fi

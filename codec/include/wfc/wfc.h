@@ -52,6 +52,10 @@ enum class Error : int {
 // Stable lower_snake_case name of an error ("checksum_mismatch").
 WFC_API const char* errorName(Error error);
 
+// The format version encode() writes and the only one decode() reads
+// (format-spec 1.3: until a release is tagged, a format change replaces it).
+WFC_API uint32_t formatVersion();
+
 // An error value with a human-readable message saying where and why.
 struct Status {
   Error code = Error::kOk;
