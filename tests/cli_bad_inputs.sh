@@ -140,7 +140,6 @@ for f in nan-binary.ply index-out-of-range-binary.ply negative-index-binary.ply 
 done
 # Encoder errors name the input file too.
 encode_fails unrepresentable good.off --grid 0,0,0,1e-30
-expect unsupported_file_format "stdin needs --format" out.wfc -- encode -i - -o out.wfc
 expect io_error "missing-dir/out.wfc" missing-dir/out.wfc -- encode -i good.off -o missing-dir/out.wfc
 
 # ---------------------------------------------------------------------------

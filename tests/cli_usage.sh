@@ -67,5 +67,76 @@ info_format=$(sed -n 's/^wfc stream, format version \([0-9]*\)$/\1/p' info.txt)
 run --help
 grep -qE '^ +wfc --version' out.txt || fail "wfc --help does not list --version"
 
+# ---------------------------------------------------------------------------
+# A missing option is a usage error, exit 2, for every command (issue 16.3).
+usage_error() {  # usage_error WHAT ARGS... (stdin from good.off)
+  local what=$1
+  shift
+  run "$@" <good.off
+  want_rc 2 "$what"
+  want_err '^wfc: error: .*--format' "$what"
+  want_err '^usage: wfc ' "$what"
+  [ ! -e out.wfc ] || fail "$what: left an output file"
+  rm -f out.wfc
+}
+usage_error "encode from stdin without --format" encode -i - -o out.wfc
+usage_error "decode to stdout without --format" decode -i good.wfc -o -
+usage_error "check from stdin without --format" check -i -
+usage_error "compare from stdin without --format" compare -i - -d decoded.ply
+
+# ---------------------------------------------------------------------------
+# compare reads a mesh from stdin (issue 16.4).
+checks=$((checks + 1))
+"$wfc" compare -i - -d decoded.ply --format off <good.off >out.txt 2>err.txt
+rc=$?
+want_rc 0 "compare -i - --format off"
+grep -q '^equal:' out.txt || fail "compare -i -: stdout lacks 'equal:': $(cat out.txt)"
+checks=$((checks + 1))
+"$wfc" compare -i good.off -d - --format ply <decoded.ply >out.txt 2>err.txt
+rc=$?
+want_rc 0 "compare -d - --format ply"
+run compare -i - -d - --format off
+want_rc 2 "compare with both inputs on stdin"
+
+# ---------------------------------------------------------------------------
+# README's command lines and exit codes are the --help texts' (issue 16.5).
+# The command lines: README's first code block under "## The command line",
+# one command per line starting with "wfc ", continued by indented lines.
+awk '/^## The command line/ {in_section = 1; next}
+     in_section && /^```/ {if (in_block) exit; in_block = 1; next}
+     in_block {sub(/#.*/, ""); print}' "$readme" >readme_commands.txt
+options_of() {  # the options (-x, --name) named in stdin, one per line, sorted
+  grep -oE -- '(^|[][ |(])--?[a-z][a-z-]*' | sed 's/^[][ |(]*//' | sort -u
+}
+commands=$(grep -oE '^wfc [a-z]+' readme_commands.txt | cut -d' ' -f2)
+[ "$(echo "$commands" | wc -w)" -ge 6 ] || fail "README's command block lists only: $commands"
+"$wfc" --help >top_help.txt
+for command in $commands; do
+  awk -v c="$command" '/^wfc / {on = ($2 == c)} on' readme_commands.txt | options_of >readme_options.txt
+  # The help: its usage lines and the option lines ("  -x ..." at two spaces).
+  "$wfc" "$command" --help >help.txt || fail "wfc $command --help: exit $?"
+  awk '/^usage:/ {on = 1; print; next} on && /^ +\[/ {print; next} {on = 0} /^  -/ {print $1}' help.txt |
+    options_of >help_options.txt
+  diff readme_options.txt help_options.txt >diff.txt ||
+    fail "README's 'wfc $command' line and 'wfc $command --help' differ (< README, > help): $(tr '\n' ' ' <diff.txt)"
+  # And the command's line in 'wfc --help'.
+  awk -v c="$command" '/^  [a-z]+ / {on = ($1 == c)} /^[^ ]/ || /^$/ {on = 0} on' top_help.txt | options_of >top_options.txt
+  diff readme_options.txt top_options.txt >diff.txt ||
+    fail "README's 'wfc $command' line and its line in 'wfc --help' differ (< README, > help): $(tr '\n' ' ' <diff.txt)"
+done
+# The exit codes: README's table rows against the "exit codes:" part of
+# 'wfc --help': the same codes, the library errors by number and name.
+awk '/^### Exit codes/ {on = 1; next} on && /^#/ {exit} on && /^\| [0-9]/' "$readme" >readme_exit.txt
+awk '/^exit codes:/ {on = 1; next} on && /^[^ ]/ {exit} on' top_help.txt >help_exit.txt
+[ -s help_exit.txt ] || fail "wfc --help has no 'exit codes:' part"
+grep -oE '^\| [0-9]+ ' readme_exit.txt | tr -d '| ' | sort -n >readme_codes.txt
+grep -oE '^  [0-9]+ ' help_exit.txt | tr -d ' ' | sort -n >help_codes.txt
+diff readme_codes.txt help_codes.txt >diff.txt || fail "exit codes in README and --help differ: $(tr '\n' ' ' <diff.txt)"
+grep -oE '\b[0-9]{2} [a-z_]+' readme_exit.txt | sort -u >readme_errors.txt
+grep -oE '\b[0-9]{2} [a-z_]+' help_exit.txt | sort -u >help_errors.txt
+[ "$(wc -l <readme_errors.txt)" -ge 15 ] || fail "README's exit-code table names only $(wc -l <readme_errors.txt) library errors"
+diff readme_errors.txt help_errors.txt >diff.txt ||
+  fail "library exit codes in README and --help differ: $(tr '\n' ' ' <diff.txt)"
+
 echo "cli_usage: $checks checks, $failures failure(s)"
 [ "$failures" -eq 0 ]

@@ -27,24 +27,59 @@ int exitCodeOf(Error e) { return 10 + int(e); }
 #error "WFC_VERSION (the project version) comes from codec/CMakeLists.txt"
 #endif
 
-const char* kUsage =
-    "usage: wfc COMMAND [options]\n"
-    "       wfc --version | --help\n"
-    "\n"
+// The command lines, as README.md's "The command line" block lists them
+// (tests/cli_usage.sh compares the two, and each with its command's help).
+const char* kCommands =
     "commands:\n"
-    "  encode -i IN -o OUT.wfc [-q BITS] [--level N] [--keep-order] [--lossless]\n"
-    "         [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper] [--format EXT] [--quiet]\n"
-    "  decode -i IN.wfc -o OUT [--format EXT]\n"
-    "  info   -i IN.wfc [--json]\n"
-    "  check  -i IN [-q BITS | --lossless] [--reconstruct=propagate|paper] [--format EXT] [--json]\n"
-    "  demo   [-q BITS] [--level N]     encode and decode the built-in default mesh\n"
+    "  encode  -i IN -o OUT.wfc [-q BITS] [--level N] [--keep-order] [--lossless]\n"
+    "          [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper] [--format EXT] [--quiet]\n"
+    "  decode  -i IN.wfc -o OUT [--format EXT]\n"
+    "  info    -i IN.wfc [--json]\n"
+    "  check   -i IN [-q BITS | --lossless | --grid X,Y,Z,STEP] [--reconstruct=propagate|paper]\n"
+    "          [--format EXT] [--json]\n"
     "  compare -i ORIGINAL -d DECODED [-q BITS | --lossless | --grid X,Y,Z,STEP] [--keep-order]\n"
-    "\n"
-    "'wfc COMMAND --help' describes each command. '-' as IN or OUT is stdin or stdout.\n";
+    "          [--format EXT]\n"
+    "  demo    [-q BITS] [--level N]\n";
 
+// The exit codes, the library's from wfc::Error itself so that a new error
+// code cannot be missing here.
+std::string exitCodesHelp() {
+  std::string text =
+      "exit codes:\n"
+      "  0   success (check: also when corrections are needed; compare: equal)\n"
+      "  2   usage error: unknown option, missing option or value (a mesh on stdin or\n"
+      "      stdout without --format)\n"
+      "  10 + N  library error N:";
+  std::string line;
+  for (int e = 1; std::strcmp(errorName(Error(e)), "unknown_error") != 0; ++e) {
+    std::string entry = std::to_string(10 + e) + " " + errorName(Error(e));
+    if (line.size() + entry.size() + 2 > 72) {
+      text += "\n      " + line + ",";
+      line.clear();
+    }
+    line += (line.empty() ? "" : ", ") + entry;
+  }
+  return text + "\n      " + line + "\n";
+}
+
+std::string topHelp() {
+  return std::string("usage: wfc COMMAND [options]\n"
+                     "       wfc --version | --help\n"
+                     "\n") +
+         kCommands +
+         "\n"
+         "'wfc COMMAND --help' describes each command. '-' as IN or OUT is stdin or\n"
+         "stdout; a mesh on stdin or stdout needs --format ply|obj|off|stl.\n"
+         "\n" +
+         exitCodesHelp();
+}
+
+// Per command: the usage lines, what it does, then one line per option
+// starting at two spaces (continuations deeper).
 const std::map<std::string, std::string> kCommandHelp = {
     {"encode",
-     "usage: wfc encode -i IN -o OUT.wfc [options]\n"
+     "usage: wfc encode -i IN -o OUT.wfc [-q BITS] [--level N] [--keep-order] [--lossless]\n"
+     "                  [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper] [--format EXT] [--quiet]\n"
      "Encode a mesh file (.ply .obj .off .stl) into a .wfc stream: vertices and edges,\n"
      "plus the corrections that make the decoded faces exactly the input's.\n"
      "  -i IN               mesh file, or - for stdin (then --format is required)\n"
@@ -53,43 +88,71 @@ const std::map<std::string, std::string> kCommandHelp = {
      "  --lossless          keep float32 positions bit for bit (no quantization)\n"
      "  --grid X,Y,Z,STEP   quantize on this grid (origin and step) instead, e.g. so\n"
      "                      that chunks of one model share a grid\n"
-     "  --level N           compression effort 0..10 (default 7), like Draco's -cl;\n"
+     "  --level N           compression effort 0..10 (default 7), like Draco's cl;\n"
      "                      8 and up: smaller vertex stream, slower decode\n"
      "  --keep-order        keep vertex order, face order and first corners\n"
      "  --reconstruct=M     face reconstruction: propagate (default) or paper (Skala's\n"
      "                      stages 1-4, as in the seed paper)\n"
-     "  --format EXT        input format when reading stdin: ply, obj, off, stl\n"
+     "  --format EXT        the input's format (ply, obj, off, stl) instead of its\n"
+     "                      extension; required with -i -\n"
      "  --quiet             print nothing on success\n"
      "The summary goes to stderr, so that -o - can be piped.\n"},
     {"decode",
      "usage: wfc decode -i IN.wfc -o OUT [--format EXT]\n"
-     "Decode a .wfc stream into a mesh file; the format comes from OUT's extension\n"
-     "(.ply binary, .obj, .off, .stl binary) or from --format (required with -o -).\n"
-     "STL stores no indices: unreferenced vertices and vertex identity are lost there.\n"},
+     "Decode a .wfc stream into a mesh file. STL stores no indices: unreferenced\n"
+     "vertices and vertex identity are lost there.\n"
+     "  -i IN.wfc           stream, or - for stdin\n"
+     "  -o OUT              mesh file, or - for stdout; written atomically; its\n"
+     "                      extension gives the format: .ply (binary), .obj, .off,\n"
+     "                      .stl (binary)\n"
+     "  --format EXT        the output's format (ply, obj, off, stl) instead of its\n"
+     "                      extension; required with -o -\n"},
     {"info",
      "usage: wfc info -i IN.wfc [--json]\n"
      "Print a stream's header: version, flags, counts, grid, bytes and bits per\n"
-     "vertex per stream, and the number of correction triangles (JSON key\n"
-     "\"corrections\"). Reads the header only.\n"},
+     "vertex per stream, and the number of correction triangles. Reads the header\n"
+     "only.\n"
+     "  -i IN.wfc           stream, or - for stdin\n"
+     "  --json              one JSON object (correction triangles: key \"corrections\")\n"},
     {"check",
-     "usage: wfc check -i IN [-q BITS | --lossless] [--reconstruct=propagate|paper] [--format EXT] [--json]\n"
+     "usage: wfc check -i IN [-q BITS | --lossless | --grid X,Y,Z,STEP] [--reconstruct=propagate|paper]\n"
+     "                 [--format EXT] [--json]\n"
      "Does this mesh's wire-frame determine its faces? Runs the decoder's\n"
      "reconstruction on the mesh's edge graph and reports candidates (3-cycles),\n"
-     "the triangles each stage accepted, and the corrections an encoder needs\n"
-     "(JSON key \"corrections\") and the decision bits the default reconstruction\n"
-     "asks for. -q/--lossless as for encode (the default reconstruction's counts\n"
-     "depend on the vertex order, hence on the grid). Exit code 0 either way.\n"},
+     "the triangles each stage accepted, the corrections an encoder needs and the\n"
+     "decision bits the default reconstruction asks for. The default\n"
+     "reconstruction's counts depend on the vertex order, hence on the grid.\n"
+     "Exit code 0 either way.\n"
+     "  -i IN               mesh file, or - for stdin (then --format is required)\n"
+     "  -q BITS             position quantization as for encode (default 14)\n"
+     "  --lossless          float32 positions, as for encode\n"
+     "  --grid X,Y,Z,STEP   an explicit grid, as for encode\n"
+     "  --reconstruct=M     propagate (default) or paper\n"
+     "  --format EXT        the input's format (ply, obj, off, stl) instead of its\n"
+     "                      extension; required with -i -\n"
+     "  --json              one JSON object (corrections: key \"corrections\")\n"},
     {"compare",
      "usage: wfc compare -i ORIGINAL -d DECODED [-q BITS | --lossless | --grid X,Y,Z,STEP] [--keep-order]\n"
+     "                   [--format EXT]\n"
      "Is DECODED (a mesh file written by wfc decode) exactly ORIGINAL as encoded with\n"
      "these options? Same vertex count, positions within half a grid step (bit for\n"
      "bit with --lossless), the same faces with the same winding; with --keep-order\n"
      "also the same vertex order, face order and first corners. Exit code 0 when\n"
-     "equal, 12 (invalid_mesh) with the first difference otherwise.\n"},
+     "equal, 12 (invalid_mesh) with the first difference otherwise.\n"
+     "  -i ORIGINAL         the mesh file that was encoded, or - for stdin\n"
+     "  -d DECODED          the mesh file decode wrote, or - for stdin\n"
+     "  -q BITS             the quantization it was encoded with (default 14)\n"
+     "  --lossless          it was encoded with --lossless\n"
+     "  --grid X,Y,Z,STEP   it was encoded on this grid\n"
+     "  --keep-order        it was encoded with --keep-order\n"
+     "  --format EXT        the format (ply, obj, off, stl) of the input read from\n"
+     "                      stdin; required there\n"},
     {"demo",
      "usage: wfc demo [-q BITS] [--level N]\n"
      "Encode the built-in default mesh (a trefoil knot tube), decode it, verify the\n"
-     "result equals the input, and print sizes, bits per vertex and times.\n"},
+     "result equals the input, and print sizes, bits per vertex and times.\n"
+     "  -q BITS             position quantization, 1..30 (default 14)\n"
+     "  --level N           compression effort 0..10 (default 7)\n"},
 };
 
 int fail(const Status& st) {
@@ -106,7 +169,7 @@ Status about(const std::string& path, Status st) {
 
 int usageError(const std::string& command, const std::string& why) {
   std::fprintf(stderr, "wfc: error: %s\n", why.c_str());
-  std::fprintf(stderr, "%s", command.empty() ? kUsage : kCommandHelp.at(command).c_str());
+  std::fprintf(stderr, "%s", command.empty() ? topHelp().c_str() : kCommandHelp.at(command).c_str());
   return kExitUsage;
 }
 
@@ -185,16 +248,27 @@ const char* reconstructionName(Reconstruction r) {
 
 bool formatFromName(const std::string& name, MeshFileFormat& f) { return meshFileFormatFromPath("x." + name, f); }
 
-Status loadMesh(const std::string& path, const Args& args, Mesh& mesh) {
-  MeshFileFormat format;
+// The format of a mesh to read or write: --format, else the path's
+// extension. A mesh on stdin or stdout without --format is a usage error
+// (exit 2, like any other missing option): false with usage set.
+Status meshFormatOf(const std::string& path, const Args& args, bool& usage, MeshFileFormat& format) {
+  usage = false;
   if (args.has("--format")) {
     if (!formatFromName(args.get("--format"), format))
-      return Status::failure(Error::kUnsupportedFileFormat, "unknown format '" + args.get("--format") + "'");
-  } else if (path == "-") {
-    return Status::failure(Error::kUnsupportedFileFormat, "reading a mesh from stdin needs --format");
-  } else if (!meshFileFormatFromPath(path, format)) {
-    return Status::failure(Error::kUnsupportedFileFormat, path + ": unknown mesh file extension");
+      return Status::failure(Error::kUnsupportedFileFormat,
+                             "unknown format '" + args.get("--format") + "' (expected ply, obj, off or stl)");
+    return Status::success();
   }
+  if (path == "-") {
+    usage = true;
+    return Status::failure(Error::kInvalidArgument, "a mesh on stdin or stdout needs --format ply|obj|off|stl");
+  }
+  if (!meshFileFormatFromPath(path, format))
+    return Status::failure(Error::kUnsupportedFileFormat, path + ": unknown mesh file extension");
+  return Status::success();
+}
+
+Status loadMesh(const std::string& path, MeshFileFormat format, Mesh& mesh) {
   std::string bytes;
   Status st = readAll(path, bytes);
   if (!st.ok()) return st;
@@ -283,8 +357,13 @@ int runEncode(int argc, char** argv) {
   EncodeOptions options;
   std::string why;
   if (!parseEncodeOptions(args, options, why)) return usageError("encode", why);
+  bool usage = false;
+  MeshFileFormat format;
+  Status st = meshFormatOf(args.get("-i"), args, usage, format);
+  if (usage) return usageError("encode", st.message);
+  if (!st.ok()) return fail(st);
   Mesh mesh;
-  Status st = loadMesh(args.get("-i"), args, mesh);
+  st = loadMesh(args.get("-i"), format, mesh);
   if (!st.ok()) return fail(st);
   auto start = std::chrono::steady_clock::now();
   std::vector<uint8_t> stream;
@@ -312,17 +391,13 @@ int runDecode(int argc, char** argv) {
   if (!args.error.empty()) return usageError("decode", args.error);
   if (!args.has("-i") || !args.has("-o")) return usageError("decode", "decode needs -i and -o");
   const std::string out_path = args.get("-o");
+  bool usage = false;
   MeshFileFormat format;
-  if (args.has("--format")) {
-    if (!formatFromName(args.get("--format"), format))
-      return fail(Status::failure(Error::kUnsupportedFileFormat, "unknown format '" + args.get("--format") + "'"));
-  } else if (out_path == "-") {
-    return usageError("decode", "writing a mesh to stdout needs --format");
-  } else if (!meshFileFormatFromPath(out_path, format)) {
-    return fail(Status::failure(Error::kUnsupportedFileFormat, out_path + ": unknown mesh file extension"));
-  }
+  Status st = meshFormatOf(out_path, args, usage, format);
+  if (usage) return usageError("decode", st.message);
+  if (!st.ok()) return fail(st);
   std::string bytes;
-  Status st = readAll(args.get("-i"), bytes);
+  st = readAll(args.get("-i"), bytes);
   if (!st.ok()) return fail(st);
   Mesh mesh;
   st = decode(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), DecodeLimits{}, mesh);
@@ -370,8 +445,13 @@ int runCheck(int argc, char** argv) {
   EncodeOptions options;
   std::string why;
   if (!parseEncodeOptions(args, options, why)) return usageError("check", why);
+  bool usage = false;
+  MeshFileFormat format;
+  Status st = meshFormatOf(args.get("-i"), args, usage, format);
+  if (usage) return usageError("check", st.message);
+  if (!st.ok()) return fail(st);
   Mesh mesh;
-  Status st = loadMesh(args.get("-i"), args, mesh);
+  st = loadMesh(args.get("-i"), format, mesh);
   if (!st.ok()) return fail(st);
   EncodeReport r;
   st = analyze(mesh, options, r);
@@ -426,16 +506,29 @@ int runCheck(int argc, char** argv) {
 }
 
 int runCompare(int argc, char** argv) {
-  Args args = parseArgs(argc, argv, 2, {"-i", "-d", "-q", "--grid"}, {"--keep-order", "--lossless"});
+  Args args = parseArgs(argc, argv, 2, {"-i", "-d", "-q", "--grid", "--format"}, {"--keep-order", "--lossless"});
   if (!args.error.empty()) return usageError("compare", args.error);
   if (!args.has("-i") || !args.has("-d")) return usageError("compare", "compare needs -i and -d");
   EncodeOptions options;
   std::string why;
   if (!parseEncodeOptions(args, options, why)) return usageError("compare", why);
-  Mesh original, decoded;
-  Status st = loadMesh(args.get("-i"), Args{}, original);
-  if (st.ok()) st = loadMesh(args.get("-d"), Args{}, decoded);
-  if (st.ok()) st = verifyDecoded(original, options, decoded);
+  const std::string paths[2] = {args.get("-i"), args.get("-d")};
+  if (paths[0] == "-" && paths[1] == "-") return usageError("compare", "only one of -i and -d can be stdin");
+  // --format is the format of the input on stdin; a file's comes from its extension.
+  if (args.has("--format") && paths[0] != "-" && paths[1] != "-")
+    return usageError("compare", "--format names the format of the input read from stdin (-i - or -d -)");
+  Mesh meshes[2];
+  for (int k = 0; k < 2; ++k) {
+    bool usage = false;
+    MeshFileFormat format;
+    Status st = meshFormatOf(paths[k], paths[k] == "-" ? args : Args{}, usage, format);
+    if (usage) return usageError("compare", st.message);
+    if (st.ok()) st = loadMesh(paths[k], format, meshes[k]);
+    if (!st.ok()) return fail(st);
+  }
+  const Mesh& original = meshes[0];
+  const Mesh& decoded = meshes[1];
+  Status st = verifyDecoded(original, options, decoded);
   if (!st.ok()) return fail(st);
   std::printf("equal: %zu vertices, %zu faces with their winding, max position error %.3g (step %.3g)\n",
               original.vertexCount(), original.triangleCount(), maxPositionError(original, options, decoded),
@@ -485,12 +578,12 @@ int runDemo(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "%s", kUsage);
+    std::fprintf(stderr, "%s", topHelp().c_str());
     return kExitUsage;
   }
   std::string command = argv[1];
   if (command == "--help" || command == "-h" || command == "help") {
-    std::printf("%s", kUsage);
+    std::printf("%s", topHelp().c_str());
     return 0;
   }
   if (command == "--version") {
