@@ -73,6 +73,7 @@ set(wfc_install_targets wfc)
 if(WFC_BUILD_IO)
   add_library(wfc_io
     io/src/text_cursor.cpp
+    io/src/file_content.cpp
     io/src/ply_header.cpp
     io/src/ply_reader.cpp
     io/src/obj_reader.cpp

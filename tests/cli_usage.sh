@@ -138,5 +138,55 @@ grep -oE '\b[0-9]{2} [a-z_]+' help_exit.txt | sort -u >help_errors.txt
 diff readme_errors.txt help_errors.txt >diff.txt ||
   fail "library exit codes in README and --help differ: $(tr '\n' ' ' <diff.txt)"
 
+# ---------------------------------------------------------------------------
+# The output may not be the input: through the same name, another name, a
+# symbolic or a hard link (issue 16.7). The input keeps its bytes.
+cp good.off same.off
+ln -s same.off symlink.off
+ln same.off hardlink.off
+for out in same.off ./same.off "$tmp/same.off" symlink.off hardlink.off; do
+  run encode -i same.off -o "$out"
+  want_rc 11 "encode -i same.off -o $out"
+  want_err '^wfc: error: .*input.*same\.off.*\(invalid_argument\)$' "encode -i same.off -o $out"
+  cmp -s same.off good.off || { fail "encode -i same.off -o $out changed the input"; cp good.off same.off; }
+done
+cp good.wfc stream.ply
+run decode -i stream.ply -o stream.ply
+want_rc 11 "decode -i stream.ply -o stream.ply"
+cmp -s stream.ply good.wfc || fail "decode -i stream.ply -o stream.ply changed the input"
+run encode -i - -o - --format off <good.off
+want_rc 0 "encode -i - -o - (stdin and stdout are not one file)"
+
+# ---------------------------------------------------------------------------
+# Messages that say what is wrong (issue 16.9).
+run encode -i good.off -o missing-dir/out.wfc
+want_rc 23 "output in a missing folder"
+want_err "missing-dir.*does not exist" "output in a missing folder"
+want_no_err "temporary" "output in a missing folder"
+mkdir folder.off
+run encode -i folder.off -o out.wfc
+want_rc 23 "a folder as input"
+want_err "folder\.off: .*is a directory" "a folder as input"
+for ext in gltf glb drc xyz; do
+  cp good.off "mesh.$ext"
+  run encode -i "mesh.$ext" -o out.wfc
+  want_rc 24 "encode -i mesh.$ext"
+  want_err "mesh\.$ext: .*\.ply.*\.obj.*\.off.*\.stl" "encode -i mesh.$ext (lists the supported extensions)"
+done
+for pair in gltf:glTF glb:glTF drc:Draco; do
+  cp good.off "mesh.${pair%%:*}"
+  run encode -i "mesh.${pair%%:*}" -o out.wfc
+  want_err "${pair#*:}" "encode -i mesh.${pair%%:*} (names the format)"
+done
+run decode -i good.wfc -o out.xyz
+want_rc 24 "decode -o out.xyz"
+want_err "\.ply.*\.obj.*\.off.*\.stl" "decode -o out.xyz (lists the supported extensions)"
+printf 'DRACO\x02\x02\x01\x01\x00\x00\x00\x00\x00\x00\x00\x00' >mesh.drc
+run decode -i mesh.drc -o out.ply
+want_rc 15 "decode -i mesh.drc"
+want_err '^wfc: error: mesh\.drc: .*Draco.*not a wfc stream.*\(bad_magic\)$' "decode -i mesh.drc"
+run decode -i good.off -o out.ply
+want_err '^wfc: error: good\.off: .*OFF.*not a wfc stream.*\(bad_magic\)$' "decode -i good.off"
+
 echo "cli_usage: $checks checks, $failures failure(s)"
 [ "$failures" -eq 0 ]

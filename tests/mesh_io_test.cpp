@@ -587,4 +587,38 @@ TEST(MeshIo, garbageIsMalformed) {
             Error::kMalformedFile);
 }
 
+// ---------------------------------------------------------------------------
+// Messages that say what a file is (issue 16.9).
+
+const std::string kAsciiPly =
+    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+    "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+
+TEST(MeshIo, describeFileContentNamesTheFormatsItKnows) {
+  EXPECT_NE(wfc::describeFileContent(std::string("DRACO\x02\x02", 7)).find("Draco"), std::string::npos);
+  EXPECT_NE(wfc::describeFileContent(std::string("glTF\x02\0\0\0", 8)).find("glTF"), std::string::npos);
+  EXPECT_NE(wfc::describeFileContent("{\"asset\": {}}").find("glTF"), std::string::npos);
+  EXPECT_NE(wfc::describeFileContent(kAsciiPly).find("PLY"), std::string::npos);
+  EXPECT_NE(wfc::describeFileContent("OFF\n0 0 0\n").find("OFF"), std::string::npos);
+  EXPECT_NE(wfc::describeFileContent("v 0 0 0\nf 1 1 1\n").find("OBJ"), std::string::npos);
+  EXPECT_NE(wfc::describeFileContent(std::string("WFC\x1a\x04", 5)).find("wfc stream"), std::string::npos);
+  EXPECT_NE(wfc::describeFileContent(binaryStl({{0, 0, 0, 1, 0, 0, 0, 1, 0}})).find("STL"), std::string::npos);
+  EXPECT_EQ(wfc::describeFileContent("just some words\n"), "");
+}
+
+TEST_F(MeshIoFiles, readMeshFileNamesADirectoryAndUnsupportedExtensions) {
+  Mesh mesh;
+  std::filesystem::create_directories(dir_ / "folder.obj");
+  wfc::Status status = wfc::readMeshFile((dir_ / "folder.obj").string(), mesh);
+  EXPECT_EQ(status.code, Error::kIoError);
+  EXPECT_NE(status.message.find("is a directory"), std::string::npos) << status.message;
+  for (const char* file : {"mesh.gltf", "mesh.glb", "mesh.drc", "mesh.xyz"}) {
+    status = wfc::readMeshFile(write(file, "v 0 0 0\n"), mesh);
+    EXPECT_EQ(status.code, Error::kUnsupportedFileFormat);
+    EXPECT_NE(status.message.find(".ply .obj .off .stl"), std::string::npos) << status.message;
+  }
+  EXPECT_NE(wfc::unsupportedExtensionMessage("a.drc").find("Draco"), std::string::npos);
+  EXPECT_NE(wfc::unsupportedExtensionMessage("a.glb").find("glTF"), std::string::npos);
+}
+
 }  // namespace

@@ -264,8 +264,29 @@ Status meshFormatOf(const std::string& path, const Args& args, bool& usage, Mesh
     return Status::failure(Error::kInvalidArgument, "a mesh on stdin or stdout needs --format ply|obj|off|stl");
   }
   if (!meshFileFormatFromPath(path, format))
-    return Status::failure(Error::kUnsupportedFileFormat, path + ": unknown mesh file extension");
+    return Status::failure(Error::kUnsupportedFileFormat, unsupportedExtensionMessage(path));
   return Status::success();
+}
+
+// An output that is the input would replace it before it is read whole
+// (or, for encode, replace a mesh with a stream): refused.
+Status checkOutputIsNotInput(const std::string& in, const std::string& out) {
+  if (!sameFile(in, out)) return Status::success();
+  return Status::failure(Error::kInvalidArgument,
+                         out + ": the output would replace the input " + in + " (give another -o)");
+}
+
+// A stream that is not one says what it is instead, where its bytes tell.
+Status aboutStream(const std::string& path, const std::string& bytes, Status st) {
+  if (st.code == Error::kBadMagic) {
+    std::string what = describeFileContent(bytes);
+    if (!what.empty() && what != "a wfc stream") {
+      bool mesh = what.find(" PLY ") != std::string::npos || what.find(" OBJ ") != std::string::npos ||
+                  what.find(" OFF ") != std::string::npos || what.find(" STL ") != std::string::npos;
+      st.message = "is " + what + ", not a wfc stream" + (mesh ? " (wfc encode makes one of it)" : "");
+    }
+  }
+  return about(path, st);
 }
 
 Status loadMesh(const std::string& path, MeshFileFormat format, Mesh& mesh) {
@@ -361,6 +382,7 @@ int runEncode(int argc, char** argv) {
   MeshFileFormat format;
   Status st = meshFormatOf(args.get("-i"), args, usage, format);
   if (usage) return usageError("encode", st.message);
+  if (st.ok()) st = checkOutputIsNotInput(args.get("-i"), args.get("-o"));
   if (!st.ok()) return fail(st);
   Mesh mesh;
   st = loadMesh(args.get("-i"), format, mesh);
@@ -395,13 +417,14 @@ int runDecode(int argc, char** argv) {
   MeshFileFormat format;
   Status st = meshFormatOf(out_path, args, usage, format);
   if (usage) return usageError("decode", st.message);
+  if (st.ok()) st = checkOutputIsNotInput(args.get("-i"), out_path);
   if (!st.ok()) return fail(st);
   std::string bytes;
   st = readAll(args.get("-i"), bytes);
   if (!st.ok()) return fail(st);
   Mesh mesh;
   st = decode(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), DecodeLimits{}, mesh);
-  if (!st.ok()) return fail(about(args.get("-i"), st));
+  if (!st.ok()) return fail(aboutStream(args.get("-i"), bytes, st));
   std::string file;
   st = writeMesh(mesh, format, file);
   if (!st.ok()) return fail(about(out_path, st));
@@ -419,7 +442,7 @@ int runInfo(int argc, char** argv) {
   if (!st.ok()) return fail(st);
   StreamInfo info;
   st = readInfo(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), info);
-  if (!st.ok()) return fail(about(args.get("-i"), st));
+  if (!st.ok()) return fail(aboutStream(args.get("-i"), bytes, st));
   if (args.flag("--json")) {
     std::printf("%s\n", infoJson(info).c_str());
     return 0;

@@ -8,6 +8,8 @@
 #include <limits>
 #include <string>
 
+#include <sys/stat.h>
+
 #include "file_errors.h"
 #include "readers.h"
 #include "wfc/mesh_io.h"
@@ -68,12 +70,15 @@ Status readMesh(const std::string& bytes, MeshFileFormat format, const std::stri
 Status readMeshFile(const std::string& path, Mesh& out) {
   out = Mesh();
   MeshFileFormat format;
-  if (!meshFileFormatFromPath(path, format)) {
-    return Status::failure(Error::kUnsupportedFileFormat,
-                           path + ": unknown mesh file extension (expected .ply, .obj, .off or .stl)");
-  }
+  if (!meshFileFormatFromPath(path, format))
+    return Status::failure(Error::kUnsupportedFileFormat, unsupportedExtensionMessage(path));
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (!file) return Status::failure(Error::kIoError, path + ": cannot open: " + std::strerror(errno));
+  struct stat info;
+  if (fstat(fileno(file), &info) == 0 && S_ISDIR(info.st_mode)) {
+    std::fclose(file);
+    return Status::failure(Error::kIoError, path + ": is a directory, not a mesh file");
+  }
   std::string bytes;
   char buffer[1 << 16];
   size_t got = 0;

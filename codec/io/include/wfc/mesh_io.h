@@ -31,6 +31,15 @@ WFC_API Status readMesh(const std::string& bytes, MeshFileFormat format, const s
 // plus kIoError and kUnsupportedFileFormat.
 WFC_API Status readMeshFile(const std::string& path, Mesh& out);
 
+// What the first bytes say a file is, when they are a format wfc knows of
+// ("a Draco stream", "a binary glTF file", "a PLY file", "a wfc stream"...),
+// or "" when they say nothing known. For messages.
+WFC_API std::string describeFileContent(const std::string& bytes);
+
+// "<path>: '.gltf' is glTF, which wfc does not read (supported: .ply .obj
+// .off .stl)" and the like, for a path meshFileFormatFromPath refuses.
+WFC_API std::string unsupportedExtensionMessage(const std::string& path);
+
 // Serialize a mesh (binary PLY and STL, ASCII OBJ and OFF) into bytes. OBJ
 // and OFF coordinates are the shortest decimals that read back exactly.
 WFC_API Status writeMesh(const Mesh& mesh, MeshFileFormat format, std::string& bytes);
