@@ -74,6 +74,7 @@ if(WFC_BUILD_IO)
   add_library(wfc_io
     io/src/text_cursor.cpp
     io/src/file_content.cpp
+    io/src/notices.cpp
     io/src/ply_header.cpp
     io/src/ply_reader.cpp
     io/src/obj_reader.cpp

@@ -140,6 +140,28 @@ for f in nan-binary.ply index-out-of-range-binary.ply negative-index-binary.ply 
 done
 # Encoder errors name the input file too.
 encode_fails unrepresentable good.off --grid 0,0,0,1e-30
+
+# Bytes that are not the format at all are malformed, not an empty mesh:
+# binary bytes in a text format, another format's signature, a text with no
+# statement of the format. The message says what the bytes look like.
+cp good-binary.ply ply-bytes.obj
+cp good-binary.stl stl-bytes.off
+printf 'glTF\x02\x00\x00\x00\x14\x00\x00\x00\x00\x00\x00\x00JSON' >glb.obj
+printf 'DRACO\x02\x02\x01\x01\x00\x00\x00\x00' >draco.obj
+printf '{\n  "asset": {"version": "2.0"},\n  "meshes": []\n}\n' >gltf.obj
+{ ply_header ascii 3 1; printf '0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n'; } >ascii-ply.obj
+cp good.off off-text.obj
+printf 'these are words\nnot statements\n' >words.obj
+cp good.wfc wfc-stream.obj
+cp good.wfc wfc-stream.ply
+declare -A content_of=([ply-bytes.obj]=binary [stl-bytes.off]=binary [glb.obj]=glTF [draco.obj]=Draco
+                       [gltf.obj]=glTF [ascii-ply.obj]=PLY [off-text.obj]="OFF file" [words.obj]="no OBJ statement"
+                       [wfc-stream.obj]="wfc stream" [wfc-stream.ply]="wfc stream")
+for f in "${!content_of[@]}"; do
+  encode_fails malformed_file "$f"
+  grep -qF -- "${content_of[$f]}" stderr.txt || fail "encode -i $f: stderr does not say '${content_of[$f]}': $(cat stderr.txt)"
+done
+expect malformed_file good-binary.ply out.wfc -- encode -i good-binary.ply -o out.wfc --format obj
 expect io_error "missing-dir/out.wfc" missing-dir/out.wfc -- encode -i good.off -o missing-dir/out.wfc
 
 # ---------------------------------------------------------------------------

@@ -188,5 +188,50 @@ want_err '^wfc: error: mesh\.drc: .*Draco.*not a wfc stream.*\(bad_magic\)$' "de
 run decode -i good.off -o out.ply
 want_err '^wfc: error: good\.off: .*OFF.*not a wfc stream.*\(bad_magic\)$' "decode -i good.off"
 
+# ---------------------------------------------------------------------------
+# OBJ messages count as the file does, from 1 (issue 16.6).
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3 4 5\n' >index-5.obj
+run encode -i index-5.obj -o out.wfc
+want_rc 12 "OBJ index 5 of 4 vertices"
+want_err "line 5: vertex index 5 out of range" "OBJ index 5 of 4 vertices"
+
+# ---------------------------------------------------------------------------
+# What the loader skips, drops or changes is a warning naming the count and
+# the first line; --strict refuses it with exit 26 (issues 16.1, 16.8).
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nF 1 2 3\n' >typo.obj
+run encode -i typo.obj -o out.wfc
+want_rc 0 "OBJ with a typo"
+want_err '^wfc: warning: typo\.obj: 1 line .*line 4.*\(unknown_lines\)$' "OBJ with a typo"
+rm -f out.wfc
+run encode -i typo.obj -o out.wfc --strict
+want_rc 26 "OBJ with a typo, --strict"
+want_err '^wfc: warning: typo\.obj: .*\(unknown_lines\)$' "OBJ with a typo, --strict"
+want_err '^wfc: error: typo\.obj: .*--strict.*\(strict_violation\)$' "OBJ with a typo, --strict"
+[ ! -e out.wfc ] || fail "encode --strict of a file with warnings wrote an output"
+run check -i typo.obj --strict
+want_rc 26 "check --strict of an OBJ with a typo"
+printf 'v 0 0 0\nvt 0 0\nvn 0 0 1\nv 1 0 0\nv 0 1 0\nf 1/1/1 2/1/1 3/1/1\n' >attributes.obj
+run encode -i attributes.obj -o out.wfc --quiet
+want_rc 0 "OBJ with vt and vn, --quiet"
+want_err '^wfc: warning: attributes\.obj: 1 texture coordinate.*line 2.*\(texture_coordinates_dropped\)$' "OBJ vt"
+want_err '^wfc: warning: attributes\.obj: 1 normal.*line 3.*\(normals_dropped\)$' "OBJ vn"
+printf 'v 123456.789012 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >precise.obj
+run encode -i precise.obj -o out.wfc --lossless
+want_rc 0 "--lossless of a coordinate float32 cannot hold"
+want_err '^wfc: warning: precise\.obj: 1 coordinate.*float32.*line 1.*\(precision_narrowed\)$' "--lossless narrowing"
+run encode -i precise.obj -o out.wfc --lossless --strict
+want_rc 26 "--lossless --strict of a coordinate float32 cannot hold"
+# Quantized, the grid step (7.5 here) is far above float32's rounding: no word.
+run encode -i precise.obj -o out.wfc
+want_rc 0 "quantized encode of precise.obj"
+want_no_err 'precision_narrowed' "quantized encode of precise.obj"
+# Far from the origin float32 is coarser than the grid: said even when quantized.
+printf 'v 4000000.4 0 0\nv 4000010.1 0 0\nv 4000000.4 10 0\nf 1 2 3\n' >far.obj
+run encode -i far.obj -o out.wfc
+want_err '^wfc: warning: far\.obj: 3 coordinates.*\(precision_narrowed\)$' "coordinates far from the origin"
+run encode -i - -o out.wfc --format off --strict --quiet <good.off
+want_rc 0 "--strict on a clean file"
+[ ! -s err.txt ] || fail "--strict on a clean file printed: $(cat err.txt)"
+
 echo "cli_usage: $checks checks, $failures failure(s)"
 [ "$failures" -eq 0 ]

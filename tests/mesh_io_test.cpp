@@ -621,4 +621,298 @@ TEST_F(MeshIoFiles, readMeshFileNamesADirectoryAndUnsupportedExtensions) {
   EXPECT_NE(wfc::unsupportedExtensionMessage("a.glb").find("glTF"), std::string::npos);
 }
 
+// ---------------------------------------------------------------------------
+// Bytes that are not the format, notices for what a reader skips, drops or
+// changes, and the PLY header lines other readers take (issue 16).
+
+using wfc::MeshNotice;
+using wfc::MeshNoticeKind;
+
+Mesh loadNoticing(const std::string& bytes, MeshFileFormat format, std::vector<MeshNotice>& notices) {
+  Mesh mesh;
+  wfc::Status status = wfc::readMesh(bytes, format, "test", mesh, notices);
+  EXPECT_TRUE(status.ok()) << status.message;
+  return mesh;
+}
+
+const MeshNotice* findNotice(const std::vector<MeshNotice>& notices, MeshNoticeKind kind) {
+  for (const MeshNotice& notice : notices)
+    if (notice.kind == kind) return &notice;
+  return nullptr;
+}
+
+std::string kindsOf(const std::vector<MeshNotice>& notices) {
+  std::string kinds;
+  for (const MeshNotice& notice : notices) kinds += std::string(wfc::meshNoticeName(notice.kind)) + ": " + notice.message + "; ";
+  return kinds;
+}
+
+// Expects one notice of this kind with this count and first line.
+void expectNotice(const std::vector<MeshNotice>& notices, MeshNoticeKind kind, uint64_t count, uint64_t first_line) {
+  const MeshNotice* notice = findNotice(notices, kind);
+  ASSERT_NE(notice, nullptr) << "no " << wfc::meshNoticeName(kind) << " notice among: " << kindsOf(notices);
+  EXPECT_EQ(notice->count, count) << notice->message;
+  EXPECT_EQ(notice->first_line, first_line) << notice->message;
+  EXPECT_EQ(notice->message.rfind(std::to_string(count) + " ", 0), 0u) << "does not start with the count: " << notice->message;
+  if (first_line > 0) {
+    EXPECT_NE(notice->message.find("line " + std::to_string(first_line)), std::string::npos) << notice->message;
+  }
+}
+
+std::string loadErrorMessage(const std::string& bytes, MeshFileFormat format) {
+  Mesh mesh;
+  wfc::Status status = wfc::readMesh(bytes, format, "test", mesh);
+  EXPECT_EQ(status.code, Error::kMalformedFile) << status.message;
+  EXPECT_EQ(mesh.vertexCount(), 0u);
+  return status.message;
+}
+
+TEST(MeshIo, bytesThatAreNotTheFormatAreMalformedNotAnEmptyMesh) {
+  const std::string glb = std::string("glTF\x02\0\0\0\x14\0\0\0\0\0\0\0JSON", 20);
+  const std::string draco = std::string("DRACO\x02\x02\x01\x01\0\0\0", 12);
+  const std::string gltf = "{\n  \"asset\": {\"version\": \"2.0\"},\n  \"meshes\": []\n}\n";
+  const std::string wfc_stream = std::string("WFC\x1a\x04\0\0\0", 8);
+  const std::string binary = binaryPly(false, "\n");
+  const std::string stl = binaryStl({{0, 0, 0, 1, 0, 0, 0, 1, 0}});
+  struct Case {
+    std::string bytes;
+    MeshFileFormat format;
+    const char* says;
+  };
+  const std::vector<Case> cases = {
+      {binary, MeshFileFormat::kObj, "binary"},   {binary, MeshFileFormat::kOff, "binary"},
+      {stl, MeshFileFormat::kObj, "binary"},      {stl, MeshFileFormat::kOff, "binary"},
+      {glb, MeshFileFormat::kObj, "glTF"},        {glb, MeshFileFormat::kOff, "glTF"},
+      {glb, MeshFileFormat::kPly, "glTF"},        {glb, MeshFileFormat::kStl, "glTF"},
+      {draco, MeshFileFormat::kObj, "Draco"},     {draco, MeshFileFormat::kPly, "Draco"},
+      {draco, MeshFileFormat::kStl, "Draco"},     {gltf, MeshFileFormat::kObj, "glTF"},
+      {gltf, MeshFileFormat::kOff, "glTF"},       {kAsciiPly, MeshFileFormat::kObj, "PLY"},
+      {kAsciiPly, MeshFileFormat::kOff, "PLY"},   {wfc_stream, MeshFileFormat::kObj, "wfc stream"},
+      {wfc_stream, MeshFileFormat::kPly, "wfc stream"},
+      {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", MeshFileFormat::kObj, "an OFF file"},
+      {"solid s\nfacet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n"
+       "endsolid s\n",
+       MeshFileFormat::kObj, "STL"},
+      {"hello\nworld\n", MeshFileFormat::kObj, "no OBJ statement"},
+  };
+  for (const Case& c : cases) {
+    std::string message = loadErrorMessage(c.bytes, c.format);
+    EXPECT_NE(message.find(c.says), std::string::npos) << "format " << int(c.format) << ": " << message;
+  }
+}
+
+TEST(MeshIo, binaryStlWhoseHeaderLooksLikeAnotherFormatStillLoads) {
+  // A binary STL's 80-byte header is free text: the facet count decides.
+  for (const char* start : {"DRACO", "glTF", "ply\n", "{", "WFC\x1a"}) {
+    std::string stl = binaryStl({{0, 0, 0, 1, 0, 0, 0, 1, 0}});
+    stl.replace(0, std::strlen(start), start);
+    EXPECT_EQ(load(stl, MeshFileFormat::kStl).triangleCount(), 1u) << start;
+  }
+}
+
+TEST(MeshIo, objLinesThatAreNoStatementAreCountedWithTheFirstLine) {
+  // "F" for "f": the face is lost, and the notice says where.
+  std::vector<MeshNotice> notices;
+  Mesh mesh = loadNoticing("v 0 0 0\nv 1 0 0\nv 0 1 0\nF 1 2 3\nf 1 2 3\nfoo bar\n", MeshFileFormat::kObj, notices);
+  EXPECT_EQ(mesh.triangleCount(), 1u);
+  expectNotice(notices, MeshNoticeKind::kUnknownLines, 2, 4);
+  const MeshNotice* unknown = findNotice(notices, MeshNoticeKind::kUnknownLines);
+  ASSERT_NE(unknown, nullptr);
+  EXPECT_NE(unknown->message.find("'F 1 2 3'"), std::string::npos) << unknown->message;
+  EXPECT_EQ(notices.size(), 1u) << kindsOf(notices);
+}
+
+TEST(MeshIo, objIndexOutOfRangeIsNamedAsTheFileCountsFromOne) {
+  const std::string vertices = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n";
+  for (const char* face : {"f 1 2 3 4 5\n", "f 5 1 2\n", "f 1/1 5/1 2/1\n"}) {
+    Mesh mesh;
+    wfc::Status status = wfc::readMesh(vertices + face, MeshFileFormat::kObj, "test", mesh);
+    EXPECT_EQ(status.code, Error::kInvalidMesh);
+    EXPECT_NE(status.message.find("line 5: vertex index 5 out of range"), std::string::npos) << status.message;
+  }
+}
+
+TEST(MeshIo, objByteOrderMarkIsNotPartOfTheFirstStatement) {
+  std::vector<MeshNotice> notices;
+  Mesh mesh = loadNoticing("\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", MeshFileFormat::kObj, notices);
+  EXPECT_EQ(mesh.vertexCount(), 3u);
+  EXPECT_EQ(mesh.triangleCount(), 1u);
+  EXPECT_TRUE(notices.empty()) << kindsOf(notices);
+}
+
+TEST(MeshIo, plyHeaderLineThatIsNoKeywordIsSkippedWithANotice) {
+  // Blender 2.47's exporter writes this line without "comment"; Draco reads it.
+  const std::string blender = "Created by Blender3D 247 - www.blender.org, source file: 'cube.blend'";
+  for (std::string format : {"ascii", "binary_little_endian"}) {
+    SCOPED_TRACE(format);
+    Bytes b;
+    b.text("ply\nformat " + format + " 1.0\n" + blender + "\nelement vertex 3\nproperty float x\nproperty float y\n"
+           "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n");
+    if (format == "ascii") b.text("0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    else b.f32(0).f32(0).f32(0).f32(1).f32(0).f32(0).f32(0).f32(1).f32(0).u8(3).i32(0).i32(1).i32(2);
+    std::vector<MeshNotice> notices;
+    Mesh mesh = loadNoticing(b.data, MeshFileFormat::kPly, notices);
+    EXPECT_EQ(mesh.triangles, (Triangles{0, 1, 2}));
+    expectSameBits({0, 0, 0, 1, 0, 0, 0, 1, 0}, mesh.positions);
+    expectNotice(notices, MeshNoticeKind::kSkippedHeaderLines, 1, 3);
+    const MeshNotice* skipped = findNotice(notices, MeshNoticeKind::kSkippedHeaderLines);
+    ASSERT_NE(skipped, nullptr);
+    EXPECT_NE(skipped->message.find("Created by Blender3D"), std::string::npos) << skipped->message;
+  }
+}
+
+TEST(MeshIo, plyHeaderLineThatCouldDeclareDataStaysMalformed) {
+  // Skipping these would read the data with another layout.
+  for (const char* line : {"propery float nx", "elemnt face 1", "prop list uchar int vertex_indices", "propertyy uchar red"}) {
+    std::string ply = kAsciiPly;
+    ply.insert(ply.find("element face"), std::string(line) + "\n");
+    std::string message = loadErrorMessage(ply, MeshFileFormat::kPly);
+    EXPECT_NE(message.find("header line 7"), std::string::npos) << line << ": " << message;
+  }
+}
+
+TEST(MeshIo, objLoaderNamesEveryKindOfDataItDrops) {
+  const std::string obj =
+      "mtllib a.mtl\n"            // 1
+      "o thing\n"                 // 2
+      "v 0 0 0 1 0 0\n"           // 3 colour
+      "v 1 0 0 1 0 0\n"           // 4 colour
+      "v 0 1 0 0.5\n"             // 5 weight
+      "vt 0 0\nvt 1 0\n"          // 6, 7
+      "vn 0 0 1\n"                // 8
+      "vp 0.5\n"                  // 9
+      "g group\ns 1\ns off\n"     // 10, 11, 12
+      "usemtl red\n"              // 13
+      "f 1/1/1 2/2/1 3/1/1\n"     // 14
+      "l 1 2\nl 2 3\np 1\n"       // 15, 16, 17
+      "cstype bezier\ncurv 0 1 1 2\nend\n";  // 18, 19, 20
+  std::vector<MeshNotice> notices;
+  Mesh mesh = loadNoticing(obj, MeshFileFormat::kObj, notices);
+  EXPECT_EQ(mesh.triangleCount(), 1u);
+  expectNotice(notices, MeshNoticeKind::kMaterialsDropped, 2, 1);
+  expectNotice(notices, MeshNoticeKind::kGroupsDropped, 3, 2);  // o, g, s 1 ("s off" drops nothing)
+  expectNotice(notices, MeshNoticeKind::kColorsDropped, 2, 3);
+  expectNotice(notices, MeshNoticeKind::kPropertiesDropped, 1, 5);
+  expectNotice(notices, MeshNoticeKind::kTextureCoordinatesDropped, 2, 6);
+  expectNotice(notices, MeshNoticeKind::kNormalsDropped, 1, 8);
+  expectNotice(notices, MeshNoticeKind::kFreeFormDropped, 4, 9);  // vp, cstype, curv, end
+  expectNotice(notices, MeshNoticeKind::kLinesDropped, 2, 15);
+  expectNotice(notices, MeshNoticeKind::kPointsDropped, 1, 17);
+  EXPECT_EQ(findNotice(notices, MeshNoticeKind::kUnknownLines), nullptr) << kindsOf(notices);
+  EXPECT_EQ(notices.size(), 9u) << kindsOf(notices);
+}
+
+TEST(MeshIo, plyLoaderNamesEveryPropertyAndElementItDrops) {
+  const std::string ply =
+      "ply\nformat ascii 1.0\n"
+      "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"  // lines 3-6
+      "property float nx\nproperty float ny\nproperty float nz\n"                 // 7-9
+      "property uchar red\nproperty uchar green\nproperty uchar blue\n"           // 10-12
+      "property float u\nproperty float v\nproperty float confidence\n"           // 13-15
+      "element face 1\nproperty list uchar int vertex_indices\nproperty list uchar float texcoord\n"  // 16-18
+      "property uchar red\n"                                                      // 19
+      "element edge 1\nproperty int vertex1\nproperty int vertex2\n"              // 20-22
+      "end_header\n"
+      "0 0 0 0 0 1 255 0 0 0 0 1\n1 0 0 0 0 1 255 0 0 1 0 1\n0 1 0 0 0 1 255 0 0 0 1 1\n"
+      "3 0 1 2 6 0 0 1 0 0 1 7\n0 1\n";
+  std::vector<MeshNotice> notices;
+  Mesh mesh = loadNoticing(ply, MeshFileFormat::kPly, notices);
+  EXPECT_EQ(mesh.triangleCount(), 1u);
+  expectNotice(notices, MeshNoticeKind::kNormalsDropped, 3, 7);             // per vertex
+  expectNotice(notices, MeshNoticeKind::kColorsDropped, 4, 10);             // 3 vertices, 1 face
+  expectNotice(notices, MeshNoticeKind::kTextureCoordinatesDropped, 4, 13); // 3 vertices, 1 face
+  expectNotice(notices, MeshNoticeKind::kPropertiesDropped, 4, 15);         // 3 confidences, 1 edge
+  const MeshNotice* normals = findNotice(notices, MeshNoticeKind::kNormalsDropped);
+  ASSERT_NE(normals, nullptr);
+  EXPECT_NE(normals->message.find("nx"), std::string::npos) << normals->message;
+  const MeshNotice* other = findNotice(notices, MeshNoticeKind::kPropertiesDropped);
+  ASSERT_NE(other, nullptr);
+  EXPECT_NE(other->message.find("confidence"), std::string::npos) << other->message;
+  EXPECT_NE(other->message.find("edge"), std::string::npos) << other->message;
+  EXPECT_EQ(notices.size(), 4u) << kindsOf(notices);
+}
+
+TEST(MeshIo, offLoaderNamesTheColoursAndNormalsItDrops) {
+  std::vector<MeshNotice> notices;
+  loadNoticing("COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n3 0 1 2 1 1 1\n",
+               MeshFileFormat::kOff, notices);
+  expectNotice(notices, MeshNoticeKind::kColorsDropped, 4, 3);  // 3 vertices and 1 face
+  EXPECT_EQ(notices.size(), 1u) << kindsOf(notices);
+  loadNoticing("NOFF\n3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n", MeshFileFormat::kOff, notices);
+  expectNotice(notices, MeshNoticeKind::kNormalsDropped, 3, 3);
+  EXPECT_EQ(notices.size(), 1u) << kindsOf(notices);
+  loadNoticing("OFF\n3 1 0\n0 0 0\n1 0 0 7\n0 1 0\n3 0 1 2\n", MeshFileFormat::kOff, notices);
+  expectNotice(notices, MeshNoticeKind::kPropertiesDropped, 1, 4);
+  EXPECT_EQ(notices.size(), 1u) << kindsOf(notices);
+}
+
+TEST(MeshIo, stlLoaderNamesTheFacetNormalsAndAttributesItCannotGiveBack) {
+  // Facet normals equal to the corners' own (or zero) come back from wfc's
+  // STL writer; others are dropped data.
+  Bytes b;
+  b.text(std::string(80, ' '));
+  b.u32(3);
+  auto facet = [&](float nx, float ny, float nz, uint16_t attribute) {
+    b.f32(nx).f32(ny).f32(nz).f32(0).f32(0).f32(0).f32(1).f32(0).f32(0).f32(0).f32(1).f32(0).u16(attribute);
+  };
+  facet(0, 0, 1, 0);       // the corners' normal
+  facet(0, 0, 0, 0);       // none
+  facet(1, 0, 0, 0x7c00);  // another normal, and a colour
+  std::vector<MeshNotice> notices;
+  loadNoticing(b.data, MeshFileFormat::kStl, notices);
+  expectNotice(notices, MeshNoticeKind::kNormalsDropped, 1, 0);
+  expectNotice(notices, MeshNoticeKind::kColorsDropped, 1, 0);
+  EXPECT_EQ(notices.size(), 2u) << kindsOf(notices);
+}
+
+TEST(MeshIo, coordinatesThatFloat32CannotHoldAreCounted) {
+  // 123456.789012 becomes 123456.7890625 and 16777217 becomes 16777216;
+  // 0.1, 0.100000001 and 1e-3 read back as written at their own precision,
+  // and so do doubles written in full (-0.35444599999999998 is the double
+  // nearest -0.354446; 0.30000001192092896 is the float nearest 0.3).
+  std::vector<MeshNotice> notices;
+  loadNoticing("v 0.1 0.2 0.3\nv 0.100000001 1e-3 0\nv 123456.789012 0 16777217\n"
+               "v -0.35444599999999998 0.30000001192092896 0\nf 1 2 3\n",
+               MeshFileFormat::kObj, notices);
+  expectNotice(notices, MeshNoticeKind::kPrecisionNarrowed, 2, 3);
+  const MeshNotice* narrowed = findNotice(notices, MeshNoticeKind::kPrecisionNarrowed);
+  ASSERT_NE(narrowed, nullptr);
+  EXPECT_DOUBLE_EQ(narrowed->largest_change, 1.0);
+  EXPECT_NE(narrowed->message.find("123456.789012"), std::string::npos) << narrowed->message;
+  EXPECT_EQ(notices.size(), 1u) << kindsOf(notices);
+
+  loadNoticing(std::string(kAsciiPly).replace(kAsciiPly.find("1 0 0\n"), 6, "1.000000001 0 0\n"), MeshFileFormat::kPly,
+               notices);
+  expectNotice(notices, MeshNoticeKind::kPrecisionNarrowed, 1, 11);  // the second vertex
+
+  // Binary doubles: 0.1 and 0.5 are float32 values at their shortest
+  // decimals, 0.123456789012345 is not; nor is the integer 16777217.
+  Bytes b;
+  b.text("ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty double x\nproperty double y\n"
+         "property int z\nend_header\n");
+  b.f64(0.1).f64(0.5).i32(16777217).f64(0.123456789012345).f64(-2).i32(3);
+  loadNoticing(b.data, MeshFileFormat::kPly, notices);
+  expectNotice(notices, MeshNoticeKind::kPrecisionNarrowed, 2, 0);
+}
+
+TEST(MeshIo, meshNoticeNamesAreStable) {
+  const std::vector<std::pair<MeshNoticeKind, const char*>> names = {
+      {MeshNoticeKind::kUnknownLines, "unknown_lines"},
+      {MeshNoticeKind::kSkippedHeaderLines, "skipped_header_lines"},
+      {MeshNoticeKind::kNormalsDropped, "normals_dropped"},
+      {MeshNoticeKind::kTextureCoordinatesDropped, "texture_coordinates_dropped"},
+      {MeshNoticeKind::kColorsDropped, "colors_dropped"},
+      {MeshNoticeKind::kPropertiesDropped, "properties_dropped"},
+      {MeshNoticeKind::kGroupsDropped, "groups_dropped"},
+      {MeshNoticeKind::kMaterialsDropped, "materials_dropped"},
+      {MeshNoticeKind::kLinesDropped, "lines_dropped"},
+      {MeshNoticeKind::kPointsDropped, "points_dropped"},
+      {MeshNoticeKind::kFreeFormDropped, "free_form_dropped"},
+      {MeshNoticeKind::kPrecisionNarrowed, "precision_narrowed"}};
+  for (size_t i = 0; i < names.size(); ++i) {
+    EXPECT_EQ(int(names[i].first), int(i));
+    EXPECT_STREQ(wfc::meshNoticeName(names[i].first), names[i].second);
+  }
+}
+
 }  // namespace

@@ -190,6 +190,8 @@ TEST(StreamRobustness, errorNamesAreStable) {
   EXPECT_STREQ(wfc::errorName(Error::kMalformedFile), "malformed_file");
   EXPECT_EQ(int(Error::kCorruptStream), 9);
   EXPECT_EQ(int(Error::kMalformedFile), 15);
+  EXPECT_STREQ(wfc::errorName(Error::kStrictViolation), "strict_violation");
+  EXPECT_EQ(int(Error::kStrictViolation), 16);  // exit code 26
 }
 
 }  // namespace

@@ -32,11 +32,12 @@ int exitCodeOf(Error e) { return 10 + int(e); }
 const char* kCommands =
     "commands:\n"
     "  encode  -i IN -o OUT.wfc [-q BITS] [--level N] [--keep-order] [--lossless]\n"
-    "          [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper] [--format EXT] [--quiet]\n"
+    "          [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper] [--format EXT] [--strict]\n"
+    "          [--quiet]\n"
     "  decode  -i IN.wfc -o OUT [--format EXT]\n"
     "  info    -i IN.wfc [--json]\n"
     "  check   -i IN [-q BITS | --lossless | --grid X,Y,Z,STEP] [--reconstruct=propagate|paper]\n"
-    "          [--format EXT] [--json]\n"
+    "          [--format EXT] [--strict] [--json]\n"
     "  compare -i ORIGINAL -d DECODED [-q BITS | --lossless | --grid X,Y,Z,STEP] [--keep-order]\n"
     "          [--format EXT]\n"
     "  demo    [-q BITS] [--level N]\n";
@@ -79,7 +80,8 @@ std::string topHelp() {
 const std::map<std::string, std::string> kCommandHelp = {
     {"encode",
      "usage: wfc encode -i IN -o OUT.wfc [-q BITS] [--level N] [--keep-order] [--lossless]\n"
-     "                  [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper] [--format EXT] [--quiet]\n"
+     "                  [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper] [--format EXT] [--strict]\n"
+     "                  [--quiet]\n"
      "Encode a mesh file (.ply .obj .off .stl) into a .wfc stream: vertices and edges,\n"
      "plus the corrections that make the decoded faces exactly the input's.\n"
      "  -i IN               mesh file, or - for stdin (then --format is required)\n"
@@ -95,8 +97,11 @@ const std::map<std::string, std::string> kCommandHelp = {
      "                      stages 1-4, as in the seed paper)\n"
      "  --format EXT        the input's format (ply, obj, off, stl) instead of its\n"
      "                      extension; required with -i -\n"
-     "  --quiet             print nothing on success\n"
-     "The summary goes to stderr, so that -o - can be piped.\n"},
+     "  --strict            refuse (exit 26, strict_violation) an input that a warning\n"
+     "                      says loses or changes data: lines not understood, normals,\n"
+     "                      colours and other data dropped, coordinates float32 changes\n"
+     "  --quiet             no summary on success (warnings still print)\n"
+     "The summary and the warnings go to stderr, so that -o - can be piped.\n"},
     {"decode",
      "usage: wfc decode -i IN.wfc -o OUT [--format EXT]\n"
      "Decode a .wfc stream into a mesh file. STL stores no indices: unreferenced\n"
@@ -116,13 +121,13 @@ const std::map<std::string, std::string> kCommandHelp = {
      "  --json              one JSON object (correction triangles: key \"corrections\")\n"},
     {"check",
      "usage: wfc check -i IN [-q BITS | --lossless | --grid X,Y,Z,STEP] [--reconstruct=propagate|paper]\n"
-     "                 [--format EXT] [--json]\n"
+     "                 [--format EXT] [--strict] [--json]\n"
      "Does this mesh's wire-frame determine its faces? Runs the decoder's\n"
      "reconstruction on the mesh's edge graph and reports candidates (3-cycles),\n"
      "the triangles each stage accepted, the corrections an encoder needs and the\n"
      "decision bits the default reconstruction asks for. The default\n"
      "reconstruction's counts depend on the vertex order, hence on the grid.\n"
-     "Exit code 0 either way.\n"
+     "Exit code 0 whether the faces are determined or not.\n"
      "  -i IN               mesh file, or - for stdin (then --format is required)\n"
      "  -q BITS             position quantization as for encode (default 14)\n"
      "  --lossless          float32 positions, as for encode\n"
@@ -130,6 +135,7 @@ const std::map<std::string, std::string> kCommandHelp = {
      "  --reconstruct=M     propagate (default) or paper\n"
      "  --format EXT        the input's format (ply, obj, off, stl) instead of its\n"
      "                      extension; required with -i -\n"
+     "  --strict            refuse an input a warning names (exit 26), as for encode\n"
      "  --json              one JSON object (corrections: key \"corrections\")\n"},
     {"compare",
      "usage: wfc compare -i ORIGINAL -d DECODED [-q BITS | --lossless | --grid X,Y,Z,STEP] [--keep-order]\n"
@@ -289,11 +295,38 @@ Status aboutStream(const std::string& path, const std::string& bytes, Status st)
   return about(path, st);
 }
 
-Status loadMesh(const std::string& path, MeshFileFormat format, Mesh& mesh) {
+Status loadMesh(const std::string& path, MeshFileFormat format, Mesh& mesh, std::vector<MeshNotice>& notices) {
   std::string bytes;
   Status st = readAll(path, bytes);
   if (!st.ok()) return st;
-  return readMesh(bytes, format, path == "-" ? "stdin" : path, mesh);
+  return readMesh(bytes, format, path == "-" ? "stdin" : path, mesh, notices);
+}
+
+// What the loader skipped, dropped or changed, one warning per kind:
+//   wfc: warning: <file>: <count> <what> (<first where>) (<notice name>)
+// on stderr, --quiet or not (they are about the data, not the run). Under
+// --strict any warning is an error: strict_violation (exit 26), no output.
+// A coordinate narrowed to float32 is worth a word when positions are kept
+// as floats (--lossless), or when it moved by half a grid step or more (the
+// grid is finer than float32 there, far from the origin); otherwise the
+// quantization dwarfs it.
+Status reportNotices(const std::string& path, const Mesh& mesh, const EncodeOptions* options, bool strict,
+                     const std::vector<MeshNotice>& notices) {
+  const std::string name = path == "-" ? "stdin" : path;
+  std::string kinds;
+  size_t shown = 0;
+  for (const MeshNotice& notice : notices) {
+    if (notice.kind == MeshNoticeKind::kPrecisionNarrowed && options && !options->lossless_positions &&
+        notice.largest_change < 0.5 * gridStep(mesh, *options))
+      continue;
+    std::fprintf(stderr, "wfc: warning: %s: %s (%s)\n", name.c_str(), notice.message.c_str(),
+                 meshNoticeName(notice.kind));
+    kinds += std::string(shown++ ? ", " : "") + meshNoticeName(notice.kind);
+  }
+  if (!strict || shown == 0) return Status::success();
+  return Status::failure(Error::kStrictViolation, name + ": --strict: the input would lose or change data (" +
+                                                      std::to_string(shown) + (shown == 1 ? " warning: " : " warnings: ") +
+                                                      kinds + ")");
 }
 
 double secondsSince(std::chrono::steady_clock::time_point t) {
@@ -372,7 +405,7 @@ bool parseEncodeOptions(const Args& args, EncodeOptions& options, std::string& w
 
 int runEncode(int argc, char** argv) {
   Args args = parseArgs(argc, argv, 2, {"-i", "-o", "-q", "--level", "--reconstruct", "--grid", "--format"},
-                        {"--keep-order", "--lossless", "--quiet"});
+                        {"--keep-order", "--lossless", "--quiet", "--strict"});
   if (!args.error.empty()) return usageError("encode", args.error);
   if (!args.has("-i") || !args.has("-o")) return usageError("encode", "encode needs -i and -o");
   EncodeOptions options;
@@ -385,7 +418,9 @@ int runEncode(int argc, char** argv) {
   if (st.ok()) st = checkOutputIsNotInput(args.get("-i"), args.get("-o"));
   if (!st.ok()) return fail(st);
   Mesh mesh;
-  st = loadMesh(args.get("-i"), format, mesh);
+  std::vector<MeshNotice> notices;
+  st = loadMesh(args.get("-i"), format, mesh, notices);
+  if (st.ok()) st = reportNotices(args.get("-i"), mesh, &options, args.flag("--strict"), notices);
   if (!st.ok()) return fail(st);
   auto start = std::chrono::steady_clock::now();
   std::vector<uint8_t> stream;
@@ -462,7 +497,8 @@ int runInfo(int argc, char** argv) {
 }
 
 int runCheck(int argc, char** argv) {
-  Args args = parseArgs(argc, argv, 2, {"-i", "-q", "--grid", "--reconstruct", "--format"}, {"--json", "--lossless"});
+  Args args = parseArgs(argc, argv, 2, {"-i", "-q", "--grid", "--reconstruct", "--format"},
+                        {"--json", "--lossless", "--strict"});
   if (!args.error.empty()) return usageError("check", args.error);
   if (!args.has("-i")) return usageError("check", "check needs -i");
   EncodeOptions options;
@@ -474,7 +510,9 @@ int runCheck(int argc, char** argv) {
   if (usage) return usageError("check", st.message);
   if (!st.ok()) return fail(st);
   Mesh mesh;
-  st = loadMesh(args.get("-i"), format, mesh);
+  std::vector<MeshNotice> notices;
+  st = loadMesh(args.get("-i"), format, mesh, notices);
+  if (st.ok()) st = reportNotices(args.get("-i"), mesh, &options, args.flag("--strict"), notices);
   if (!st.ok()) return fail(st);
   EncodeReport r;
   st = analyze(mesh, options, r);
@@ -546,7 +584,9 @@ int runCompare(int argc, char** argv) {
     MeshFileFormat format;
     Status st = meshFormatOf(paths[k], paths[k] == "-" ? args : Args{}, usage, format);
     if (usage) return usageError("compare", st.message);
-    if (st.ok()) st = loadMesh(paths[k], format, meshes[k]);
+    // (compare reads what decode wrote against its source: no warnings.)
+    std::vector<MeshNotice> notices;
+    if (st.ok()) st = loadMesh(paths[k], format, meshes[k], notices);
     if (!st.ok()) return fail(st);
   }
   const Mesh& original = meshes[0];

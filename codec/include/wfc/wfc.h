@@ -47,6 +47,8 @@ enum class Error : int {
   kIoError = 13,             // a file could not be read or written
   kUnsupportedFileFormat = 14, // unknown mesh file extension
   kMalformedFile = 15,       // a mesh file that cannot be parsed
+  kStrictViolation = 16,     // --strict (the CLI): the input would lose or change data, which
+                             // a warning names (wfc/mesh_io.h MeshNotice)
 };
 
 // Stable lower_snake_case name of an error ("checksum_mismatch").

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "file_errors.h"
+#include "notices.h"
 #include "wfc/wfc.h"
 
 namespace wfc::detail {
@@ -16,6 +17,10 @@ namespace wfc::detail {
 
 class MeshBuilder {
  public:
+  // index_base: how the file counts vertices in messages (OBJ from 1, the
+  // others from 0); corners are 0-based here either way.
+  explicit MeshBuilder(int64_t index_base = 0) : index_base_(index_base) {}
+
   void reserve(uint64_t vertices, uint64_t triangles) {
     mesh_.positions.reserve(size_t(vertices) * 3);
     mesh_.triangles.reserve(size_t(triangles) * 3);
@@ -50,7 +55,7 @@ class MeshBuilder {
     for (size_t i = 0; i < count; ++i) {
       if (corners[i] < 0 || corners[i] > int64_t(std::numeric_limits<uint32_t>::max())) {
         keepProblem(std::string(unit) + " " + std::to_string(number) + ": vertex index " +
-                    std::to_string(corners[i]) + " out of range");
+                    std::to_string(corners[i] + index_base_) + " out of range");
         return false;
       }
       if (corners[i] > max_index_) {
@@ -69,13 +74,17 @@ class MeshBuilder {
 
   const std::string& problem() const { return problem_; }
 
+  // What the reader skipped, dropped or changed (wfc/mesh_io.h).
+  NoticeSet& notices() { return notices_; }
+
   // Moves the mesh out; kInvalidMesh for the first problem, an index past the
   // last vertex, or a non-finite coordinate.
   Status finish(const std::string& name, Mesh& out) {
     if (!problem_.empty()) return invalidMesh(name, problem_);
     if (max_index_ >= 0 && uint64_t(max_index_) >= mesh_.vertexCount()) {
-      return invalidMesh(name, std::string(max_index_unit_) + " " + std::to_string(max_index_number_) + ": vertex index " + std::to_string(max_index_) +
-                                   " out of range (" + std::to_string(mesh_.vertexCount()) + " vertices)");
+      return invalidMesh(name, std::string(max_index_unit_) + " " + std::to_string(max_index_number_) +
+                                   ": vertex index " + std::to_string(max_index_ + index_base_) + " out of range (" +
+                                   std::to_string(mesh_.vertexCount()) + " vertices)");
     }
     for (size_t i = 0; i < mesh_.positions.size(); ++i) {
       float value = mesh_.positions[i];
@@ -95,6 +104,8 @@ class MeshBuilder {
   }
 
   Mesh mesh_;
+  NoticeSet notices_;
+  int64_t index_base_ = 0;
   uint64_t polygon_count_ = 0;
   int64_t max_index_ = -1;
   const char* max_index_unit_ = "face";

@@ -10,6 +10,7 @@
 
 #include <sys/stat.h>
 
+#include "file_content.h"
 #include "file_errors.h"
 #include "readers.h"
 #include "wfc/mesh_io.h"
@@ -36,6 +37,55 @@ Status checkWritable(const Mesh& mesh, MeshFileFormat format) {
   return Status::success();
 }
 
+const char* formatName(MeshFileFormat format) {
+  switch (format) {
+    case MeshFileFormat::kPly: return "a PLY";
+    case MeshFileFormat::kObj: return "an OBJ";
+    case MeshFileFormat::kOff: return "an OFF";
+    case MeshFileFormat::kStl: return "an STL";
+  }
+  return "a mesh";
+}
+
+// Bytes that are not the format at all are malformed before any reader
+// runs: another format's signature, or binary bytes in a text format (which
+// a reader would skip line by line into an empty mesh). A binary STL's free
+// 80-byte header is no signature: its size decides (identifyFileContent).
+Status checkContentIsFormat(const std::string& bytes, MeshFileFormat format, const std::string& name) {
+  const detail::FileContent content = detail::identifyFileContent(bytes);
+  if (content.is_mesh_format && content.format == format) return Status::success();
+  if (format == MeshFileFormat::kStl && bytes.size() >= detail::kStlHeaderBytes) {
+    uint32_t facets = 0;
+    std::memcpy(&facets, bytes.data() + 80, 4);
+    if (detail::kStlHeaderBytes + uint64_t(facets) * detail::kStlFacetBytes == bytes.size()) return Status::success();
+  }
+  const bool text_format = format == MeshFileFormat::kObj || format == MeshFileFormat::kOff;
+  const bool binary = content.first_binary_byte != std::string::npos;
+  std::string binary_at;
+  if (binary) {
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%02x", unsigned(static_cast<unsigned char>(bytes[content.first_binary_byte])));
+    binary_at = "binary (byte " + std::to_string(content.first_binary_byte) + " is " + hex + ")";
+  }
+  const std::string not_format = std::string("not ") + formatName(format) + " file: ";
+  // The STL and PLY readers tell a damaged file of their own best; text
+  // formats hold no binary bytes.
+  if (content.description == "binary data") {
+    if (!text_format) return Status::success();
+    return detail::malformed(name, not_format + "the bytes are " + binary_at + ", and " +
+                                       (format == MeshFileFormat::kObj ? "OBJ" : "OFF") + " is a text format");
+  }
+  if (!content.description.empty()) {
+    return detail::malformed(name, not_format + "the bytes are " + content.description +
+                                       (binary && text_format ? ", " + binary_at : ""));
+  }
+  if (binary && text_format) {
+    return detail::malformed(name, not_format + "the bytes are " + binary_at + ", and " +
+                                       (format == MeshFileFormat::kObj ? "OBJ" : "OFF") + " is a text format");
+  }
+  return Status::success();
+}
+
 }  // namespace
 
 bool meshFileFormatFromPath(const std::string& path, MeshFileFormat& format) {
@@ -52,23 +102,56 @@ bool meshFileFormatFromPath(const std::string& path, MeshFileFormat& format) {
   return true;
 }
 
-Status readMesh(const std::string& bytes, MeshFileFormat format, const std::string& name, Mesh& out) {
+const char* meshNoticeName(MeshNoticeKind kind) {
+  switch (kind) {
+    case MeshNoticeKind::kUnknownLines: return "unknown_lines";
+    case MeshNoticeKind::kSkippedHeaderLines: return "skipped_header_lines";
+    case MeshNoticeKind::kNormalsDropped: return "normals_dropped";
+    case MeshNoticeKind::kTextureCoordinatesDropped: return "texture_coordinates_dropped";
+    case MeshNoticeKind::kColorsDropped: return "colors_dropped";
+    case MeshNoticeKind::kPropertiesDropped: return "properties_dropped";
+    case MeshNoticeKind::kGroupsDropped: return "groups_dropped";
+    case MeshNoticeKind::kMaterialsDropped: return "materials_dropped";
+    case MeshNoticeKind::kLinesDropped: return "lines_dropped";
+    case MeshNoticeKind::kPointsDropped: return "points_dropped";
+    case MeshNoticeKind::kFreeFormDropped: return "free_form_dropped";
+    case MeshNoticeKind::kPrecisionNarrowed: return "precision_narrowed";
+  }
+  return "unknown_notice";
+}
+
+Status readMesh(const std::string& bytes, MeshFileFormat format, const std::string& name, Mesh& out,
+                std::vector<MeshNotice>& notices) {
   out = Mesh();
+  notices.clear();
   if (bytes.empty()) return detail::malformed(name, "empty file");
+  Status status = checkContentIsFormat(bytes, format, name);
+  if (!status.ok()) return status;
   Mesh mesh;
-  Status status;
   switch (format) {
-    case MeshFileFormat::kPly: status = detail::readPly(bytes, name, mesh); break;
-    case MeshFileFormat::kObj: status = detail::readObj(bytes, name, mesh); break;
-    case MeshFileFormat::kOff: status = detail::readOff(bytes, name, mesh); break;
-    case MeshFileFormat::kStl: status = detail::readStl(bytes, name, mesh); break;
+    case MeshFileFormat::kPly: status = detail::readPly(bytes, name, mesh, notices); break;
+    case MeshFileFormat::kObj: status = detail::readObj(bytes, name, mesh, notices); break;
+    case MeshFileFormat::kOff: status = detail::readOff(bytes, name, mesh, notices); break;
+    case MeshFileFormat::kStl: status = detail::readStl(bytes, name, mesh, notices); break;
   }
   if (status.ok()) out = std::move(mesh);
+  else notices.clear();
   return status;
 }
 
+Status readMesh(const std::string& bytes, MeshFileFormat format, const std::string& name, Mesh& out) {
+  std::vector<MeshNotice> notices;
+  return readMesh(bytes, format, name, out, notices);
+}
+
 Status readMeshFile(const std::string& path, Mesh& out) {
+  std::vector<MeshNotice> notices;
+  return readMeshFile(path, out, notices);
+}
+
+Status readMeshFile(const std::string& path, Mesh& out, std::vector<MeshNotice>& notices) {
   out = Mesh();
+  notices.clear();
   MeshFileFormat format;
   if (!meshFileFormatFromPath(path, format))
     return Status::failure(Error::kUnsupportedFileFormat, unsupportedExtensionMessage(path));
@@ -87,7 +170,7 @@ Status readMeshFile(const std::string& path, Mesh& out) {
   int error = errno;
   std::fclose(file);
   if (failed) return Status::failure(Error::kIoError, path + ": cannot read: " + std::strerror(error));
-  return readMesh(bytes, format, path, out);
+  return readMesh(bytes, format, path, out, notices);
 }
 
 Status writeMesh(const Mesh& mesh, MeshFileFormat format, std::string& bytes) {

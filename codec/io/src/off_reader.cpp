@@ -11,18 +11,37 @@ namespace wfc::detail {
 
 // OFF (ASCII): [ST][C][N]OFF, then counts "vertices faces edges" (on the same
 // line or the next), then per vertex x y z and optional values to the end of
-// the line, then per face n i0 .. in-1 (which may run over several lines) and
-// optional color values to the end of the line. '#' starts a comment.
+// the line (Geomview's order: normal after N, colour after C, texture
+// coordinates after ST), then per face n i0 .. in-1 (which may run over
+// several lines) and optional colour values to the end of the line. '#'
+// starts a comment. The values after x y z and after the indices are
+// dropped, and counted in notices.
 
-Status readOff(const std::string& bytes, const std::string& name, Mesh& out) {
+namespace {
+
+// The tokens left on the current line.
+int tokensToLineEnd(TextCursor& text) {
+  int n = 0;
+  std::string_view token;
+  while (text.tokenBeforeLineEnd(true) && text.next(token, true)) ++n;
+  return n;
+}
+
+}  // namespace
+
+Status readOff(const std::string& bytes, const std::string& name, Mesh& out, std::vector<MeshNotice>& notices) {
   TextCursor text(bytes.data(), bytes.data() + bytes.size());
+  if (bytes.compare(0, 3, "\xEF\xBB\xBF") == 0) text.setPosition(bytes.data() + 3);
   std::string_view token;
   if (!text.next(token, true)) return malformed(name, "OFF file has no header");
   std::string keyword(token);
   size_t k = 0;
-  if (keyword.compare(0, 2, "ST") == 0) k = 2;
-  if (k < keyword.size() && keyword[k] == 'C') ++k;
-  if (k < keyword.size() && keyword[k] == 'N') ++k;
+  const bool has_texture = keyword.compare(0, 2, "ST") == 0;
+  if (has_texture) k = 2;
+  const bool has_color = k < keyword.size() && keyword[k] == 'C';
+  if (has_color) ++k;
+  const bool has_normal = k < keyword.size() && keyword[k] == 'N';
+  if (has_normal) ++k;
   if (keyword.compare(k, std::string::npos, "OFF") != 0) {
     return malformed(name, "not an OFF file (header " + quoted(keyword) + "; 4OFF and nOFF are not supported)");
   }
@@ -50,6 +69,7 @@ Status readOff(const std::string& bytes, const std::string& name, Mesh& out) {
                                " bytes after it can hold");
   }
   MeshBuilder builder;
+  NoticeSet& noticed = builder.notices();
   builder.reserve(vertex_count, face_count);
   for (uint64_t v = 0; v < vertex_count; ++v) {
     float xyz[3];
@@ -60,9 +80,44 @@ Status readOff(const std::string& bytes, const std::string& name, Mesh& out) {
         return invalidMesh(name, text.where() + ": vertex " + std::to_string(v) + " has a non-finite coordinate " + quoted(token));
       }
       if (parsed != NumberParse::kOk) return malformed(name, text.where() + ": expected a coordinate, found " + quoted(token));
+      double change = 0;
+      if (decimalNarrows(token, xyz[axis], change)) {
+        // (line() counts from the start: only for the first one.)
+        const uint64_t line = noticed.has(MeshNoticeKind::kPrecisionNarrowed) ? 0 : text.line();
+        noticed.addNarrowed(line, {}, quoted(token), xyz[axis], change);
+      }
     }
     builder.addVertex(xyz[0], xyz[1], xyz[2]);
-    text.skipRestOfLine();  // normals, colors, texture coordinates
+    // Normals, colours, texture coordinates: counted, then skipped.
+    if (text.tokenBeforeLineEnd(true)) {
+      // The line of the first of each kind only (line() counts from the start).
+      uint64_t line = 0;
+      auto lineIfFirst = [&](MeshNoticeKind kind) {
+        if (!noticed.has(kind) && line == 0) line = text.line();
+        return noticed.has(kind) ? 0 : line;
+      };
+      int extra = tokensToLineEnd(text);
+      if (has_normal && extra >= 3) {
+        noticed.add(MeshNoticeKind::kNormalsDropped, 1, lineIfFirst(MeshNoticeKind::kNormalsDropped), {}, {},
+                    "vertex normals (NOFF)");
+        extra -= 3;
+      }
+      if (has_color && extra >= 3) {
+        noticed.add(MeshNoticeKind::kColorsDropped, 1, lineIfFirst(MeshNoticeKind::kColorsDropped), {}, {},
+                    "vertex colours (COFF)");
+        extra -= extra >= 4 + (has_texture ? 2 : 0) ? 4 : 3;
+      }
+      if (has_texture && extra >= 2) {
+        noticed.add(MeshNoticeKind::kTextureCoordinatesDropped, 1,
+                    lineIfFirst(MeshNoticeKind::kTextureCoordinatesDropped), {}, {}, "texture coordinates (STOFF)");
+        extra -= 2;
+      }
+      if (extra > 0) {
+        noticed.add(MeshNoticeKind::kPropertiesDropped, 1, lineIfFirst(MeshNoticeKind::kPropertiesDropped), {}, {},
+                    "values after x y z");
+      }
+    }
+    text.skipRestOfLine();
   }
   std::vector<int64_t> corners;
   for (uint64_t f = 0; f < face_count; ++f) {
@@ -79,14 +134,20 @@ Status readOff(const std::string& bytes, const std::string& name, Mesh& out) {
         return malformed(name, text.where() + ": expected a vertex index, found " + quoted(token));
       }
     }
-    text.skipRestOfLine();  // face color
+    if (text.tokenBeforeLineEnd(true)) {
+      const uint64_t line = noticed.has(MeshNoticeKind::kColorsDropped) ? 0 : text.line();
+      noticed.add(MeshNoticeKind::kColorsDropped, 1, line, {}, {}, "face colours");
+    }
+    text.skipRestOfLine();
     builder.addPolygon(corners.data(), corners.size(), "face", f);
   }
   if (!text.atEnd(true)) {
     return malformed(name, text.where() + ": data after the " + std::to_string(face_count) +
                                " faces the OFF header declares (header lies)");
   }
-  return builder.finish(name, out);
+  Status status = builder.finish(name, out);
+  if (status.ok()) notices = noticed.take();
+  return status;
 }
 
 }  // namespace wfc::detail

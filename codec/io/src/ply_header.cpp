@@ -126,7 +126,7 @@ Status parsePlyHeader(const std::string& bytes, const std::string& name, PlyHead
       for (const PlyElement& element : header.elements) {
         if (element.name == words[1]) return malformed(name, where + ": element " + quoted(words[1]) + " declared twice");
       }
-      header.elements.push_back(PlyElement{words[1], uint64_t(count), {}});
+      header.elements.push_back(PlyElement{words[1], uint64_t(count), {}, line_number});
     } else if (words[0] == "property") {
       if (header.elements.empty()) return malformed(name, where + ": property before any element");
       PlyProperty property;
@@ -141,6 +141,7 @@ Status parsePlyHeader(const std::string& bytes, const std::string& name, PlyHead
         fine = plyTypeFromName(words[1], property.type);
       }
       if (!fine) return malformed(name, where + ": bad property line");
+      property.line = line_number;
       PlyElement& element = header.elements.back();
       for (const PlyProperty& other : element.properties) {
         if (other.name == property.name) return malformed(name, where + ": property " + quoted(property.name) + " declared twice");
@@ -149,9 +150,24 @@ Status parsePlyHeader(const std::string& bytes, const std::string& name, PlyHead
     } else if (words[0] == "end_header") {
       if (words.size() != 1) return malformed(name, where + ": bad end_header line");
       header.body_offset = next;
+      header.body_line = line_number + 1;
       break;
     } else {
-      return malformed(name, where + ": unknown keyword " + quoted(words[0]));
+      // Skipping a line that could be a misspelt declaration would read the
+      // data with another layout: a type name or "list" in second place
+      // ("propery float nx"), or a name and a count ("elemnt face 1").
+      PlyType type;
+      int64_t count = 0;
+      bool like_property = words.size() >= 3 && (words[1] == "list" || plyTypeFromName(words[1], type));
+      bool like_element = words.size() == 3 && parseInteger(words[2], count);
+      if (like_property || like_element) {
+        return malformed(name, where + ": unknown keyword " + quoted(words[0]) + " in a line that would declare " +
+                                   (like_property ? "a property" : "an element"));
+      }
+      std::string_view text = line;
+      size_t first = text.find_first_not_of(" \t");
+      size_t last = text.find_last_not_of(" \t");
+      header.skipped.push_back(PlySkippedLine{line_number, std::string(text.substr(first, last - first + 1))});
     }
     pos = next;
   }

@@ -21,18 +21,29 @@ struct PlyProperty {
   PlyType type = PlyType::kFloat32;  // of the value, or of a list's entries
   bool is_list = false;
   PlyType count_type = PlyType::kUint8;
+  uint64_t line = 0;  // in the header, for messages
 };
 
 struct PlyElement {
   std::string name;
   uint64_t count = 0;
   std::vector<PlyProperty> properties;
+  uint64_t line = 0;
+};
+
+// A header line that is no keyword, skipped: nothing declared depends on it
+// (parsePlyHeader refuses one that could declare data).
+struct PlySkippedLine {
+  uint64_t line = 0;
+  std::string text;
 };
 
 struct PlyHeader {
   PlyFormat format = PlyFormat::kAscii;
   std::vector<PlyElement> elements;
+  std::vector<PlySkippedLine> skipped;
   size_t body_offset = 0;
+  uint64_t body_line = 0;  // the line the body starts on (ASCII), for messages
 };
 
 bool plyTypeFromName(const std::string& word, PlyType& type);
@@ -42,8 +53,10 @@ bool plyTypeIsFloat(PlyType type);
 // Whether an ASCII integer fits its declared type.
 bool fitsPlyType(int64_t value, PlyType type);
 
-// Parses the header strictly. Lines may end in LF, CRLF or CR (some
-// exporters write CR only).
+// Parses the header strictly, but for a line that is no keyword and could
+// not declare data (an old Blender exporter writes "Created by Blender3D
+// ..." without "comment"; Draco's reader takes it): kept in skipped. Lines
+// may end in LF, CRLF or CR (some exporters write CR only).
 Status parsePlyHeader(const std::string& bytes, const std::string& name, PlyHeader& header);
 
 // What each element means to us.

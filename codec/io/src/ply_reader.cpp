@@ -1,6 +1,8 @@
 // PLY, ASCII and binary (both byte orders): every element in declaration
 // order, vertices from x/y/z (any numeric type), faces from vertex_indices
 // lists (fan-triangulated) and from tristrips.
+#include <charconv>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -64,8 +66,10 @@ class PlyValueReader {
   }
 
   // A coordinate, as float32. Non-finite values are returned (the builder
-  // reports them); text that is no number is an error.
+  // reports them); text that is no number is an error. narrowed() says
+  // whether the value as written changed on the way to float32.
   bool readCoordinate(PlyType type, float& value) {
+    narrowed_ = false;
     if (format_ == PlyFormat::kAscii) {
       std::string_view token;
       if (!text_.next(token, false)) return fail("the data ends early");
@@ -77,6 +81,8 @@ class PlyValueReader {
         return true;
       }
       if (parsed != NumberParse::kOk) return fail("expected a number, found " + quoted(token));
+      narrowed_ = decimalNarrows(token, value, change_);
+      if (narrowed_) written_ = quoted(token);
       return true;
     }
     if (type == PlyType::kFloat32) {
@@ -95,13 +101,30 @@ class PlyValueReader {
       if (std::isnan(d)) value = std::numeric_limits<float>::quiet_NaN();
       else if (std::fabs(d) > double(std::numeric_limits<float>::max())) value = d > 0 ? std::numeric_limits<float>::infinity() : -std::numeric_limits<float>::infinity();
       else value = static_cast<float>(d);
+      narrowed_ = std::isfinite(value) && doubleNarrows(d, value, change_);
+      if (narrowed_) wide_ = d;
       return true;
     }
     int64_t integer = 0;
     if (!readInteger(type, integer)) return false;
     value = static_cast<float>(integer);
+    narrowed_ = doubleNarrows(double(integer), value, change_);
+    if (narrowed_) wide_ = double(integer);
     return true;
   }
+
+  // The last coordinate's narrowing: by how much, and as written ("'1.2345678901'",
+  // or the binary value).
+  bool narrowed() const { return narrowed_; }
+  double change() const { return change_; }
+  std::string written() const {
+    if (format_ == PlyFormat::kAscii) return written_;
+    char buffer[32];
+    auto result = std::to_chars(buffer, buffer + sizeof buffer, wide_);
+    return std::string(buffer, result.ptr);
+  }
+  // The line of the text's position (ASCII), counted from the body's start.
+  uint64_t textLine() const { return text_.line(); }
 
   // Skips a value we do not keep, checking that it is a number of its type.
   bool skip(PlyType type) {
@@ -155,6 +178,10 @@ class PlyValueReader {
   }
 
   PlyFormat format_;
+  bool narrowed_ = false;
+  double change_ = 0;
+  double wide_ = 0;
+  std::string written_;
   const unsigned char* p_;
   const unsigned char* begin_;
   const unsigned char* end_;
@@ -171,10 +198,66 @@ class PlyValueReader {
 // s[k+2]) for even k and (s[k+1], s[k], s[k+2]) for odd k, so that all keep
 // the strip's winding. Triangles with a repeated corner (strip joins) are kept
 
+// What a property that is not read carries, by its name.
+MeshNoticeKind kindOfProperty(const std::string& property) {
+  std::string name = property;
+  for (char& c : name) c = char(std::tolower(static_cast<unsigned char>(c)));
+  static const char* const kNormals[] = {"nx", "ny", "nz", "normal_x", "normal_y", "normal_z"};
+  static const char* const kColors[] = {"red", "green", "blue", "alpha", "r", "g", "b", "a", "color", "colour",
+                                        "diffuse_red", "diffuse_green", "diffuse_blue", "diffuse_alpha",
+                                        "ambient_red", "ambient_green", "ambient_blue", "ambient_alpha",
+                                        "specular_red", "specular_green", "specular_blue", "specular_alpha"};
+  static const char* const kTexture[] = {"u", "v", "s", "t", "texture_u", "texture_v", "texture_s", "texture_t",
+                                         "texcoord", "texcoords", "texture_coordinates", "uv", "st"};
+  for (const char* n : kNormals)
+    if (name == n) return MeshNoticeKind::kNormalsDropped;
+  for (const char* n : kColors)
+    if (name == n) return MeshNoticeKind::kColorsDropped;
+  for (const char* n : kTexture)
+    if (name == n) return MeshNoticeKind::kTextureCoordinatesDropped;
+  return MeshNoticeKind::kPropertiesDropped;
+}
+
+// Every property and element the reader does not keep, by kind: the count
+// is the records that carry it, the line the first declaration's.
+void noticeDroppedProperties(const PlyHeader& header, const PlyLayout& layout, NoticeSet& noticed) {
+  for (size_t e = 0; e < header.elements.size(); ++e) {
+    const PlyElement& element = header.elements[e];
+    if (element.count == 0) continue;
+    int kept[3] = {-1, -1, -1};
+    if (int(e) == layout.vertex_element) std::copy(layout.xyz, layout.xyz + 3, kept);
+    else if (int(e) == layout.face_element) kept[0] = layout.face_indices;
+    else if (int(e) == layout.strip_element) kept[0] = layout.strip_indices;
+    else {
+      noticed.add(MeshNoticeKind::kPropertiesDropped, element.count, element.line, {}, {},
+                  "element " + element.name);
+      continue;
+    }
+    const MeshNoticeKind kinds[] = {MeshNoticeKind::kNormalsDropped, MeshNoticeKind::kColorsDropped,
+                                    MeshNoticeKind::kTextureCoordinatesDropped, MeshNoticeKind::kPropertiesDropped};
+    for (MeshNoticeKind kind : kinds) {
+      std::string names;
+      uint64_t line = 0;
+      for (size_t p = 0; p < element.properties.size(); ++p) {
+        if (int(p) == kept[0] || int(p) == kept[1] || int(p) == kept[2]) continue;
+        const PlyProperty& property = element.properties[p];
+        if (kindOfProperty(property.name) != kind) continue;
+        if (line == 0) line = property.line;
+        names += " " + property.name;
+      }
+      if (line != 0) noticed.add(kind, element.count, line, {}, {}, element.name + names);
+    }
+  }
+}
+
 Status readPlyBody(const std::string& bytes, const PlyHeader& header, const PlyLayout& layout,
-                   const std::string& name, Mesh& out) {
+                   const std::string& name, Mesh& out, std::vector<MeshNotice>& notices) {
   PlyValueReader reader(bytes, header);
   MeshBuilder builder;
+  NoticeSet& noticed = builder.notices();
+  for (const PlySkippedLine& skipped : header.skipped)
+    noticed.add(MeshNoticeKind::kSkippedHeaderLines, 1, skipped.line, {}, quoted(skipped.text));
+  noticeDroppedProperties(header, layout, noticed);
   const PlyElement& vertices = header.elements[size_t(layout.vertex_element)];
   uint64_t faces = layout.face_element >= 0 ? header.elements[size_t(layout.face_element)].count : 0;
   builder.reserve(vertices.count, faces);
@@ -223,6 +306,15 @@ Status readPlyBody(const std::string& bytes, const PlyHeader& header, const PlyL
         } else if (is_vertex && (int(p) == layout.xyz[0] || int(p) == layout.xyz[1] || int(p) == layout.xyz[2])) {
           int axis = int(p) == layout.xyz[0] ? 0 : int(p) == layout.xyz[1] ? 1 : 2;
           if (!reader.readCoordinate(property.type, xyz[axis])) return readFailed();
+          if (reader.narrowed()) {
+            uint64_t line = 0;
+            std::string where;
+            if (!noticed.has(MeshNoticeKind::kPrecisionNarrowed)) {  // (textLine() counts from the start)
+              if (header.format == PlyFormat::kAscii) line = header.body_line - 1 + reader.textLine();
+              else where = "vertex " + std::to_string(r);
+            }
+            noticed.addNarrowed(line, where, reader.written(), xyz[axis], reader.change());
+          }
         } else if (!reader.skip(property.type)) {
           return readFailed();
         }
@@ -233,7 +325,9 @@ Status readPlyBody(const std::string& bytes, const PlyHeader& header, const PlyL
   if (reader.hasTrailingData()) {
     return malformed(name, reader.where() + ": data after the last element the header declares");
   }
-  return builder.finish(name, out);
+  Status status = builder.finish(name, out);
+  if (status.ok()) notices = noticed.take();
+  return status;
 }
 
 // OpenMesh's PLY reader reads the file exactly when: faces come as a "face"
@@ -243,14 +337,18 @@ Status readPlyBody(const std::string& bytes, const PlyHeader& header, const PlyL
 
 }  // namespace
 
-Status readPly(const std::string& bytes, const std::string& name, Mesh& out) {
+Status readPly(const std::string& bytes, const std::string& name, Mesh& out, std::vector<MeshNotice>& notices) {
   PlyHeader header;
   Status status = parsePlyHeader(bytes, name, header);
   if (!status.ok()) return status;
   PlyLayout layout;
   status = plyLayout(header, name, bytes.size() - header.body_offset, layout);
-  if (!status.ok()) return status;
-  return readPlyBody(bytes, header, layout, name, out);
+  if (status.ok()) status = readPlyBody(bytes, header, layout, name, out, notices);
+  // Where the data does not fit, a skipped header line may be why.
+  if (status.code == Error::kMalformedFile && !header.skipped.empty())
+    status.message += " (header line " + std::to_string(header.skipped[0].line) + ", skipped as no keyword, " +
+                      quoted(header.skipped[0].text) + ")";
+  return status;
 }
 
 }  // namespace wfc::detail

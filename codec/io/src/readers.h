@@ -3,7 +3,9 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "wfc/mesh_io.h"
 #include "wfc/wfc.h"
 
 namespace wfc::detail {
@@ -13,10 +15,11 @@ namespace wfc::detail {
 constexpr size_t kStlHeaderBytes = 84;
 constexpr size_t kStlFacetBytes = 50;
 
-Status readPly(const std::string& bytes, const std::string& name, Mesh& out);
-Status readObj(const std::string& bytes, const std::string& name, Mesh& out);
-Status readOff(const std::string& bytes, const std::string& name, Mesh& out);
-Status readStl(const std::string& bytes, const std::string& name, Mesh& out);
+// notices gets what the reader skipped, dropped or changed (wfc/mesh_io.h).
+Status readPly(const std::string& bytes, const std::string& name, Mesh& out, std::vector<MeshNotice>& notices);
+Status readObj(const std::string& bytes, const std::string& name, Mesh& out, std::vector<MeshNotice>& notices);
+Status readOff(const std::string& bytes, const std::string& name, Mesh& out, std::vector<MeshNotice>& notices);
+Status readStl(const std::string& bytes, const std::string& name, Mesh& out, std::vector<MeshNotice>& notices);
 
 // The mesh is valid (mesh_file.cpp checks it first).
 void writePly(const Mesh& mesh, std::string& bytes);

@@ -20,6 +20,7 @@ const char* errorName(Error error) {
     case Error::kIoError: return "io_error";
     case Error::kUnsupportedFileFormat: return "unsupported_file_format";
     case Error::kMalformedFile: return "malformed_file";
+    case Error::kStrictViolation: return "strict_violation";
   }
   return "unknown_error";
 }

@@ -9,9 +9,19 @@
 // Polygons with more than three corners are fan-triangulated (v0, vi, vi+1).
 // STL stores no indices: its corners are welded into one vertex exactly when
 // their float positions are bitwise equal.
+//
+// Nothing is dropped in silence: what a file holds that a wfc::Mesh has no
+// place for (normals, texture coordinates, colours, other properties, groups,
+// materials, lines, points), lines a reader skipped, and coordinates that
+// change when rounded to float32 come back as MeshNotices, one per kind,
+// with a count and the first line. Bytes that are not the format at all
+// (binary bytes in a text format, another format's signature, a text with
+// no statement of the format) are kMalformedFile, never an empty mesh.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "wfc/wfc.h"
 
@@ -22,18 +32,58 @@ enum class MeshFileFormat { kPly, kObj, kOff, kStl };
 // The format named by a path's extension (case-insensitive), or false.
 WFC_API bool meshFileFormatFromPath(const std::string& path, MeshFileFormat& format);
 
+// What a reader skipped, dropped or changed. The values are stable (the
+// names are what the CLI prints): new kinds are appended.
+enum class MeshNoticeKind : int {
+  kUnknownLines = 0,                // text lines that are no statement of the format, skipped
+  kSkippedHeaderLines = 1,          // PLY header lines that are no keyword and that nothing depends on
+  kNormalsDropped = 2,              // OBJ vn, PLY nx ny nz, OFF (N)OFF normals, STL facet normals
+                                    // more than 5 degrees from their corners' (not given back)
+  kTextureCoordinatesDropped = 3,   // OBJ vt, PLY u v s t (and texture_ names), OFF STOFF
+  kColorsDropped = 4,               // vertex and face colours (PLY, OFF, OBJ "v x y z r g b"),
+                                    // STL attribute words
+  kPropertiesDropped = 5,           // any other per-vertex or per-face value, PLY elements of no use
+  kGroupsDropped = 6,               // OBJ g, o, s
+  kMaterialsDropped = 7,            // OBJ mtllib, usemtl
+  kLinesDropped = 8,                // OBJ l
+  kPointsDropped = 9,               // OBJ p
+  kFreeFormDropped = 10,            // OBJ curves and surfaces (vp, cstype, curv, surf, ...)
+  kPrecisionNarrowed = 11,          // coordinates that change when rounded to float32
+};
+
+// Stable lower_snake_case name of a notice kind ("unknown_lines").
+WFC_API const char* meshNoticeName(MeshNoticeKind kind);
+
+// One kind of thing a reader skipped, dropped or changed, counted over the
+// whole file.
+struct MeshNotice {
+  MeshNoticeKind kind = MeshNoticeKind::kUnknownLines;
+  uint64_t count = 0;         // how many (lines, statements, values or records: message says which)
+  uint64_t first_line = 0;    // 1-based line of the first one; 0 where there are no lines (binary data)
+  double largest_change = 0;  // kPrecisionNarrowed: the largest absolute change of a coordinate
+  // The sentence, without the file's name and starting with the count:
+  // "1 line not understood and skipped (first at line 4: 'F 1 2 3')".
+  std::string message;
+};
+
 // Parse mesh bytes of the given format. name is used in error messages.
-// Errors: kMalformedFile (broken or lying file), kInvalidMesh (index out of
-// range, NaN or infinite coordinate, polygon with fewer than three corners).
+// Errors: kMalformedFile (broken or lying file, or bytes that are not the
+// format), kInvalidMesh (index out of range, NaN or infinite coordinate,
+// polygon with fewer than three corners). notices (replaced) gets one entry
+// per kind, in the order the kinds first occur; the overload without it
+// discards them.
+WFC_API Status readMesh(const std::string& bytes, MeshFileFormat format, const std::string& name, Mesh& out,
+                        std::vector<MeshNotice>& notices);
 WFC_API Status readMesh(const std::string& bytes, MeshFileFormat format, const std::string& name, Mesh& out);
 
 // Read a mesh file; the format comes from the extension. Errors as readMesh,
 // plus kIoError and kUnsupportedFileFormat.
+WFC_API Status readMeshFile(const std::string& path, Mesh& out, std::vector<MeshNotice>& notices);
 WFC_API Status readMeshFile(const std::string& path, Mesh& out);
 
 // What the first bytes say a file is, when they are a format wfc knows of
-// ("a Draco stream", "a binary glTF file", "a PLY file", "a wfc stream"...),
-// or "" when they say nothing known. For messages.
+// ("a Draco stream", "a binary glTF file", "a PLY file", "a wfc stream",
+// "binary data"...), or "" when they say nothing known. For messages.
 WFC_API std::string describeFileContent(const std::string& bytes);
 
 // "<path>: '.gltf' is glTF, which wfc does not read (supported: .ply .obj
