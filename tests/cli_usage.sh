@@ -233,5 +233,56 @@ run encode -i - -o out.wfc --format off --strict --quiet <good.off
 want_rc 0 "--strict on a clean file"
 [ ! -s err.txt ] || fail "--strict on a clean file printed: $(cat err.txt)"
 
+# ---------------------------------------------------------------------------
+# decode --quiet and --ascii (issue 16.11).
+run decode -i good.wfc -o quiet.off --quiet
+want_rc 0 "decode --quiet"
+[ ! -s err.txt ] || fail "decode --quiet printed: $(cat err.txt)"
+run decode -i good.wfc -o ascii.ply --ascii
+want_rc 0 "decode --ascii to PLY"
+[ "$(sed -n 2p ascii.ply 2>/dev/null)" = "format ascii 1.0" ] || fail "decode --ascii did not write an ASCII PLY: $(head -3 ascii.ply)"
+run compare -i good.off -d ascii.ply
+want_rc 0 "compare with the ASCII PLY"
+run decode -i good.wfc -o ascii.stl --ascii
+want_rc 0 "decode --ascii to STL"
+head -1 ascii.stl | grep -q '^solid' || fail "decode --ascii did not write an ASCII STL"
+# STL keeps no vertex identity (compare cannot match it): the ASCII and the
+# binary STL must hold the same mesh, the same stream when encoded again.
+"$wfc" decode -i good.wfc -o binary.stl && "$wfc" encode -i binary.stl -o binary-stl.wfc --quiet &&
+  "$wfc" encode -i ascii.stl -o ascii-stl.wfc --quiet && cmp -s binary-stl.wfc ascii-stl.wfc ||
+  fail "the ASCII STL does not hold the binary STL's mesh"
+run decode -i good.wfc -o - --format ply --ascii
+grep -q '^format ascii 1.0$' out.txt || fail "decode -o - --format ply --ascii did not write an ASCII PLY"
+
+# ---------------------------------------------------------------------------
+# Progress on a terminal for meshes over a million faces, never in a pipe,
+# with --quiet or on small meshes (issue 16.11). script(1) gives wfc a
+# terminal; its typescript goes to /dev/null and the terminal's text to
+# stdout.
+awk 'BEGIN {n = 710; printf "OFF\n%d %d 0\n", n * n, 2 * (n - 1) * (n - 1)
+            for (j = 0; j < n; j++) for (i = 0; i < n; i++) printf "%d %d %d\n", i, j, (i * j) % 7
+            for (j = 0; j < n - 1; j++) for (i = 0; i < n - 1; i++) {a = j * n + i
+              printf "3 %d %d %d\n3 %d %d %d\n", a, a + 1, a + n + 1, a, a + n + 1, a + n}}' >big.off
+on_terminal() {  # on_terminal ARGS...: wfc ARGS on a terminal, its text in tty.txt
+  checks=$((checks + 1))
+  local quoted
+  printf -v quoted '%q ' "$wfc" "$@"
+  script -qec "$quoted" /dev/null >tty.txt 2>&1 </dev/null
+}
+has_progress() { grep -q $'\r' "$1" && grep -qE '[0-9]+%' "$1"; }
+on_terminal encode -i big.off -o big.wfc --level 0
+has_progress tty.txt || fail "encode of 1005362 faces on a terminal showed no progress: $(head -c 300 tty.txt | cat -v)"
+grep -q 'encoded 504100 vertices' tty.txt || fail "encode on a terminal lost its summary: $(cat -v tty.txt | head -c 300)"
+on_terminal decode -i big.wfc -o big.ply
+has_progress tty.txt || fail "decode of 1005362 faces on a terminal showed no progress: $(head -c 300 tty.txt | cat -v)"
+on_terminal encode -i big.off -o big.wfc --level 0 --quiet
+has_progress tty.txt && fail "encode --quiet on a terminal showed progress"
+on_terminal decode -i big.wfc -o big.ply --quiet
+has_progress tty.txt && fail "decode --quiet on a terminal showed progress"
+on_terminal encode -i good.off -o out.wfc
+has_progress tty.txt && fail "encode of one triangle showed progress"
+run encode -i big.off -o big.wfc --level 0
+has_progress err.txt && fail "encode with stderr in a file showed progress"
+
 echo "cli_usage: $checks checks, $failures failure(s)"
 [ "$failures" -eq 0 ]

@@ -915,4 +915,44 @@ TEST(MeshIo, meshNoticeNamesAreStable) {
   }
 }
 
+// ASCII PLY and STL output (issue 16.11).
+
+TEST(MeshIo, whatWfcWritesReadsBackWithoutNotices) {
+  const Mesh mesh = awkwardMesh();
+  for (MeshFileFormat format : {MeshFileFormat::kPly, MeshFileFormat::kObj, MeshFileFormat::kOff, MeshFileFormat::kStl}) {
+    for (bool ascii : {false, true}) {
+      SCOPED_TRACE(std::to_string(int(format)) + (ascii ? " ascii" : ""));
+      wfc::MeshWriteOptions options;
+      options.ascii = ascii;
+      std::string bytes;
+      ASSERT_TRUE(wfc::writeMesh(mesh, format, options, bytes).ok());
+      std::vector<MeshNotice> notices;
+      loadNoticing(bytes, format, notices);
+      EXPECT_TRUE(notices.empty()) << kindsOf(notices);
+    }
+  }
+}
+
+TEST(MeshIo, asciiPlyAndStlWriteThenReadPreserveExactly) {
+  const Mesh mesh = awkwardMesh();
+  wfc::MeshWriteOptions options;
+  options.ascii = true;
+  std::string bytes;
+  ASSERT_TRUE(wfc::writeMesh(mesh, MeshFileFormat::kPly, options, bytes).ok());
+  EXPECT_EQ(bytes.rfind("ply\nformat ascii 1.0\n", 0), 0u) << bytes.substr(0, 40);
+  Mesh back = load(bytes, MeshFileFormat::kPly);
+  expectSameBits(mesh.positions, back.positions);
+  EXPECT_EQ(back.triangles, mesh.triangles);
+
+  ASSERT_TRUE(wfc::writeMesh(mesh, MeshFileFormat::kStl, options, bytes).ok());
+  EXPECT_EQ(bytes.rfind("solid ", 0), 0u) << bytes.substr(0, 40);
+  back = load(bytes, MeshFileFormat::kStl);
+  ASSERT_EQ(back.triangleCount(), mesh.triangleCount());
+  for (size_t t = 0; t < mesh.triangleCount(); ++t)
+    for (int c = 0; c < 3; ++c)
+      for (int k = 0; k < 3; ++k)
+        EXPECT_EQ(floatBits(mesh.positions[3 * mesh.triangles[3 * t + c] + k]),
+                  floatBits(back.positions[3 * back.triangles[3 * t + c] + k]));
+}
+
 }  // namespace

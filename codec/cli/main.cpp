@@ -2,6 +2,7 @@
 // it): encode, decode, info, check, demo. Errors go to stderr as
 // "wfc: error: ..."; exit codes are 0 (success), 2 (usage), and 10 + the
 // wfc::Error value for library errors (README "Exit codes").
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -9,6 +10,9 @@
 #include <map>
 #include <string>
 #include <vector>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "file_io.h"
 #include "wfc/default_mesh.h"
@@ -34,7 +38,7 @@ const char* kCommands =
     "  encode  -i IN -o OUT.wfc [-q BITS] [--level N] [--keep-order] [--lossless]\n"
     "          [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper] [--format EXT] [--strict]\n"
     "          [--quiet]\n"
-    "  decode  -i IN.wfc -o OUT [--format EXT]\n"
+    "  decode  -i IN.wfc -o OUT [--format EXT] [--ascii] [--quiet]\n"
     "  info    -i IN.wfc [--json]\n"
     "  check   -i IN [-q BITS | --lossless | --grid X,Y,Z,STEP] [--reconstruct=propagate|paper]\n"
     "          [--format EXT] [--strict] [--json]\n"
@@ -100,10 +104,11 @@ const std::map<std::string, std::string> kCommandHelp = {
      "  --strict            refuse (exit 26, strict_violation) an input that a warning\n"
      "                      says loses or changes data: lines not understood, normals,\n"
      "                      colours and other data dropped, coordinates float32 changes\n"
-     "  --quiet             no summary on success (warnings still print)\n"
+     "  --quiet             no summary and no progress (shown on a terminal for a\n"
+     "                      million faces); warnings still print\n"
      "The summary and the warnings go to stderr, so that -o - can be piped.\n"},
     {"decode",
-     "usage: wfc decode -i IN.wfc -o OUT [--format EXT]\n"
+     "usage: wfc decode -i IN.wfc -o OUT [--format EXT] [--ascii] [--quiet]\n"
      "Decode a .wfc stream into a mesh file. STL stores no indices: unreferenced\n"
      "vertices and vertex identity are lost there.\n"
      "  -i IN.wfc           stream, or - for stdin\n"
@@ -111,7 +116,10 @@ const std::map<std::string, std::string> kCommandHelp = {
      "                      extension gives the format: .ply (binary), .obj, .off,\n"
      "                      .stl (binary)\n"
      "  --format EXT        the output's format (ply, obj, off, stl) instead of its\n"
-     "                      extension; required with -o -\n"},
+     "                      extension; required with -o -\n"
+     "  --ascii             PLY and STL as text (shortest decimals that read back\n"
+     "                      exactly), not binary; OBJ and OFF are text anyway\n"
+     "  --quiet             no progress (shown on a terminal for a million faces)\n"},
     {"info",
      "usage: wfc info -i IN.wfc [--json]\n"
      "Print a stream's header: version, flags, counts, grid, bytes and bits per\n"
@@ -161,9 +169,53 @@ const std::map<std::string, std::string> kCommandHelp = {
      "  --level N           compression effort 0..10 (default 7)\n"},
 };
 
+// Progress of long work (a mesh of about a million faces, or a file of
+// kProgressBytes to load) on stderr when it is a terminal and not --quiet:
+// one line, "\r"-updated, with the percentage of the phases done (load,
+// encode or decode, write), cleared before anything else is printed.
+// Never in a pipe or a file.
+constexpr uint64_t kProgressTriangles = 1000000;
+constexpr uint64_t kProgressBytes = uint64_t(24) << 20;
+
+class Progress {
+ public:
+  void enable(bool quiet) { allowed_ = !quiet && isatty(STDERR_FILENO); }
+  // Shows from now on when allowed and the work is long; once shown, shown
+  // to the end.
+  void start(bool long_work) { shown_ = shown_ || (allowed_ && long_work); }
+  void phase(int percent, const std::string& what) {
+    if (!shown_) return;
+    std::string line = "wfc: " + std::to_string(percent) + "% " + what;
+    std::fprintf(stderr, "\r%-*s", int(std::max(width_, line.size())), line.c_str());
+    std::fflush(stderr);
+    width_ = std::max(width_, line.size());
+  }
+  void clear() {
+    if (!shown_ || width_ == 0) return;
+    std::fprintf(stderr, "\r%*s\r", int(width_), "");
+    std::fflush(stderr);
+    width_ = 0;
+  }
+
+ private:
+  bool allowed_ = false;
+  bool shown_ = false;
+  size_t width_ = 0;
+};
+
+Progress progress;
+
 int fail(const Status& st) {
+  progress.clear();
   std::fprintf(stderr, "wfc: error: %s (%s)\n", st.message.c_str(), errorName(st.code));
   return exitCodeOf(st.code);
+}
+
+// The size of a file to read, 0 for stdin or when unknown.
+uint64_t fileBytes(const std::string& path) {
+  struct stat info;
+  if (path == "-" || stat(path.c_str(), &info) != 0) return 0;
+  return uint64_t(info.st_size);
 }
 
 // Library errors about a stream or a mesh name the file they came from
@@ -319,6 +371,7 @@ Status reportNotices(const std::string& path, const Mesh& mesh, const EncodeOpti
     if (notice.kind == MeshNoticeKind::kPrecisionNarrowed && options && !options->lossless_positions &&
         notice.largest_change < 0.5 * gridStep(mesh, *options))
       continue;
+    progress.clear();
     std::fprintf(stderr, "wfc: warning: %s: %s (%s)\n", name.c_str(), notice.message.c_str(),
                  meshNoticeName(notice.kind));
     kinds += std::string(shown++ ? ", " : "") + meshNoticeName(notice.kind);
@@ -417,19 +470,27 @@ int runEncode(int argc, char** argv) {
   if (usage) return usageError("encode", st.message);
   if (st.ok()) st = checkOutputIsNotInput(args.get("-i"), args.get("-o"));
   if (!st.ok()) return fail(st);
+  progress.enable(args.flag("--quiet"));
+  progress.start(fileBytes(args.get("-i")) >= kProgressBytes);
+  progress.phase(0, "loading " + args.get("-i"));
   Mesh mesh;
   std::vector<MeshNotice> notices;
   st = loadMesh(args.get("-i"), format, mesh, notices);
   if (st.ok()) st = reportNotices(args.get("-i"), mesh, &options, args.flag("--strict"), notices);
   if (!st.ok()) return fail(st);
+  progress.start(mesh.triangleCount() >= kProgressTriangles);
+  progress.phase(20, "encoding " + std::to_string(mesh.triangleCount()) + " triangles");
   auto start = std::chrono::steady_clock::now();
   std::vector<uint8_t> stream;
   EncodeReport report;
   st = encode(mesh, options, stream, &report);
   double seconds = secondsSince(start);
   if (!st.ok()) return fail(about(args.get("-i"), st));
+  progress.phase(95, "writing " + args.get("-o"));
   st = writeAtomically(args.get("-o"), std::string(stream.begin(), stream.end()));
   if (!st.ok()) return fail(st);
+  progress.phase(100, "done");
+  progress.clear();
   if (!args.flag("--quiet")) {
     std::fprintf(stderr, "wfc: encoded %llu vertices, %llu triangles, %llu edges into %llu bytes (%.3f bits/vertex) in %.3f s\n",
                  (unsigned long long)report.info.vertex_count, (unsigned long long)report.info.triangle_count,
@@ -444,7 +505,7 @@ int runEncode(int argc, char** argv) {
 }
 
 int runDecode(int argc, char** argv) {
-  Args args = parseArgs(argc, argv, 2, {"-i", "-o", "--format"}, {});
+  Args args = parseArgs(argc, argv, 2, {"-i", "-o", "--format"}, {"--ascii", "--quiet"});
   if (!args.error.empty()) return usageError("decode", args.error);
   if (!args.has("-i") || !args.has("-o")) return usageError("decode", "decode needs -i and -o");
   const std::string out_path = args.get("-o");
@@ -457,14 +518,25 @@ int runDecode(int argc, char** argv) {
   std::string bytes;
   st = readAll(args.get("-i"), bytes);
   if (!st.ok()) return fail(st);
+  // The header says how long the work is.
+  StreamInfo info;
+  progress.enable(args.flag("--quiet"));
+  progress.start(readInfo(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), info).ok() &&
+                 info.triangle_count >= kProgressTriangles);
+  progress.phase(5, "decoding " + std::to_string(info.triangle_count) + " triangles");
   Mesh mesh;
   st = decode(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), DecodeLimits{}, mesh);
   if (!st.ok()) return fail(aboutStream(args.get("-i"), bytes, st));
+  progress.phase(80, "writing " + out_path);
   std::string file;
-  st = writeMesh(mesh, format, file);
+  MeshWriteOptions write_options;
+  write_options.ascii = args.flag("--ascii");
+  st = writeMesh(mesh, format, write_options, file);
   if (!st.ok()) return fail(about(out_path, st));
   st = writeAtomically(out_path, file);
   if (!st.ok()) return fail(st);
+  progress.phase(100, "done");
+  progress.clear();
   return 0;
 }
 

@@ -173,17 +173,21 @@ Status readMeshFile(const std::string& path, Mesh& out, std::vector<MeshNotice>&
   return readMesh(bytes, format, path, out, notices);
 }
 
-Status writeMesh(const Mesh& mesh, MeshFileFormat format, std::string& bytes) {
+Status writeMesh(const Mesh& mesh, MeshFileFormat format, const MeshWriteOptions& options, std::string& bytes) {
   bytes.clear();
   Status status = checkWritable(mesh, format);
   if (!status.ok()) return status;
   switch (format) {
-    case MeshFileFormat::kPly: detail::writePly(mesh, bytes); break;
+    case MeshFileFormat::kPly: options.ascii ? detail::writePlyAscii(mesh, bytes) : detail::writePly(mesh, bytes); break;
     case MeshFileFormat::kObj: detail::writeObj(mesh, bytes); break;
     case MeshFileFormat::kOff: detail::writeOff(mesh, bytes); break;
-    case MeshFileFormat::kStl: detail::writeStl(mesh, bytes); break;
+    case MeshFileFormat::kStl: options.ascii ? detail::writeStlAscii(mesh, bytes) : detail::writeStl(mesh, bytes); break;
   }
   return Status::success();
+}
+
+Status writeMesh(const Mesh& mesh, MeshFileFormat format, std::string& bytes) {
+  return writeMesh(mesh, format, MeshWriteOptions{}, bytes);
 }
 
 }  // namespace wfc

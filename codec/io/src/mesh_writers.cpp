@@ -1,7 +1,7 @@
 // Writing mesh files: binary little-endian PLY and binary STL store float32
-// as is; OBJ and OFF write each coordinate as the shortest decimal that
-// reads back to the same float32 (std::to_chars), so every format but STL
-// round-trips a wfc::Mesh exactly.
+// as is; OBJ, OFF and ASCII PLY and STL write each coordinate as the
+// shortest decimal that reads back to the same float32 (std::to_chars), so
+// every format but STL round-trips a wfc::Mesh exactly.
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -60,6 +60,31 @@ void writePly(const Mesh& mesh, std::string& out) {
   for (size_t k = 0; k < f; ++k) {
     out += char(3);
     for (int j = 0; j < 3; ++j) appendBinary(out, mesh.triangles[3 * k + j]);
+  }
+}
+
+void writePlyAscii(const Mesh& mesh, std::string& out) {
+  const size_t v = mesh.vertexCount(), f = mesh.triangleCount();
+  out = "ply\nformat ascii 1.0\ncomment written by wfc\nelement vertex ";
+  appendInteger(out, v);
+  out += "\nproperty float x\nproperty float y\nproperty float z\nelement face ";
+  appendInteger(out, f);
+  out += v > size_t(std::numeric_limits<int32_t>::max()) ? "\nproperty list uchar uint vertex_indices\nend_header\n"
+                                                          : "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (size_t i = 0; i < v; ++i) {
+    for (int d = 0; d < 3; ++d) {
+      if (d > 0) out += ' ';
+      appendFloat(out, mesh.positions[3 * i + d]);
+    }
+    out += '\n';
+  }
+  for (size_t k = 0; k < f; ++k) {
+    out += '3';
+    for (int j = 0; j < 3; ++j) {
+      out += ' ';
+      appendInteger(out, mesh.triangles[3 * k + j]);
+    }
+    out += '\n';
   }
 }
 
@@ -123,6 +148,32 @@ void writeStl(const Mesh& mesh, std::string& out) {
       for (int d = 0; d < 3; ++d) appendBinary(out, corner[j][d]);
     appendBinary(out, uint16_t(0));
   }
+}
+
+void writeStlAscii(const Mesh& mesh, std::string& out) {
+  out = "solid wfc\n";
+  for (size_t k = 0; k < mesh.triangleCount(); ++k) {
+    const float* corner[3];
+    for (int j = 0; j < 3; ++j) corner[j] = &mesh.positions[3 * size_t(mesh.triangles[3 * k + j])];
+    float normal[3];
+    facetNormal(corner[0], corner[1], corner[2], normal);
+    out += "facet normal";
+    for (float x : normal) {
+      out += ' ';
+      appendFloat(out, x);
+    }
+    out += "\n outer loop\n";
+    for (int j = 0; j < 3; ++j) {
+      out += "  vertex";
+      for (int d = 0; d < 3; ++d) {
+        out += ' ';
+        appendFloat(out, corner[j][d]);
+      }
+      out += '\n';
+    }
+    out += " endloop\nendfacet\n";
+  }
+  out += "endsolid wfc\n";
 }
 
 }  // namespace wfc::detail

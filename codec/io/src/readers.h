@@ -23,6 +23,8 @@ Status readStl(const std::string& bytes, const std::string& name, Mesh& out, std
 
 // The mesh is valid (mesh_file.cpp checks it first).
 void writePly(const Mesh& mesh, std::string& bytes);
+void writePlyAscii(const Mesh& mesh, std::string& bytes);
+void writeStlAscii(const Mesh& mesh, std::string& bytes);
 void writeObj(const Mesh& mesh, std::string& bytes);
 void writeOff(const Mesh& mesh, std::string& bytes);
 void writeStl(const Mesh& mesh, std::string& bytes);

@@ -90,8 +90,16 @@ WFC_API std::string describeFileContent(const std::string& bytes);
 // .off .stl)" and the like, for a path meshFileFormatFromPath refuses.
 WFC_API std::string unsupportedExtensionMessage(const std::string& path);
 
-// Serialize a mesh (binary PLY and STL, ASCII OBJ and OFF) into bytes. OBJ
-// and OFF coordinates are the shortest decimals that read back exactly.
+struct MeshWriteOptions {
+  // PLY and STL in their ASCII forms (shortest decimals that read back
+  // exactly, as OBJ and OFF always are) instead of binary.
+  bool ascii = false;
+};
+
+// Serialize a mesh (binary PLY and STL, ASCII OBJ and OFF; ASCII PLY and STL
+// with options.ascii) into bytes. Text coordinates are the shortest decimals
+// that read back to the same float32.
+WFC_API Status writeMesh(const Mesh& mesh, MeshFileFormat format, const MeshWriteOptions& options, std::string& bytes);
 WFC_API Status writeMesh(const Mesh& mesh, MeshFileFormat format, std::string& bytes);
 
 }  // namespace wfc
