@@ -2,6 +2,7 @@
 // it): encode, decode, info, check, demo. Errors go to stderr as
 // "wfc: error: ..."; exit codes are 0 (success), 2 (usage), and 10 + the
 // wfc::Error value for library errors (README "Exit codes").
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -9,6 +10,9 @@
 #include <map>
 #include <string>
 #include <vector>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "file_io.h"
 #include "wfc/default_mesh.h"
@@ -23,23 +27,65 @@ using namespace wfc;
 constexpr int kExitUsage = 2;
 int exitCodeOf(Error e) { return 10 + int(e); }
 
-const char* kUsage =
-    "usage: wfc COMMAND [options]\n"
-    "\n"
-    "commands:\n"
-    "  encode -i IN -o OUT.wfc [-q BITS] [--level N] [--keep-order] [--lossless]\n"
-    "         [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper] [--format EXT] [--quiet]\n"
-    "  decode -i IN.wfc -o OUT [--format EXT]\n"
-    "  info   -i IN.wfc [--json]\n"
-    "  check  -i IN [-q BITS | --lossless] [--reconstruct=propagate|paper] [--format EXT] [--json]\n"
-    "  demo   [-q BITS] [--level N]     encode and decode the built-in default mesh\n"
-    "  compare -i ORIGINAL -d DECODED [-q BITS | --lossless | --grid X,Y,Z,STEP] [--keep-order]\n"
-    "\n"
-    "'wfc COMMAND --help' describes each command. '-' as IN or OUT is stdin or stdout.\n";
+#ifndef WFC_VERSION
+#error "WFC_VERSION (the project version) comes from codec/CMakeLists.txt"
+#endif
 
+// The command lines, as README.md's "The command line" block lists them
+// (tests/cli_usage.sh compares the two, and each with its command's help).
+const char* kCommands =
+    "commands:\n"
+    "  encode  -i IN -o OUT.wfc [-q BITS] [--level N] [--keep-order] [--lossless]\n"
+    "          [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper] [--format EXT] [--strict]\n"
+    "          [--quiet]\n"
+    "  decode  -i IN.wfc -o OUT [--format EXT] [--ascii] [--quiet]\n"
+    "  info    -i IN.wfc [--json]\n"
+    "  check   -i IN [-q BITS | --lossless | --grid X,Y,Z,STEP] [--reconstruct=propagate|paper]\n"
+    "          [--format EXT] [--strict] [--json]\n"
+    "  compare -i ORIGINAL -d DECODED [-q BITS | --lossless | --grid X,Y,Z,STEP] [--keep-order]\n"
+    "          [--format EXT]\n"
+    "  demo    [-q BITS] [--level N]\n";
+
+// The exit codes, the library's from wfc::Error itself so that a new error
+// code cannot be missing here.
+std::string exitCodesHelp() {
+  std::string text =
+      "exit codes:\n"
+      "  0   success (check: also when corrections are needed; compare: equal)\n"
+      "  2   usage error: unknown option, missing option or value (a mesh on stdin or\n"
+      "      stdout without --format)\n"
+      "  10 + N  library error N:";
+  std::string line;
+  for (int e = 1; std::strcmp(errorName(Error(e)), "unknown_error") != 0; ++e) {
+    std::string entry = std::to_string(10 + e) + " " + errorName(Error(e));
+    if (line.size() + entry.size() + 2 > 72) {
+      text += "\n      " + line + ",";
+      line.clear();
+    }
+    line += (line.empty() ? "" : ", ") + entry;
+  }
+  return text + "\n      " + line + "\n";
+}
+
+std::string topHelp() {
+  return std::string("usage: wfc COMMAND [options]\n"
+                     "       wfc --version | --help\n"
+                     "\n") +
+         kCommands +
+         "\n"
+         "'wfc COMMAND --help' describes each command. '-' as IN or OUT is stdin or\n"
+         "stdout; a mesh on stdin or stdout needs --format ply|obj|off|stl.\n"
+         "\n" +
+         exitCodesHelp();
+}
+
+// Per command: the usage lines, what it does, then one line per option
+// starting at two spaces (continuations deeper).
 const std::map<std::string, std::string> kCommandHelp = {
     {"encode",
-     "usage: wfc encode -i IN -o OUT.wfc [options]\n"
+     "usage: wfc encode -i IN -o OUT.wfc [-q BITS] [--level N] [--keep-order] [--lossless]\n"
+     "                  [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper] [--format EXT] [--strict]\n"
+     "                  [--quiet]\n"
      "Encode a mesh file (.ply .obj .off .stl) into a .wfc stream: vertices and edges,\n"
      "plus the corrections that make the decoded faces exactly the input's.\n"
      "  -i IN               mesh file, or - for stdin (then --format is required)\n"
@@ -48,48 +94,128 @@ const std::map<std::string, std::string> kCommandHelp = {
      "  --lossless          keep float32 positions bit for bit (no quantization)\n"
      "  --grid X,Y,Z,STEP   quantize on this grid (origin and step) instead, e.g. so\n"
      "                      that chunks of one model share a grid\n"
-     "  --level N           compression effort 0..10 (default 7), like Draco's -cl;\n"
+     "  --level N           compression effort 0..10 (default 7), like Draco's cl;\n"
      "                      8 and up: smaller vertex stream, slower decode\n"
      "  --keep-order        keep vertex order, face order and first corners\n"
      "  --reconstruct=M     face reconstruction: propagate (default) or paper (Skala's\n"
      "                      stages 1-4, as in the seed paper)\n"
-     "  --format EXT        input format when reading stdin: ply, obj, off, stl\n"
-     "  --quiet             print nothing on success\n"
-     "The summary goes to stderr, so that -o - can be piped.\n"},
+     "  --format EXT        the input's format (ply, obj, off, stl) instead of its\n"
+     "                      extension; required with -i -\n"
+     "  --strict            refuse (exit 26, strict_violation) an input that a warning\n"
+     "                      says loses or changes data: lines not understood, normals,\n"
+     "                      colours and other data dropped, coordinates float32 changes\n"
+     "  --quiet             no summary and no progress (shown on a terminal for a\n"
+     "                      million faces); warnings still print\n"
+     "The summary and the warnings go to stderr, so that -o - can be piped.\n"},
     {"decode",
-     "usage: wfc decode -i IN.wfc -o OUT [--format EXT]\n"
-     "Decode a .wfc stream into a mesh file; the format comes from OUT's extension\n"
-     "(.ply binary, .obj, .off, .stl binary) or from --format (required with -o -).\n"
-     "STL stores no indices: unreferenced vertices and vertex identity are lost there.\n"},
+     "usage: wfc decode -i IN.wfc -o OUT [--format EXT] [--ascii] [--quiet]\n"
+     "Decode a .wfc stream into a mesh file. STL stores no indices: unreferenced\n"
+     "vertices and vertex identity are lost there.\n"
+     "  -i IN.wfc           stream, or - for stdin\n"
+     "  -o OUT              mesh file, or - for stdout; written atomically; its\n"
+     "                      extension gives the format: .ply (binary), .obj, .off,\n"
+     "                      .stl (binary)\n"
+     "  --format EXT        the output's format (ply, obj, off, stl) instead of its\n"
+     "                      extension; required with -o -\n"
+     "  --ascii             PLY and STL as text (shortest decimals that read back\n"
+     "                      exactly), not binary; OBJ and OFF are text anyway\n"
+     "  --quiet             no progress (shown on a terminal for a million faces)\n"},
     {"info",
      "usage: wfc info -i IN.wfc [--json]\n"
      "Print a stream's header: version, flags, counts, grid, bytes and bits per\n"
-     "vertex per stream, and the number of correction triangles (JSON key\n"
-     "\"corrections\"). Reads the header only.\n"},
+     "vertex per stream, and the number of correction triangles. Reads the header\n"
+     "only.\n"
+     "  -i IN.wfc           stream, or - for stdin\n"
+     "  --json              one JSON object (correction triangles: key \"corrections\")\n"},
     {"check",
-     "usage: wfc check -i IN [-q BITS | --lossless] [--reconstruct=propagate|paper] [--format EXT] [--json]\n"
+     "usage: wfc check -i IN [-q BITS | --lossless | --grid X,Y,Z,STEP] [--reconstruct=propagate|paper]\n"
+     "                 [--format EXT] [--strict] [--json]\n"
      "Does this mesh's wire-frame determine its faces? Runs the decoder's\n"
      "reconstruction on the mesh's edge graph and reports candidates (3-cycles),\n"
-     "the triangles each stage accepted, and the corrections an encoder needs\n"
-     "(JSON key \"corrections\") and the decision bits the default reconstruction\n"
-     "asks for. -q/--lossless as for encode (the default reconstruction's counts\n"
-     "depend on the vertex order, hence on the grid). Exit code 0 either way.\n"},
+     "the triangles each stage accepted, the corrections an encoder needs and the\n"
+     "decision bits the default reconstruction asks for. The default\n"
+     "reconstruction's counts depend on the vertex order, hence on the grid.\n"
+     "Exit code 0 whether the faces are determined or not.\n"
+     "  -i IN               mesh file, or - for stdin (then --format is required)\n"
+     "  -q BITS             position quantization as for encode (default 14)\n"
+     "  --lossless          float32 positions, as for encode\n"
+     "  --grid X,Y,Z,STEP   an explicit grid, as for encode\n"
+     "  --reconstruct=M     propagate (default) or paper\n"
+     "  --format EXT        the input's format (ply, obj, off, stl) instead of its\n"
+     "                      extension; required with -i -\n"
+     "  --strict            refuse an input a warning names (exit 26), as for encode\n"
+     "  --json              one JSON object (corrections: key \"corrections\")\n"},
     {"compare",
      "usage: wfc compare -i ORIGINAL -d DECODED [-q BITS | --lossless | --grid X,Y,Z,STEP] [--keep-order]\n"
+     "                   [--format EXT]\n"
      "Is DECODED (a mesh file written by wfc decode) exactly ORIGINAL as encoded with\n"
      "these options? Same vertex count, positions within half a grid step (bit for\n"
      "bit with --lossless), the same faces with the same winding; with --keep-order\n"
      "also the same vertex order, face order and first corners. Exit code 0 when\n"
-     "equal, 12 (invalid_mesh) with the first difference otherwise.\n"},
+     "equal, 12 (invalid_mesh) with the first difference otherwise.\n"
+     "  -i ORIGINAL         the mesh file that was encoded, or - for stdin\n"
+     "  -d DECODED          the mesh file decode wrote, or - for stdin\n"
+     "  -q BITS             the quantization it was encoded with (default 14)\n"
+     "  --lossless          it was encoded with --lossless\n"
+     "  --grid X,Y,Z,STEP   it was encoded on this grid\n"
+     "  --keep-order        it was encoded with --keep-order\n"
+     "  --format EXT        the format (ply, obj, off, stl) of the input read from\n"
+     "                      stdin; required there\n"},
     {"demo",
      "usage: wfc demo [-q BITS] [--level N]\n"
      "Encode the built-in default mesh (a trefoil knot tube), decode it, verify the\n"
-     "result equals the input, and print sizes, bits per vertex and times.\n"},
+     "result equals the input, and print sizes, bits per vertex and times.\n"
+     "  -q BITS             position quantization, 1..30 (default 14)\n"
+     "  --level N           compression effort 0..10 (default 7)\n"},
 };
 
+// Progress of long work (a mesh of about a million faces, or a file of
+// kProgressBytes to load) on stderr when it is a terminal and not --quiet:
+// one line, "\r"-updated, with the percentage of the phases done (load,
+// encode or decode, write), cleared before anything else is printed.
+// Never in a pipe or a file.
+constexpr uint64_t kProgressTriangles = 1000000;
+constexpr uint64_t kProgressBytes = uint64_t(24) << 20;
+
+class Progress {
+ public:
+  void enable(bool quiet) { allowed_ = !quiet && isatty(STDERR_FILENO); }
+  // Shows from now on when allowed and the work is long; once shown, shown
+  // to the end.
+  void start(bool long_work) { shown_ = shown_ || (allowed_ && long_work); }
+  void phase(int percent, const std::string& what) {
+    if (!shown_) return;
+    std::string line = "wfc: " + std::to_string(percent) + "% " + what;
+    std::fprintf(stderr, "\r%-*s", int(std::max(width_, line.size())), line.c_str());
+    std::fflush(stderr);
+    width_ = std::max(width_, line.size());
+  }
+  void clear() {
+    if (!shown_ || width_ == 0) return;
+    std::fprintf(stderr, "\r%*s\r", int(width_), "");
+    std::fflush(stderr);
+    width_ = 0;
+  }
+
+ private:
+  bool allowed_ = false;
+  bool shown_ = false;
+  size_t width_ = 0;
+};
+
+Progress progress;
+
 int fail(const Status& st) {
+  progress.clear();
   std::fprintf(stderr, "wfc: error: %s (%s)\n", st.message.c_str(), errorName(st.code));
   return exitCodeOf(st.code);
+}
+
+// The size of a file to read, 0 for stdin or when unknown.
+uint64_t fileBytes(const std::string& path) {
+  struct stat info;
+  if (path == "-" || stat(path.c_str(), &info) != 0) return 0;
+  return uint64_t(info.st_size);
 }
 
 // Library errors about a stream or a mesh name the file they came from
@@ -101,7 +227,7 @@ Status about(const std::string& path, Status st) {
 
 int usageError(const std::string& command, const std::string& why) {
   std::fprintf(stderr, "wfc: error: %s\n", why.c_str());
-  std::fprintf(stderr, "%s", command.empty() ? kUsage : kCommandHelp.at(command).c_str());
+  std::fprintf(stderr, "%s", command.empty() ? topHelp().c_str() : kCommandHelp.at(command).c_str());
   return kExitUsage;
 }
 
@@ -180,20 +306,80 @@ const char* reconstructionName(Reconstruction r) {
 
 bool formatFromName(const std::string& name, MeshFileFormat& f) { return meshFileFormatFromPath("x." + name, f); }
 
-Status loadMesh(const std::string& path, const Args& args, Mesh& mesh) {
-  MeshFileFormat format;
+// The format of a mesh to read or write: --format, else the path's
+// extension. A mesh on stdin or stdout without --format is a usage error
+// (exit 2, like any other missing option): false with usage set.
+Status meshFormatOf(const std::string& path, const Args& args, bool& usage, MeshFileFormat& format) {
+  usage = false;
   if (args.has("--format")) {
     if (!formatFromName(args.get("--format"), format))
-      return Status::failure(Error::kUnsupportedFileFormat, "unknown format '" + args.get("--format") + "'");
-  } else if (path == "-") {
-    return Status::failure(Error::kUnsupportedFileFormat, "reading a mesh from stdin needs --format");
-  } else if (!meshFileFormatFromPath(path, format)) {
-    return Status::failure(Error::kUnsupportedFileFormat, path + ": unknown mesh file extension");
+      return Status::failure(Error::kUnsupportedFileFormat,
+                             "unknown format '" + args.get("--format") + "' (expected ply, obj, off or stl)");
+    return Status::success();
   }
+  if (path == "-") {
+    usage = true;
+    return Status::failure(Error::kInvalidArgument, "a mesh on stdin or stdout needs --format ply|obj|off|stl");
+  }
+  if (!meshFileFormatFromPath(path, format))
+    return Status::failure(Error::kUnsupportedFileFormat, unsupportedExtensionMessage(path));
+  return Status::success();
+}
+
+// An output that is the input would replace it before it is read whole
+// (or, for encode, replace a mesh with a stream): refused.
+Status checkOutputIsNotInput(const std::string& in, const std::string& out) {
+  if (!sameFile(in, out)) return Status::success();
+  return Status::failure(Error::kInvalidArgument,
+                         out + ": the output would replace the input " + in + " (give another -o)");
+}
+
+// A stream that is not one says what it is instead, where its bytes tell.
+Status aboutStream(const std::string& path, const std::string& bytes, Status st) {
+  if (st.code == Error::kBadMagic) {
+    std::string what = describeFileContent(bytes);
+    if (!what.empty() && what != "a wfc stream") {
+      bool mesh = what.find(" PLY ") != std::string::npos || what.find(" OBJ ") != std::string::npos ||
+                  what.find(" OFF ") != std::string::npos || what.find(" STL ") != std::string::npos;
+      st.message = "is " + what + ", not a wfc stream" + (mesh ? " (wfc encode makes one of it)" : "");
+    }
+  }
+  return about(path, st);
+}
+
+Status loadMesh(const std::string& path, MeshFileFormat format, Mesh& mesh, std::vector<MeshNotice>& notices) {
   std::string bytes;
   Status st = readAll(path, bytes);
   if (!st.ok()) return st;
-  return readMesh(bytes, format, path == "-" ? "stdin" : path, mesh);
+  return readMesh(bytes, format, path == "-" ? "stdin" : path, mesh, notices);
+}
+
+// What the loader skipped, dropped or changed, one warning per kind:
+//   wfc: warning: <file>: <count> <what> (<first where>) (<notice name>)
+// on stderr, --quiet or not (they are about the data, not the run). Under
+// --strict any warning is an error: strict_violation (exit 26), no output.
+// A coordinate narrowed to float32 is worth a word when positions are kept
+// as floats (--lossless), or when it moved by half a grid step or more (the
+// grid is finer than float32 there, far from the origin); otherwise the
+// quantization dwarfs it.
+Status reportNotices(const std::string& path, const Mesh& mesh, const EncodeOptions* options, bool strict,
+                     const std::vector<MeshNotice>& notices) {
+  const std::string name = path == "-" ? "stdin" : path;
+  std::string kinds;
+  size_t shown = 0;
+  for (const MeshNotice& notice : notices) {
+    if (notice.kind == MeshNoticeKind::kPrecisionNarrowed && options && !options->lossless_positions &&
+        notice.largest_change < 0.5 * gridStep(mesh, *options))
+      continue;
+    progress.clear();
+    std::fprintf(stderr, "wfc: warning: %s: %s (%s)\n", name.c_str(), notice.message.c_str(),
+                 meshNoticeName(notice.kind));
+    kinds += std::string(shown++ ? ", " : "") + meshNoticeName(notice.kind);
+  }
+  if (!strict || shown == 0) return Status::success();
+  return Status::failure(Error::kStrictViolation, name + ": --strict: the input would lose or change data (" +
+                                                      std::to_string(shown) + (shown == 1 ? " warning: " : " warnings: ") +
+                                                      kinds + ")");
 }
 
 double secondsSince(std::chrono::steady_clock::time_point t) {
@@ -272,23 +458,39 @@ bool parseEncodeOptions(const Args& args, EncodeOptions& options, std::string& w
 
 int runEncode(int argc, char** argv) {
   Args args = parseArgs(argc, argv, 2, {"-i", "-o", "-q", "--level", "--reconstruct", "--grid", "--format"},
-                        {"--keep-order", "--lossless", "--quiet"});
+                        {"--keep-order", "--lossless", "--quiet", "--strict"});
   if (!args.error.empty()) return usageError("encode", args.error);
   if (!args.has("-i") || !args.has("-o")) return usageError("encode", "encode needs -i and -o");
   EncodeOptions options;
   std::string why;
   if (!parseEncodeOptions(args, options, why)) return usageError("encode", why);
-  Mesh mesh;
-  Status st = loadMesh(args.get("-i"), args, mesh);
+  bool usage = false;
+  MeshFileFormat format;
+  Status st = meshFormatOf(args.get("-i"), args, usage, format);
+  if (usage) return usageError("encode", st.message);
+  if (st.ok()) st = checkOutputIsNotInput(args.get("-i"), args.get("-o"));
   if (!st.ok()) return fail(st);
+  progress.enable(args.flag("--quiet"));
+  progress.start(fileBytes(args.get("-i")) >= kProgressBytes);
+  progress.phase(0, "loading " + args.get("-i"));
+  Mesh mesh;
+  std::vector<MeshNotice> notices;
+  st = loadMesh(args.get("-i"), format, mesh, notices);
+  if (st.ok()) st = reportNotices(args.get("-i"), mesh, &options, args.flag("--strict"), notices);
+  if (!st.ok()) return fail(st);
+  progress.start(mesh.triangleCount() >= kProgressTriangles);
+  progress.phase(20, "encoding " + std::to_string(mesh.triangleCount()) + " triangles");
   auto start = std::chrono::steady_clock::now();
   std::vector<uint8_t> stream;
   EncodeReport report;
   st = encode(mesh, options, stream, &report);
   double seconds = secondsSince(start);
   if (!st.ok()) return fail(about(args.get("-i"), st));
+  progress.phase(95, "writing " + args.get("-o"));
   st = writeAtomically(args.get("-o"), std::string(stream.begin(), stream.end()));
   if (!st.ok()) return fail(st);
+  progress.phase(100, "done");
+  progress.clear();
   if (!args.flag("--quiet")) {
     std::fprintf(stderr, "wfc: encoded %llu vertices, %llu triangles, %llu edges into %llu bytes (%.3f bits/vertex) in %.3f s\n",
                  (unsigned long long)report.info.vertex_count, (unsigned long long)report.info.triangle_count,
@@ -303,30 +505,38 @@ int runEncode(int argc, char** argv) {
 }
 
 int runDecode(int argc, char** argv) {
-  Args args = parseArgs(argc, argv, 2, {"-i", "-o", "--format"}, {});
+  Args args = parseArgs(argc, argv, 2, {"-i", "-o", "--format"}, {"--ascii", "--quiet"});
   if (!args.error.empty()) return usageError("decode", args.error);
   if (!args.has("-i") || !args.has("-o")) return usageError("decode", "decode needs -i and -o");
   const std::string out_path = args.get("-o");
+  bool usage = false;
   MeshFileFormat format;
-  if (args.has("--format")) {
-    if (!formatFromName(args.get("--format"), format))
-      return fail(Status::failure(Error::kUnsupportedFileFormat, "unknown format '" + args.get("--format") + "'"));
-  } else if (out_path == "-") {
-    return usageError("decode", "writing a mesh to stdout needs --format");
-  } else if (!meshFileFormatFromPath(out_path, format)) {
-    return fail(Status::failure(Error::kUnsupportedFileFormat, out_path + ": unknown mesh file extension"));
-  }
-  std::string bytes;
-  Status st = readAll(args.get("-i"), bytes);
+  Status st = meshFormatOf(out_path, args, usage, format);
+  if (usage) return usageError("decode", st.message);
+  if (st.ok()) st = checkOutputIsNotInput(args.get("-i"), out_path);
   if (!st.ok()) return fail(st);
+  std::string bytes;
+  st = readAll(args.get("-i"), bytes);
+  if (!st.ok()) return fail(st);
+  // The header says how long the work is.
+  StreamInfo info;
+  progress.enable(args.flag("--quiet"));
+  progress.start(readInfo(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), info).ok() &&
+                 info.triangle_count >= kProgressTriangles);
+  progress.phase(5, "decoding " + std::to_string(info.triangle_count) + " triangles");
   Mesh mesh;
   st = decode(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), DecodeLimits{}, mesh);
-  if (!st.ok()) return fail(about(args.get("-i"), st));
+  if (!st.ok()) return fail(aboutStream(args.get("-i"), bytes, st));
+  progress.phase(80, "writing " + out_path);
   std::string file;
-  st = writeMesh(mesh, format, file);
+  MeshWriteOptions write_options;
+  write_options.ascii = args.flag("--ascii");
+  st = writeMesh(mesh, format, write_options, file);
   if (!st.ok()) return fail(about(out_path, st));
   st = writeAtomically(out_path, file);
   if (!st.ok()) return fail(st);
+  progress.phase(100, "done");
+  progress.clear();
   return 0;
 }
 
@@ -339,7 +549,7 @@ int runInfo(int argc, char** argv) {
   if (!st.ok()) return fail(st);
   StreamInfo info;
   st = readInfo(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), info);
-  if (!st.ok()) return fail(about(args.get("-i"), st));
+  if (!st.ok()) return fail(aboutStream(args.get("-i"), bytes, st));
   if (args.flag("--json")) {
     std::printf("%s\n", infoJson(info).c_str());
     return 0;
@@ -359,14 +569,22 @@ int runInfo(int argc, char** argv) {
 }
 
 int runCheck(int argc, char** argv) {
-  Args args = parseArgs(argc, argv, 2, {"-i", "-q", "--grid", "--reconstruct", "--format"}, {"--json", "--lossless"});
+  Args args = parseArgs(argc, argv, 2, {"-i", "-q", "--grid", "--reconstruct", "--format"},
+                        {"--json", "--lossless", "--strict"});
   if (!args.error.empty()) return usageError("check", args.error);
   if (!args.has("-i")) return usageError("check", "check needs -i");
   EncodeOptions options;
   std::string why;
   if (!parseEncodeOptions(args, options, why)) return usageError("check", why);
+  bool usage = false;
+  MeshFileFormat format;
+  Status st = meshFormatOf(args.get("-i"), args, usage, format);
+  if (usage) return usageError("check", st.message);
+  if (!st.ok()) return fail(st);
   Mesh mesh;
-  Status st = loadMesh(args.get("-i"), args, mesh);
+  std::vector<MeshNotice> notices;
+  st = loadMesh(args.get("-i"), format, mesh, notices);
+  if (st.ok()) st = reportNotices(args.get("-i"), mesh, &options, args.flag("--strict"), notices);
   if (!st.ok()) return fail(st);
   EncodeReport r;
   st = analyze(mesh, options, r);
@@ -421,16 +639,31 @@ int runCheck(int argc, char** argv) {
 }
 
 int runCompare(int argc, char** argv) {
-  Args args = parseArgs(argc, argv, 2, {"-i", "-d", "-q", "--grid"}, {"--keep-order", "--lossless"});
+  Args args = parseArgs(argc, argv, 2, {"-i", "-d", "-q", "--grid", "--format"}, {"--keep-order", "--lossless"});
   if (!args.error.empty()) return usageError("compare", args.error);
   if (!args.has("-i") || !args.has("-d")) return usageError("compare", "compare needs -i and -d");
   EncodeOptions options;
   std::string why;
   if (!parseEncodeOptions(args, options, why)) return usageError("compare", why);
-  Mesh original, decoded;
-  Status st = loadMesh(args.get("-i"), Args{}, original);
-  if (st.ok()) st = loadMesh(args.get("-d"), Args{}, decoded);
-  if (st.ok()) st = verifyDecoded(original, options, decoded);
+  const std::string paths[2] = {args.get("-i"), args.get("-d")};
+  if (paths[0] == "-" && paths[1] == "-") return usageError("compare", "only one of -i and -d can be stdin");
+  // --format is the format of the input on stdin; a file's comes from its extension.
+  if (args.has("--format") && paths[0] != "-" && paths[1] != "-")
+    return usageError("compare", "--format names the format of the input read from stdin (-i - or -d -)");
+  Mesh meshes[2];
+  for (int k = 0; k < 2; ++k) {
+    bool usage = false;
+    MeshFileFormat format;
+    Status st = meshFormatOf(paths[k], paths[k] == "-" ? args : Args{}, usage, format);
+    if (usage) return usageError("compare", st.message);
+    // (compare reads what decode wrote against its source: no warnings.)
+    std::vector<MeshNotice> notices;
+    if (st.ok()) st = loadMesh(paths[k], format, meshes[k], notices);
+    if (!st.ok()) return fail(st);
+  }
+  const Mesh& original = meshes[0];
+  const Mesh& decoded = meshes[1];
+  Status st = verifyDecoded(original, options, decoded);
   if (!st.ok()) return fail(st);
   std::printf("equal: %zu vertices, %zu faces with their winding, max position error %.3g (step %.3g)\n",
               original.vertexCount(), original.triangleCount(), maxPositionError(original, options, decoded),
@@ -480,16 +713,17 @@ int runDemo(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "%s", kUsage);
+    std::fprintf(stderr, "%s", topHelp().c_str());
     return kExitUsage;
   }
   std::string command = argv[1];
   if (command == "--help" || command == "-h" || command == "help") {
-    std::printf("%s", kUsage);
+    std::printf("%s", topHelp().c_str());
     return 0;
   }
   if (command == "--version") {
-    std::printf("wfc 0.1.0 (format version 2; decodes 1 and 2)\n");
+    // The format version is the one encode() writes, the only one decode() reads.
+    std::printf("wfc %s (format version %u)\n", WFC_VERSION, formatVersion());
     return 0;
   }
   if (kCommandHelp.count(command) == 0) return usageError("", "unknown command '" + command + "'");

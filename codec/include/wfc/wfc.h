@@ -47,10 +47,16 @@ enum class Error : int {
   kIoError = 13,             // a file could not be read or written
   kUnsupportedFileFormat = 14, // unknown mesh file extension
   kMalformedFile = 15,       // a mesh file that cannot be parsed
+  kStrictViolation = 16,     // --strict (the CLI): the input would lose or change data, which
+                             // a warning names (wfc/mesh_io.h MeshNotice)
 };
 
 // Stable lower_snake_case name of an error ("checksum_mismatch").
 WFC_API const char* errorName(Error error);
+
+// The format version encode() writes and the only one decode() reads
+// (format-spec 1.3: until a release is tagged, a format change replaces it).
+WFC_API uint32_t formatVersion();
 
 // An error value with a human-readable message saying where and why.
 struct Status {
