@@ -188,6 +188,11 @@ class SymbolModel {
     uses_ = 0;
     period_ = kFirstPeriod;
     next_rebuild_ = period_;
+    // The search's first step: the largest power of two below size.
+    for (search_start_ = 1; search_start_ * 2 < uint32_t(size_); search_start_ *= 2) {}
+    // Past the last symbol the cumulative frequencies stay at the total, so
+    // the search never lands there.
+    for (int k = size_ + 1; k < int(kCumSlots); ++k) cum_[k] = uint16_t(kRansTotal);
     rebuild();
   }
   int size() const { return size_; }
@@ -200,7 +205,7 @@ class SymbolModel {
     const uint32_t slot = d.slot();
     // The last s with cum_[s] <= slot; cum_ is padded with kRansTotal.
     uint32_t s = 0;
-    for (uint32_t step = kSearchStart; step > 0; step >>= 1)
+    for (uint32_t step = search_start_; step > 0; step >>= 1)
       if (cum_[s + step] <= slot) s += step;
     d.advance(cum_[s], cum_[s + 1] - cum_[s]);
     update(s);
@@ -208,7 +213,7 @@ class SymbolModel {
   }
 
  private:
-  static constexpr uint32_t kSearchStart = 32;  // 2 * 32 > kMaxSymbols
+  static constexpr uint32_t kSearchStart = 32;  // 2 * 32 > kMaxSymbols: the padding covers every search
   static constexpr uint32_t kIncrement = 16, kFirstPeriod = 2, kMaxPeriod = 32, kHalveAbove = 1u << 12;
 
   void update(uint32_t s) {
@@ -242,7 +247,6 @@ class SymbolModel {
     freq[most] = uint16_t(freq[most] + (kRansTotal - sum));
     cum_[0] = 0;
     for (int s = 0; s < size_; ++s) cum_[s + 1] = uint16_t(cum_[s] + freq[s]);
-    for (int s = size_ + 1; s < int(kCumSlots); ++s) cum_[s] = uint16_t(kRansTotal);
   }
 
   static constexpr uint32_t kCumSlots = 2 * kSearchStart + 1;
@@ -250,6 +254,7 @@ class SymbolModel {
   uint32_t count_[kMaxSymbols];
   uint32_t total_ = 1;
   uint32_t uses_ = 0, period_ = kFirstPeriod, next_rebuild_ = kFirstPeriod;
+  uint32_t search_start_ = 1;
   uint16_t cum_[kCumSlots];
 };
 

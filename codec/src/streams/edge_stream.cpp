@@ -4,6 +4,7 @@
 #include <string>
 
 #include "common/rans_coder.h"
+#include "common/uninitialized_vector.h"
 
 namespace wfc {
 namespace {
@@ -43,24 +44,23 @@ inline uint32_t capped(uint32_t v, uint32_t count) { return v < count ? v : coun
 // Encoder and decoder both run it, so their chain candidates agree.
 class Front {
  public:
-  // Grows with the vertices created, so that a stream that claims many
-  // vertices costs memory only for those its bytes really create.
-  // The header's counts (checked against the caller's memory budget) size
-  // every array once.
+  // The header's counts (checked against the caller's memory budget before
+  // decoding) size every array once; the arrays fill as vertices are
+  // created.
   Front(uint32_t vertex_count, uint32_t edge_count) : edge_count_(edge_count) {
     earlier_offsets_.reserve(size_t(vertex_count) + 1);
     earlier_offsets_.push_back(0);
     earlier_.reserve(edge_count);
     later_slots_.reserve(edge_count);
-    for (std::vector<uint32_t>* v : {&later_begin_, &later_size_, &open_, &chosen_}) v->reserve(vertex_count);
+    state_.reserve(vertex_count);
   }
 
-  uint32_t open(uint32_t x) const { return open_[x]; }
-  bool chosen(uint32_t x, uint32_t v) const { return chosen_[x] == v; }
+  uint32_t open(uint32_t x) const { return state_[x].open; }
+  bool chosen(uint32_t x, uint32_t v) const { return state_[x].chosen == v; }
   // x becomes an earlier neighbour of the vertex v being created.
   void choose(uint32_t x, uint32_t v) {
-    chosen_[x] = v;
-    --open_[x];
+    state_[x].chosen = v;
+    --state_[x].open;
   }
 
   // The open, not yet chosen neighbours of end inside the window (f, v), in
@@ -70,14 +70,18 @@ class Front {
     uint32_t count = 0, looked = 0;
     auto consider = [&](uint32_t x) {
       ++looked;
-      if (open_[x] > 0 && chosen_[x] != v) out[count++] = x;
+      const VertexState& s = state_[x];
+      if (s.open > 0 && s.chosen != v) out[count++] = x;
     };
     const uint32_t* e_begin = earlier_.data() + earlier_offsets_[end];
     const uint32_t* e_end = earlier_.data() + earlier_offsets_[end + 1];
-    const uint32_t* l_begin = later_slots_.data() + later_begin_[end];
-    const uint32_t* l_end = l_begin + later_size_[end];
-    // Earlier neighbours above f: they lie in (f, end).
-    const uint32_t* e_window = std::upper_bound(e_begin, e_end, f);
+    const VertexState& e = state_[end];
+    const uint32_t* l_begin = later_slots_.data() + e.later_begin;
+    const uint32_t* l_end = l_begin + e.later_size;
+    // Earlier neighbours above f: they lie in (f, end). The lists are short
+    // and ascending: a scan from the top finds the window's start.
+    const uint32_t* e_window = e_end;
+    while (e_window != e_begin && e_window[-1] > f) --e_window;
     if (side == kLeft) {
       for (const uint32_t* p = l_end; p != l_begin && looked < kChainScan;) consider(*--p);
       for (const uint32_t* p = e_end; p != e_window && looked < kChainScan;) consider(*--p);
@@ -93,17 +97,16 @@ class Front {
   // exceed the edge count (only a corrupt stream asks for that).
   bool create(uint32_t v, uint32_t* earlier_begin, uint32_t* earlier_end, uint32_t later_count) {
     if (later_count > edge_count_ - slots_used_) return false;
-    std::sort(earlier_begin, earlier_end);
+    // Insertion sort: a vertex has a few earlier neighbours, almost in order.
+    for (uint32_t* p = earlier_begin + 1; p < earlier_end; ++p)
+      for (uint32_t* q = p; q != earlier_begin && q[-1] > q[0]; --q) std::swap(q[-1], q[0]);
     for (uint32_t* p = earlier_begin; p != earlier_end; ++p) {
-      const uint32_t x = *p;
-      later_slots_[later_begin_[x] + later_size_[x]++] = v;
-      earlier_.push_back(x);
+      VertexState& x = state_[*p];
+      later_slots_[x.later_begin + x.later_size++] = v;
+      earlier_.push_back(*p);
     }
     earlier_offsets_.push_back(uint32_t(earlier_.size()));
-    later_begin_.push_back(uint32_t(slots_used_));
-    later_size_.push_back(0);
-    open_.push_back(later_count);
-    chosen_.push_back(UINT32_MAX);
+    state_.push_back(VertexState{uint32_t(slots_used_), 0, later_count, UINT32_MAX});
     slots_used_ += later_count;
     later_slots_.resize(slots_used_);
     return true;
@@ -114,14 +117,19 @@ class Front {
   const std::vector<uint32_t>& earlierOffsets() const { return earlier_offsets_; }
 
  private:
+  // What a chain step reads of a vertex, together.
+  struct VertexState {
+    uint32_t later_begin;  // its later neighbours' slots in later_slots_
+    uint32_t later_size;   // how many of them are created
+    uint32_t open;         // later neighbours still to come
+    uint32_t chosen;       // the vertex whose earlier neighbour it was made last
+  };
   std::vector<uint32_t> earlier_offsets_;
   std::vector<uint32_t> earlier_;
-  std::vector<uint32_t> later_begin_, later_size_;
-  std::vector<uint32_t> later_slots_;
+  UninitializedVector<uint32_t> later_slots_;  // each slot written when its vertex is created
+  std::vector<VertexState> state_;
   size_t slots_used_ = 0;
   const size_t edge_count_;
-  std::vector<uint32_t> open_;    // later neighbours still to come
-  std::vector<uint32_t> chosen_;  // the vertex whose earlier neighbour it was made last
 };
 
 // The model of "the chain goes on" (format-spec 10.2), one place for the

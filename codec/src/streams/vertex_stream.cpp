@@ -395,14 +395,36 @@ void writeWithPredictor(const Predictor& predictor, const std::vector<int32_t>& 
 // A decision says whether snapping is on (spec 9.1.6): the encoder writes
 // both and keeps the smaller, so meshes without axis-aligned structure pay
 // one bit, not a snap flag per coordinate.
-void writeSmaller(const Predictor& predictor, const std::vector<int32_t>& cells_by_id, int order_decision,
-                  const VertexStreamOptions& options, std::vector<uint8_t>& out) {
+// The share of coordinates (vertex and axis) with an edge to a vertex of the
+// same value on that axis: an upper bound of what snapping can name. An
+// encoder choice only (the stream says whether it snaps), so that meshes
+// without axis-aligned edges, scans and organic models, skip a second
+// vertex-stream pass that could not win.
+double snapOpportunity(const std::vector<int32_t>& cells, const EdgeList& edges) {
+  const size_t n = cells.size() / 3;
+  if (n == 0) return 0;
+  std::vector<uint8_t> axes(n, 0);
+  for (const Edge& e : edges)
+    for (int d = 0; d < 3; ++d)
+      if (cells[3 * size_t(e.first) + d] == cells[3 * size_t(e.second) + d]) axes[e.second] |= uint8_t(1u << d);
+  size_t marked = 0;
+  for (uint8_t a : axes) marked += (a & 1) + ((a >> 1) & 1) + ((a >> 2) & 1);
+  return double(marked) / double(3 * n);
+}
+
+// Below this snapOpportunity the encoder does not try snapping: snapping can
+// then change at most 2% of the coordinates. Measured: no corpus mesh's
+// stream changes at q 11 or q 14 with it (the same bytes as trying always).
+constexpr double kSnapOpportunityToTry = 0.02;
+
+void writeSmaller(const Predictor& predictor, const std::vector<int32_t>& cells_by_id, const EdgeList& edges,
+                  int order_decision, const VertexStreamOptions& options, std::vector<uint8_t>& out) {
   std::vector<int32_t> copy;
   const std::vector<int32_t>& cells = cellsByPlace(predictor, cells_by_id, copy);
   const int classes = sizeClasses(options.min_cell, options.max_cell);
   std::vector<uint8_t> snapped;
   writeWithPredictor(predictor, cells, false, order_decision, classes, out);
-  if (!options.try_snapping) return;
+  if (!options.try_snapping || snapOpportunity(cells_by_id, edges) < kSnapOpportunityToTry) return;
   writeWithPredictor(predictor, cells, true, order_decision, classes, snapped);
   if (snapped.size() < out.size()) out.swap(snapped);
 }
@@ -411,8 +433,8 @@ void writeSmaller(const Predictor& predictor, const std::vector<int32_t>& cells_
 // stream is kept, the earlier on a tie. build(predictor, order) fills the
 // predictor's tables.
 template <typename Build>
-void writeSmallest(const std::vector<int32_t>& cells, const VertexStreamOptions& options, Build build,
-                   std::vector<uint8_t>& out) {
+void writeSmallest(const std::vector<int32_t>& cells, const EdgeList& edges, const VertexStreamOptions& options,
+                   Build build, std::vector<uint8_t>& out) {
   assert(options.id_order || options.prediction_order);
   bool written = false;
   for (VertexPredictionOrder order : {VertexPredictionOrder::kVertexIds, VertexPredictionOrder::kPredictionDegree}) {
@@ -421,7 +443,7 @@ void writeSmallest(const std::vector<int32_t>& cells, const VertexStreamOptions&
     Predictor predictor;
     build(predictor, order);
     std::vector<uint8_t> stream;
-    writeSmaller(predictor, cells, int(prediction), options, stream);
+    writeSmaller(predictor, cells, edges, int(prediction), options, stream);
     if (!written || stream.size() < out.size()) out.swap(stream);
     written = true;
   }
@@ -504,7 +526,7 @@ void writePredictedCells(const std::vector<int32_t>& cells, const std::vector<Ca
                          const std::vector<uint32_t>& instances, const EdgeList& edges,
                          const VertexStreamOptions& options, std::vector<uint8_t>& out) {
   assert(cells.size() % 3 == 0 && cells.size() / 3 < kNone);
-  writeSmallest(cells, options, [&](Predictor& predictor, VertexPredictionOrder order) {
+  writeSmallest(cells, edges, options, [&](Predictor& predictor, VertexPredictionOrder order) {
     predictor.build(uint32_t(cells.size() / 3), candidates, instances, edges, order);
   }, out);
 }
