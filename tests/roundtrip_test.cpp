@@ -1000,5 +1000,31 @@ TEST(DecodeLimitsTest, decodeEnforcesEachLimit) {
   }
 }
 
+// The candidates of the 3-cycle listing count against max_memory_bytes as
+// they are found (format-spec 13): 40 bytes each beyond what the header's
+// counts take up front (96 per vertex, 72 per edge, 40 per triangle, 1 MiB).
+// icosphere2's graph has exactly its 320 faces as 3-cycles.
+TEST(DecodeLimitsTest, candidatesCountAgainstTheMemoryBudgetAsTheyAreListed) {
+  const wfc::Mesh& mesh = testMesh("icosphere2").mesh;
+  Encoded encoded = encodeMesh(mesh, wfc::EncodeOptions{});
+  ASSERT_TRUE(encoded.status.ok()) << statusText(encoded.status);
+  const uint64_t up_front = 96 * 162 + 72 * 480 + 40 * 320 + (uint64_t(1) << 20);
+  wfc::DecodeLimits limits;
+  wfc::Mesh out;
+  limits.max_memory_bytes = up_front + 40 * 320;
+  wfc::Status status = wfc::decode(encoded.bytes.data(), encoded.bytes.size(), limits, out);
+  EXPECT_TRUE(status.ok()) << statusText(status);
+  EXPECT_EQ(out.triangleCount(), 320u);
+  limits.max_memory_bytes = up_front + 40 * 320 - 1;
+  status = wfc::decode(encoded.bytes.data(), encoded.bytes.size(), limits, out);
+  EXPECT_EQ(status.code, wfc::Error::kLimitExceeded) << statusText(status);
+  EXPECT_NE(status.message.find("max_memory_bytes"), std::string::npos) << status.message;
+  EXPECT_NE(status.message.find("3-cycles"), std::string::npos) << status.message;
+  limits.max_memory_bytes = up_front - 1;  // refused by the header check
+  status = wfc::decode(encoded.bytes.data(), encoded.bytes.size(), limits, out);
+  EXPECT_EQ(status.code, wfc::Error::kLimitExceeded) << statusText(status);
+  EXPECT_NE(status.message.find("header"), std::string::npos) << status.message;
+}
+
 }  // namespace
 }  // namespace wfc_test

@@ -3,6 +3,7 @@
 // -> hint stream and reconstruction (12, 6.3/6.4) -> corrections (7)
 // -> winding (8) -> canonical faces (5.2) -> vertex stream (9)
 // -> (order stream, 11) -> mesh.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -51,9 +52,17 @@ Status decodeFaces(const Header& h, const Streams& streams, const DecodeLimits& 
   Status st = readFrontEdges(es.data, es.size, h.vertex_count, h.edge_count, model.edges);
   if (!st.ok()) return st;
   clock.stageDone(1);
-  const uint64_t max_candidates = limits.max_candidates ? limits.max_candidates : defaultCandidateLimit(h.edge_count);
+  const uint64_t candidate_limit = limits.max_candidates ? limits.max_candidates : defaultCandidateLimit(h.edge_count);
+  const uint64_t memory_budget = candidateBudget(h, limits);
+  const uint64_t max_candidates = std::min(candidate_limit, memory_budget);
   const uint64_t max_work = limits.max_work ? limits.max_work : defaultWorkLimit(h.edge_count);
   st = listCandidates(h.vertex_count, max_candidates, max_work, model);
+  if (!st.ok() && st.code == Error::kLimitExceeded && memory_budget < candidate_limit &&
+      model.candidates.size() >= memory_budget)
+    return Status::failure(Error::kLimitExceeded,
+                           "edge graph: more than " + std::to_string(memory_budget) +
+                               " 3-cycles would take more working memory than DecodeLimits::max_memory_bytes (" +
+                               std::to_string(limits.max_memory_bytes) + ")");
   if (!st.ok()) return st;
   clock.stageDone(2);
 

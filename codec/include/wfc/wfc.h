@@ -5,7 +5,8 @@
 // "Face reconstruction") and applies the few corrections the encoder wrote, so
 // the decoded face multiset always equals the encoded one.
 //
-// This header names no OpenMesh, Draco or zstd type: callers link wfc and see
+// This header names no dependency's type (the codec has none beyond the C++
+// standard library): callers link wfc and see
 // only the standard library.
 #pragma once
 
@@ -39,7 +40,7 @@ enum class Error : int {
   kBadMagic = 5,             // not a wfc stream
   kUnsupportedVersion = 6,   // a format version this decoder does not know
   kReservedBitsSet = 7,      // a reserved field is not zero
-  kChecksumMismatch = 8,     // header or stream CRC-32 differs
+  kChecksumMismatch = 8,     // the CRC-32 over the whole stream differs
   kCorruptStream = 9,        // bytes that no encoder writes (bad varint, bad index, ...)
   kTrailingBytes = 10,       // bytes after the last stream
   kLimitExceeded = 11,       // a count is above the caller's DecodeLimits
@@ -86,9 +87,10 @@ struct EncodeOptions {
   float grid_origin[3] = {0.0f, 0.0f, 0.0f};
   double grid_step = 0.0;
   // Compression effort, 0 (fastest) to 10 (smallest), like Draco's -cl:
-  // the zstd level of the byte streams; from level 5 on the vertex stream
-  // is also tried with coordinate snapping (format-spec 9.1.6), which
-  // shrinks CAD meshes and costs a second vertex pass; from level 8 on it
+  // from level 5 on the vertex stream is also tried with coordinate
+  // snapping (format-spec 9.1.6) when at least 2% of the coordinates have
+  // an equal neighbour on their axis, which shrinks CAD meshes and costs a
+  // second vertex pass; from level 8 on it
   // predicts the vertices in prediction order (9.1.2), about 3% smaller and
   // slower to decode; level 10 tries both orders and keeps the smaller.
   int level = 7;
@@ -98,17 +100,19 @@ struct EncodeOptions {
 };
 
 // Caller limits, checked against the header before anything is decoded.
-// The defaults suit a service that decodes untrusted streams: a stream that
-// asks for more than 2 GiB of working memory is refused with
+// The defaults suit a service that decodes untrusted streams: a stream whose
+// counts ask for more than 2 GiB of working memory is refused with
 // kLimitExceeded before any allocation.
 struct DecodeLimits {
   uint64_t max_vertices = uint64_t(1) << 28;
   uint64_t max_triangles = uint64_t(1) << 29;
   uint64_t max_edges = uint64_t(1) << 29;
-  // The decoder's working memory, at most, as the header's counts bound it
-  // (format-spec 13): about 96 bytes per vertex, 72 per edge, 40 per
-  // triangle and 40 per candidate the listing may find. A mesh of 4M
-  // triangles needs about 0.7 GB.
+  // The decoder's working memory, at most (format-spec 13): the header's
+  // counts take about 96 bytes per vertex, 72 per edge and 40 per triangle,
+  // checked before anything is decoded; each 3-cycle the listing then finds
+  // takes 40 more, and the listing stops with kLimitExceeded when they would
+  // pass the budget. A closed mesh of 4M triangles needs about 0.95 GB
+  // (236 bytes per triangle); the default admits about 9M triangles.
   uint64_t max_memory_bytes = uint64_t(2) << 30;
   // 3-cycles of the edge graph the decoder may list; 0 means the default,
   // 4 * edge_count + 1024, far above any real mesh (false triangles are rare)
@@ -132,7 +136,7 @@ struct StreamInfo {
   uint64_t vertex_count = 0;
   uint64_t triangle_count = 0;
   uint64_t edge_count = 0;
-  uint64_t correction_count = 0;  // triangles removed + triangles added
+  uint64_t correction_count = 0;  // candidates removed + added + explicit faces (format-spec 7)
   float grid_origin[3] = {0, 0, 0};
   double grid_step = 0;
   // Per stream (order: vertex, edge, correction, winding, order, hint): its

@@ -7,7 +7,6 @@
 
 #include "common/byte_io.h"
 #include "common/crc32.h"
-#include "common/default_limits.h"
 
 namespace wfc {
 namespace {
@@ -35,15 +34,14 @@ void writeHeaderFields(const Header& h, std::vector<uint8_t>& out) {
 // A count field: a varint that must fit in 32 bits.
 uint32_t readCount(ByteReader& r, const char* field) { return uint32_t(r.varintAtMost(UINT32_MAX, field)); }
 
-// Bytes of the decoder's working memory a header's counts can ask for, at
-// most (format-spec 13): per vertex, edge, triangle and listed candidate,
-// what the decoder's arrays hold for it, with room for vectors that grow
-// by doubling. Checked against DecodeLimits::max_memory_bytes before
-// anything is decoded.
-uint64_t memoryBound(const Header& h, uint64_t max_candidates) {
-  const uint64_t V = h.vertex_count, E = h.edge_count, T = h.triangle_count;
-  const uint64_t C = std::min<uint64_t>(max_candidates, uint64_t(1) << 40);
-  return 96 * V + 72 * E + 40 * T + 40 * C + (uint64_t(1) << 20);
+// Bytes of the decoder's working memory a header's counts ask for, at most,
+// before the 3-cycle listing (format-spec 13): per vertex, edge and triangle,
+// what the decoder's arrays hold for it, with room for vectors that grow by
+// doubling. Checked against DecodeLimits::max_memory_bytes before anything
+// is decoded; what remains bounds the candidates (candidateBudget).
+uint64_t memoryBeforeListing(const Header& h) {
+  return 96 * uint64_t(h.vertex_count) + 72 * uint64_t(h.edge_count) + 40 * uint64_t(h.triangle_count) +
+         (uint64_t(1) << 20);
 }
 
 }  // namespace
@@ -143,8 +141,7 @@ Status readContainer(const uint8_t* data, size_t size, const DecodeLimits& limit
   if (h.edge_count > limits.max_edges)
     return Status::failure(Error::kLimitExceeded, "header: " + std::to_string(h.edge_count) + " edges, limit " +
                                                       std::to_string(limits.max_edges));
-  const uint64_t max_candidates = limits.max_candidates ? limits.max_candidates : defaultCandidateLimit(h.edge_count);
-  const uint64_t memory = memoryBound(h, max_candidates);
+  const uint64_t memory = memoryBeforeListing(h);
   if (memory > limits.max_memory_bytes)
     return Status::failure(Error::kLimitExceeded,
                            "header: decoding " + std::to_string(h.vertex_count) + " vertices, " +
@@ -157,6 +154,11 @@ Status readContainer(const uint8_t* data, size_t size, const DecodeLimits& limit
     p += h.stream_size[s];
   }
   return Status::success();
+}
+
+uint64_t candidateBudget(const Header& h, const DecodeLimits& limits) {
+  const uint64_t before = memoryBeforeListing(h);
+  return before >= limits.max_memory_bytes ? 0 : (limits.max_memory_bytes - before) / kBytesPerCandidate;
 }
 
 StreamInfo streamInfoOf(const Header& h) {

@@ -82,6 +82,17 @@ Status readHeader(const uint8_t* data, size_t size, Header& header);
 Status readContainer(const uint8_t* data, size_t size, const DecodeLimits& limits, Header& header,
                      Streams& streams);
 
+// Working memory per candidate the 3-cycle listing finds (the candidate, its
+// reconstruction state, room for doubling; format-spec 13).
+constexpr uint64_t kBytesPerCandidate = 40;
+
+// The candidates the caller's max_memory_bytes leaves room for once the
+// counts' own memory (checked by readContainer) is taken: the listing stops
+// with kLimitExceeded past it, so a graph with more 3-cycles than its
+// triangles cannot take more memory than the caller allowed, while a real
+// mesh, whose candidates are about its triangles, is not refused up front.
+uint64_t candidateBudget(const Header& header, const DecodeLimits& limits);
+
 StreamInfo streamInfoOf(const Header& header);
 
 }  // namespace wfc

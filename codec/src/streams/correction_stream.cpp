@@ -47,7 +47,7 @@ Status readCorrections(const uint8_t* data, size_t size, const std::vector<uint8
   const uint64_t candidates = accepted.size();
   auto fail = [&](const std::string& why) {
     out = Corrections{};
-    return Status::failure(Error::kCorruptStream, "correction stream: " + (d.overrun() ? std::string("truncated") : why));
+    return Status::failure(Error::kCorruptStream, "correction stream: " + (d.overrun() ? std::string("its bytes end before its last symbol") : why));
   };
   if (!decodeAscending(d, m.removed, candidates, candidates, true, out.removed))
     return fail("removed triangle index out of range");
@@ -67,7 +67,7 @@ Status readCorrections(const uint8_t* data, size_t size, const std::vector<uint8
   for (uint64_t k = 0; k < n_explicit; ++k) {
     const uint64_t t0 = previous + decodeGamma(d, m.first_gap);
     const uint64_t t1 = t0 + decodeGamma(d, m.second), t2 = t0 + decodeGamma(d, m.third);
-    if (d.overrun()) return fail("truncated");
+    if (d.overrun()) return fail("its bytes end before its last symbol");
     if (t1 >= vertex_count || t2 >= vertex_count) return fail("explicit face vertex out of range");
     const CornerTriple t = {uint32_t(t0), uint32_t(t1), uint32_t(t2)};
     if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2])

@@ -11,7 +11,7 @@
 // lengths and, rarely, a few extra neighbours. When the focus catches up
 // with the vertices created, the next vertex starts a new component.
 // Every symbol is a truncated unary or gamma code under the range coder
-// (range_coder.h), with models chosen by what the decoder already knows.
+// (common/rans_coder.h), with models chosen by what the decoder already knows.
 #pragma once
 
 #include <cstdint>

@@ -51,7 +51,7 @@ Status readHints(const uint8_t* data, size_t size, uint32_t edge_count, uint64_t
   HintModels m;
   auto fail = [&](Error code, const std::string& why) {
     hints = Hints{};
-    return Status::failure(code, "hint stream: " + (d.overrun() ? std::string("truncated") : why));
+    return Status::failure(code, "hint stream: " + (d.overrun() ? std::string("its bytes end before its last symbol") : why));
   };
   std::vector<uint32_t> edges;
   if (!decodeAscending(d, m.listed, edge_count, edge_count, true, edges))

@@ -10,7 +10,7 @@ namespace {
 
 constexpr uint32_t kNone = UINT32_MAX;
 
-// Symbols of the choice (format-spec 11.2): the canonical successor, one
+// Symbols of the choice (format-spec 11, its introduction): the canonical successor, one
 // of the nearest unplaced neighbours of the previous item, one of the
 // unplaced items at the sweep, or an explicit rank.
 constexpr int kSuccessor = 0;
@@ -405,7 +405,7 @@ Status readOrder(const uint8_t* data, size_t size, const CanonicalMesh& mesh,
     vertices.choices(choices);
     const int symbol = int(models.vertex_choice[context].decode(d));
     const uint32_t v = symbol == kEscape ? vertices.escapeTarget(models.vertex_escape.decode(d)) : choices.item[symbol];
-    if (d.overrun()) return corrupt("truncated");
+    if (d.overrun()) return corrupt("its bytes end before its last symbol");
     if (v == kNone) return corrupt("vertex " + std::to_string(j) + " names no unplaced vertex");
     vertices.place(v);
     context = symbol;
@@ -421,7 +421,7 @@ Status readOrder(const uint8_t* data, size_t size, const CanonicalMesh& mesh,
     faces.choices(choices);
     const int symbol = int(models.face_choice[context].decode(d));
     const uint32_t f = symbol == kEscape ? faces.escapeTarget(models.face_escape.decode(d)) : choices.item[symbol];
-    if (d.overrun()) return corrupt("truncated");
+    if (d.overrun()) return corrupt("its bytes end before its last symbol");
     if (f == kNone) return corrupt("face " + std::to_string(k) + " names no unused face");
     const uint32_t relative = models.rotation[rotation_context].decode(d);
     const uint32_t rotation = (faces.predictedRotation(f) + relative) % 3;

@@ -28,10 +28,10 @@ Status readWinding(const uint8_t* data, size_t size, uint32_t edge_count, uint64
   else if (hints.count() == 0)
     why = "a winding stream with no entry must be empty";
   else if (!d.finishedExactly())
-    why = d.overrun() ? "truncated" : "bytes left over, or a bad coder state";
+    why = d.overrun() ? "its bytes end before its last symbol" : "bytes left over, or a bad coder state";
   if (why) {
     hints = WindingHints{};
-    return Status::failure(Error::kCorruptStream, std::string("winding stream: ") + (d.overrun() ? "truncated" : why));
+    return Status::failure(Error::kCorruptStream, std::string("winding stream: ") + (d.overrun() ? "its bytes end before its last symbol" : why));
   }
   return Status::success();
 }
