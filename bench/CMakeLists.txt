@@ -17,6 +17,7 @@ add_executable(wfc_bench
   mesh_comparison.cpp
   quantized_arrays.cpp
   generated_meshes.cpp
+  families.cpp
   corpus.cpp
   subdivision.cpp
   runner.cpp

@@ -10,9 +10,10 @@ namespace wfc_bench {
 
 struct BenchMesh {
   std::string name;    // file name, or a generated mesh's name
-  std::string source;  // "generated", "corpus" or "large"
-  std::string note;    // how it was made (large meshes)
+  std::string source;  // "generated", "corpus", "large" or "family"
+  std::string note;    // how it was made (large meshes, families)
   wfc::Mesh mesh;
+  std::string group;   // families: "cad", "scan", "subdivided", "noisy", "holes", "nonmanifold", "multi"
 };
 
 struct LoadFailure {
@@ -25,6 +26,12 @@ struct LoadFailure {
 // change (non-manifold vertex and edge, a face with a repeated vertex, a
 // duplicated face, an unreferenced vertex, two vertices at one position).
 std::vector<BenchMesh> generatedMeshes();
+
+// The generated families of --families (families.cpp, README.md "Inputs"):
+// CAD-like, scanned, subdivided, noisy, with holes, non-manifold and
+// multi-component meshes of 1k to 200k faces, seeded, in their natural
+// vertex and face order.
+std::vector<BenchMesh> familyMeshes();
 
 // Every .obj/.off/.ply/.stl file of dir (sorted by name) through
 // wfc::readMeshFile; files that fail are listed in failures, not fatal.

@@ -25,6 +25,10 @@ struct CodecInfo {
   bool must_be_exact = false;
   // wfc only: the level and reconstruction wfc::EncodeOptions defaults to.
   bool is_default = false;
+  // wfc only: EncodeOptions::keep_order (issue 16's column).
+  bool keep_order = false;
+  // Measured at this quantization only (0: at every q of the run).
+  int only_bits = 0;
   // How the codec is set up, one sentence for RESULTS.md.
   std::string description;
 };
@@ -40,6 +44,7 @@ struct EncodedSizes {
   uint64_t other = 0;  // headers and framing
   int64_t correction_count = -1;  // wfc: triangles removed + added by the corrections stream
   std::string streams;            // wfc: stored bytes per stream, "vertex:821;edge:1799;..."
+  int64_t order_bytes = -1;       // wfc: the order stream's bytes (0 without keep_order)
 };
 
 struct Verification {
@@ -49,6 +54,10 @@ struct Verification {
   MeshChanges changes;
   double max_position_error = 0;
   double grid_step = 0;
+  // Whether the decoded mesh has the input's vertex order, face order and
+  // first corners (the cells of vertex i and the indices of face k equal the
+  // input's): -1 not checked, 0 no, 1 yes.
+  int order_kept = -1;
 };
 
 // A peer's verdict: what changed from input to decoded, compared as cells
@@ -85,6 +94,8 @@ struct CodecSetOptions {
 };
 
 std::vector<std::unique_ptr<Codec>> makeWfcCodecs(const std::vector<int>& levels);
+// wfc with keep_order at `level` (propagate), measured at q `bits` only.
+std::unique_ptr<Codec> makeWfcKeepOrderCodec(int level, int bits);
 std::unique_ptr<Codec> makeDracoCodec(int compression_level);
 std::unique_ptr<Codec> makeMeshoptCodec(int zstd_level);  // null without meshoptimizer
 std::unique_ptr<Codec> makeNaiveCodec(int zstd_level);

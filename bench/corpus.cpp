@@ -23,7 +23,7 @@ void loadCorpus(const std::string& dir, const std::vector<std::string>& only, st
   for (const auto& path : files) {
     const std::string name = path.filename().string();
     if (!only.empty() && std::find(only.begin(), only.end(), name) == only.end()) continue;
-    BenchMesh m{name, "corpus", "", {}};
+    BenchMesh m{name, "corpus", "", {}, ""};
     const wfc::Status st = wfc::readMeshFile(path.string(), m.mesh);
     if (!st.ok()) {
       failures.push_back({name, std::string(wfc::errorName(st.code)) + ": " + st.message});

@@ -90,12 +90,12 @@ wfc::Mesh peerChangeCases() {
 
 std::vector<BenchMesh> generatedMeshes() {
   std::vector<BenchMesh> meshes;
-  meshes.push_back({"trefoil_48x8", "generated", "wfc::defaultMesh(48, 8)", wfc::defaultMesh(48, 8)});
-  meshes.push_back({"trefoil_default", "generated", "wfc::defaultMesh()", wfc::defaultMesh()});
-  meshes.push_back({"wavy_grid_40", "generated", "open 40x40 grid", wavyGrid(40)});
-  meshes.push_back({"moebius_64", "generated", "Moebius band, not orientable", moebiusBand(64)});
+  meshes.push_back({"trefoil_48x8", "generated", "wfc::defaultMesh(48, 8)", wfc::defaultMesh(48, 8), ""});
+  meshes.push_back({"trefoil_default", "generated", "wfc::defaultMesh()", wfc::defaultMesh(), ""});
+  meshes.push_back({"wavy_grid_40", "generated", "open 40x40 grid", wavyGrid(40), ""});
+  meshes.push_back({"moebius_64", "generated", "Moebius band, not orientable", moebiusBand(64), ""});
   meshes.push_back({"peer_change_cases", "generated", "non-manifold, degenerate, duplicate, unreferenced, seam",
-                    peerChangeCases()});
+                    peerChangeCases(), ""});
   return meshes;
 }
 

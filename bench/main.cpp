@@ -24,6 +24,9 @@ namespace {
 struct Args {
   bool quick = false;
   bool generated = false;
+  bool families = false;
+  bool list_families = false;
+  int keep_order_bits = 14;  // the keep-order column's q; 0: none
   std::string corpus;
   std::vector<std::string> only;
   bool large = false;
@@ -40,11 +43,15 @@ struct Args {
 };
 
 const char kUsage[] =
-    "usage: wfc_bench (--quick | --corpus DIR [--large]) [options]\n"
+    "usage: wfc_bench (--quick | --corpus DIR [--large] | --families) [options]\n"
     "  --quick              a few small generated meshes, seconds; for ctest\n"
     "  --corpus DIR         every .obj/.off/.ply/.stl file in DIR\n"
     "  --only A,B           only these corpus files\n"
     "  --generated          add the generated meshes of --quick to a corpus run\n"
+    "  --families           add the generated families (CAD, scanned, subdivided, noisy, holes,\n"
+    "                       non-manifold, multi-component; 1k to 200k faces; seconds to generate)\n"
+    "  --list-families      print the families as a Markdown table and exit\n"
+    "  --keep-order-q N     measure wfc --keep-order (level 7) at q N only (default 14; 0: not at all)\n"
     "  --large              add Loop subdivisions of a corpus mesh (needs --corpus)\n"
     "  --large-base NAME    corpus mesh to subdivide (default arm.obj: closed, manifold, 16618 faces)\n"
     "  --large-steps 3,4    subdivision steps (default 3,4: about 1.06M and 4.25M faces)\n"
@@ -110,6 +117,9 @@ int parseArgs(int argc, char** argv, Args& a) {
       return 0;
     } else if (arg == "--quick") a.quick = true;
     else if (arg == "--generated") a.generated = true;
+    else if (arg == "--families") a.families = true;
+    else if (arg == "--list-families") a.list_families = true;
+    else if (arg == "--keep-order-q") { std::vector<int> q; if (!value(v) || !parseInts(v, q) || q.size() != 1 || !inRange(q, 0, 21)) return usageError("--keep-order-q needs 0..21"); a.keep_order_bits = q[0]; }
     else if (arg == "--large") a.large = true;
     else if (arg == "--quiet") a.progress = false;
     else if (arg == "--corpus") { if (!value(a.corpus)) return usageError("--corpus needs a directory"); }
@@ -126,7 +136,8 @@ int parseArgs(int argc, char** argv, Args& a) {
     else if (arg == "--note") { if (!value(a.note)) return usageError("--note needs text"); }
     else return usageError("unknown option '" + arg + "'");
   }
-  if (!a.quick && a.corpus.empty()) return usageError("give --quick or --corpus DIR");
+  if (a.list_families) return -1;
+  if (!a.quick && a.corpus.empty() && !a.families) return usageError("give --quick, --corpus DIR or --families");
   if (a.large && a.corpus.empty()) return usageError("--large subdivides a corpus mesh: give --corpus DIR");
   std::sort(a.large_steps.begin(), a.large_steps.end());
   return -1;
@@ -175,6 +186,14 @@ int benchMain(int argc, char** argv) {
   Args args;
   if (int status = parseArgs(argc, argv, args); status >= 0) return status;
 
+  if (args.list_families) {
+    std::printf("| mesh | family | vertices | faces | how it is made |\n| --- | --- | ---: | ---: | --- |\n");
+    for (const BenchMesh& m : familyMeshes())
+      std::printf("| %s | %s | %zu | %zu | %s |\n", m.name.c_str(), m.group.c_str(), m.mesh.vertexCount(),
+                  m.mesh.triangleCount(), m.note.c_str());
+    return 0;
+  }
+
   std::vector<BenchMesh> meshes;
   std::vector<LoadFailure> failures;
   std::vector<std::string> large_notes;
@@ -185,6 +204,14 @@ int benchMain(int argc, char** argv) {
     if (args.progress)
       std::fprintf(stderr, "loaded %zu meshes, %zu files failed to load\n", meshes.size(), failures.size());
     for (const LoadFailure& f : failures) std::fprintf(stderr, "  %s: %s\n", f.name.c_str(), f.error.c_str());
+  }
+  if (args.families) {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<BenchMesh> families = familyMeshes();
+    if (args.progress)
+      std::fprintf(stderr, "generated %zu family meshes in %s\n", families.size(),
+                   formatDuration(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()).c_str());
+    for (BenchMesh& m : families) meshes.push_back(std::move(m));
   }
   if (args.large) {
     std::vector<BenchMesh> base_list;
@@ -214,6 +241,9 @@ int benchMain(int argc, char** argv) {
   }
 
   std::vector<std::unique_ptr<Codec>> codecs = makeWfcCodecs(args.wfc_levels);
+  if (args.keep_order_bits > 0 &&
+      std::find(args.bits.begin(), args.bits.end(), args.keep_order_bits) != args.bits.end())
+    codecs.push_back(makeWfcKeepOrderCodec(wfc::EncodeOptions{}.level, args.keep_order_bits));
   for (int level : args.draco_levels) codecs.push_back(makeDracoCodec(level));
   bool meshopt_available = false;
   if (auto meshopt = makeMeshoptCodec(args.zstd_level)) {

@@ -156,6 +156,11 @@ MeshChanges compareByCells(const wfc::Mesh& input, const wfc::Mesh& decoded, con
   return c;
 }
 
+bool orderKept(const wfc::Mesh& input, const wfc::Mesh& decoded, const CellGrid& grid) {
+  if (input.vertexCount() != decoded.vertexCount() || input.triangles != decoded.triangles) return false;
+  return inputKeys(input, grid) == decodedKeys(decoded, grid);
+}
+
 Verification verifyByCells(const wfc::Mesh& input, const wfc::Mesh& decoded, const CellGrid& grid) {
   Verification v;
   v.ok = true;
@@ -163,6 +168,7 @@ Verification verifyByCells(const wfc::Mesh& input, const wfc::Mesh& decoded, con
   v.changes = compareByCells(input, decoded, grid);
   v.max_position_error = v.changes.max_position_error;
   v.unchanged = v.changes.unchanged();
+  v.order_kept = orderKept(input, decoded, grid) ? 1 : 0;
   return v;
 }
 

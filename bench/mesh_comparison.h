@@ -35,6 +35,11 @@ struct MeshChanges {
   std::string summary() const;
 };
 
+// Vertex i of decoded is in input vertex i's cell, for every i, and the
+// face arrays are equal (the same order and first corners): the codec kept
+// the input's order.
+bool orderKept(const wfc::Mesh& input, const wfc::Mesh& decoded, const CellGrid& grid);
+
 MeshChanges compareByCells(const wfc::Mesh& input, const wfc::Mesh& decoded, const CellGrid& grid);
 
 }  // namespace wfc_bench

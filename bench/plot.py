@@ -5,7 +5,8 @@ usage: python3 bench/plot.py [RESULTS_CSV] [--out DIR]
 
 Writes into DIR (default: the CSV's directory):
   pareto.png        bits per vertex against decode speed, one point per codec
-                    (the summary's meshes), per-mesh points faint behind them
+                    (the summary's meshes; a second row for the generated
+                    families when the run had them), per-mesh points faint
   bpv_per_mesh.png  bits per vertex of every mesh, meshes sorted by face count
   scaling.png       encode/decode time and heap peak against mesh size (q 14)
 
@@ -74,10 +75,16 @@ def usable(r):
     return number(r, "decode_ms") is not None and number(r, "bytes") is not None
 
 
-def summary_rows(rows, q):
+def summary_rows(rows, q, families=False):
+    """The summary's meshes (corpus, or without a corpus every mesh but the large and family ones), or the families."""
     have_corpus = any(r["source"] == "corpus" for r in rows)
-    return [r for r in rows if int(r["q"]) == q and int(r["faces"]) >= SUMMARY_MIN_FACES and usable(r)
-            and (not have_corpus or r["source"] == "corpus")]
+
+    def chosen(r):
+        if families:
+            return r["source"] == "family"
+        return r["source"] == "corpus" if have_corpus else r["source"] not in ("family", "large")
+    return [r for r in rows if int(r["q"]) == q and int(r["faces"]) >= SUMMARY_MIN_FACES and usable(r) and chosen(r)
+            and r.get("keep_order", "0") != "1"]
 
 
 def geomean(values):
@@ -94,9 +101,13 @@ def plain_ticks(ax):
 
 
 def plot_pareto(rows, styles, qs, out):
-    fig, axes = plt.subplots(1, len(qs), figsize=(7 * len(qs), 6), squeeze=False)
-    for ax, q in zip(axes[0], qs):
-        chosen = summary_rows(rows, q)
+    panel_sets = [False] + ([True] if any(r["source"] == "family" for r in rows) else [])
+    fig, axes = plt.subplots(len(panel_sets), len(qs), figsize=(7 * len(qs), 6 * len(panel_sets)), squeeze=False)
+    for (ax, q, families) in [(axes[i][j], q, f) for i, f in enumerate(panel_sets) for j, q in enumerate(qs)]:
+        chosen = summary_rows(rows, q, families)
+        if not chosen:
+            ax.set_visible(False)
+            continue
         by_codec = OrderedDict()
         for r in chosen:
             by_codec.setdefault(r["codec"], []).append(r)
@@ -121,7 +132,8 @@ def plot_pareto(rows, styles, qs, out):
         ax.set_yscale("log")
         ax.set_xlabel("decode speed, million triangles/s (geometric mean)")
         ax.set_ylabel("bits per vertex (mean)")
-        ax.set_title(f"q = {q}: {len(set(r['mesh'] for r in chosen))} meshes with >= {SUMMARY_MIN_FACES} faces")
+        what = "generated family meshes" if families else "meshes"
+        ax.set_title(f"q = {q}: {len(set(r['mesh'] for r in chosen))} {what} with >= {SUMMARY_MIN_FACES} faces")
         plain_ticks(ax)
         ax.grid(True, which="both", alpha=0.3)
     handles, labels = axes[0][0].get_legend_handles_labels()

@@ -89,15 +89,56 @@ std::vector<CodecInfo> codecInfos(const std::vector<MeshResult>& results) {
 }
 
 // The meshes the summary averages over: corpus meshes with enough faces, or
-// (no corpus, as in --quick) every mesh with enough faces.
+// (no corpus, as in --quick) every mesh with enough faces that is not a
+// family mesh (the families have their own means).
 std::vector<const MeshResult*> summarySet(const std::vector<MeshResult>& results, int bits, std::string& what) {
   bool have_corpus = false;
   for (const MeshResult& m : results) have_corpus |= m.source == "corpus";
   std::vector<const MeshResult*> set;
   for (const MeshResult& m : results)
-    if (m.bits == bits && m.faces >= kSummaryMinFaces && (!have_corpus || m.source == "corpus")) set.push_back(&m);
+    if (m.bits == bits && m.faces >= kSummaryMinFaces &&
+        (have_corpus ? m.source == "corpus" : m.source != "family" && m.source != "large"))
+      set.push_back(&m);
   what = have_corpus ? "corpus meshes" : "meshes";
   return set;
+}
+
+// The family meshes with enough faces at q bits; group empty: every family.
+std::vector<const MeshResult*> familySet(const std::vector<MeshResult>& results, int bits,
+                                         const std::string& group = "") {
+  std::vector<const MeshResult*> set;
+  for (const MeshResult& m : results)
+    if (m.bits == bits && m.source == "family" && m.faces >= kSummaryMinFaces && (group.empty() || m.group == group))
+      set.push_back(&m);
+  return set;
+}
+
+// Family names in the order the run met them.
+std::vector<std::string> familyGroups(const std::vector<MeshResult>& results) {
+  std::vector<std::string> groups;
+  for (const MeshResult& m : results)
+    if (m.source == "family" && std::find(groups.begin(), groups.end(), m.group) == groups.end())
+      groups.push_back(m.group);
+  return groups;
+}
+
+// Geometric means of a wfc codec against a Draco codec over a set.
+struct Ratios {
+  double size = NAN, decode = NAN, encode = NAN;
+  int n = 0;
+};
+
+Ratios ratiosOver(const std::vector<const MeshResult*>& set, const std::string& wfc_name,
+                  const std::string& draco_name) {
+  GeoMean size, decode, encode;
+  for (const MeshResult* m : set) {
+    const CodecResult *wr = find(*m, wfc_name), *dr = find(*m, draco_name);
+    if (!usable(wr) || !usable(dr)) continue;
+    size.add(double(wr->sizes.total) / double(dr->sizes.total));
+    decode.add(dr->medianDecodeSeconds() / wr->medianDecodeSeconds());
+    encode.add(dr->medianEncodeSeconds() / wr->medianEncodeSeconds());
+  }
+  return Ratios{size.value(), decode.value(), encode.value(), size.n};
 }
 
 }  // namespace
@@ -109,7 +150,8 @@ bool writeCsv(const std::string& path, const std::vector<MeshResult>& results) {
          "bpv_geometry,bpv_corrections,bpv_other,corrections,encode_ms,decode_ms,encode_mtri_s,decode_mtri_s,"
          "encode_peak_bytes,decode_peak_bytes,max_error,grid_step,max_error_over_step,decoded_vertices,decoded_faces,"
          "vertices_added,unreferenced_dropped,faces_dropped,faces_dropped_degenerate,faces_added,faces_reoriented,"
-         "vertices_off_grid,runs,encode_batch,decode_batch,encode_ms_samples,decode_ms_samples,streams\n";
+         "vertices_off_grid,runs,encode_batch,decode_batch,encode_ms_samples,decode_ms_samples,streams,mesh_family,"
+         "keep_order,bpv_order,order_kept\n";
   for (const MeshResult& m : results)
     for (const CodecResult& c : m.codecs) {
       const bool ran = c.error.empty();
@@ -143,59 +185,126 @@ bool writeCsv(const std::string& path, const std::vector<MeshResult>& results) {
           << (checked ? std::to_string(ch.faces_reoriented) : "") << ','
           << (checked ? std::to_string(ch.vertices_off_grid) : "") << ',' << (timed ? m.runs : 0) << ','
           << c.encode_batch << ',' << c.decode_batch << ',' << samples(c.encode_seconds) << ','
-          << samples(c.decode_seconds) << ',' << (ran ? c.sizes.streams : "") << '\n';
+          << samples(c.decode_seconds) << ',' << (ran ? c.sizes.streams : "") << ',' << m.group << ','
+          << (c.info.keep_order ? 1 : 0) << ','
+          << (ran && c.sizes.order_bytes >= 0 ? general(bitsPerVertex(uint64_t(c.sizes.order_bytes), m.vertices)) : "")
+          << ',' << (checked && v.order_kept >= 0 ? std::to_string(v.order_kept) : "") << '\n';
     }
   return bool(out);
 }
 
-// The targets of the compression issue, read off the summary's geometric
-// means: size of wfc's best level <= 0.85 x Draco cl 10; decode speed of
-// wfc's default >= 4 x Draco cl 7, its encode speed >= Draco cl 7's; and for
-// each Draco level one wfc codec both smaller and faster to decode.
+// Issue 12's targets ("decode faster than Draco"), on the corpus meshes with
+// at least 1000 faces and on the families, at every q of the run, for wfc's
+// default codec against draco_encoder's default level: target 1, decode
+// speed >= 2x Draco cl 7's, at a size <= 0.89x (q 11) and 0.88x (q 14) Draco
+// cl 7's on the corpus (on the families the size is reported, not judged);
+// target 2, on the large meshes, decode speed and decode heap against Draco
+// cl 7 (judged as >= 2x and <= 1x); target 3, level 10 <= 0.85x Draco cl 10's
+// size; target 4, encode speed >= Draco cl 7's.
+constexpr double kDecodeTarget = 2.0, kEncodeTarget = 1.0, kLevel10SizeTarget = 0.85;
+constexpr double kLargeDecodeTarget = 2.0, kLargeHeapTarget = 1.0;
+double corpusSizeTarget(int bits) { return bits == 11 ? 0.89 : bits == 14 ? 0.88 : NAN; }
+
 void writeTargets(std::ostringstream& md, const std::vector<MeshResult>& results, const RunMetadata& meta,
                   const std::vector<CodecInfo>& wfc_infos, const std::vector<CodecInfo>& draco_infos) {
-  struct Ratios {
-    double size = NAN, decode = NAN, encode = NAN;
-  };
-  auto ratios = [&](const CodecInfo& w, const CodecInfo& d, int bits) {
-    std::string what;
-    GeoMean size, decode, encode;
-    for (const MeshResult* m : summarySet(results, bits, what)) {
-      const CodecResult *wr = find(*m, w.name), *dr = find(*m, d.name);
-      if (!usable(wr) || !usable(dr)) continue;
-      size.add(double(wr->sizes.total) / double(dr->sizes.total));
-      decode.add(dr->medianDecodeSeconds() / wr->medianDecodeSeconds());
-      encode.add(dr->medianEncodeSeconds() / wr->medianEncodeSeconds());
-    }
-    return Ratios{size.value(), decode.value(), encode.value()};
-  };
-  auto verdict = [](bool met) { return met ? "**met**" : "**missed**"; };
-  const CodecInfo *cl7 = nullptr, *cl10 = nullptr, *default_wfc = nullptr;
+  const CodecInfo *cl7 = nullptr, *cl10 = nullptr, *default_wfc = nullptr, *level10 = nullptr;
   for (const CodecInfo& d : draco_infos) {
     if (d.level == 7) cl7 = &d;
     if (d.level == 10) cl10 = &d;
   }
   for (const CodecInfo& w : wfc_infos)
     if (w.is_default) default_wfc = &w;
-  if (!cl7 || !cl10 || !default_wfc) return;
-  md << "Targets (issue 5), from the geometric means above:\n\n";
-  for (int bits : meta.bits) {
-    const CodecInfo* best = nullptr;
-    double best_size = INFINITY;
-    for (const CodecInfo& w : wfc_infos) {
-      const double r = ratios(w, *cl10, bits).size;
-      if (r < best_size) best_size = r, best = &w;
+  if (!cl7 || !default_wfc) return;
+  for (const CodecInfo& w : wfc_infos)
+    if (w.level == 10 && w.reconstruction == default_wfc->reconstruction) level10 = &w;
+  auto verdict = [](bool met) { return met ? std::string("**met**") : std::string("**missed**"); };
+  auto judged = [&](double v, double target, bool at_least) {
+    if (!std::isfinite(v)) return std::string("- (no meshes)");
+    return sig3(v) + "x, " + verdict(at_least ? v >= target : v <= target);
+  };
+  bool have_families = false, have_large = false;
+  for (const MeshResult& m : results) {
+    have_families |= m.source == "family";
+    have_large |= m.source == "large";
+  }
+  struct Set {
+    std::string label;
+    bool families;
+  };
+  std::vector<Set> sets;
+  {
+    std::string what;
+    summarySet(results, meta.bits.empty() ? 14 : meta.bits[0], what);
+    sets.push_back({what + " with at least " + std::to_string(kSummaryMinFaces) + " faces", false});
+  }
+  if (have_families) sets.push_back({"families", true});
+
+  md << "## Targets (issue 12: decode faster than Draco)\n\n";
+  md << "Geometric means, " << default_wfc->name << " (wfc's defaults) against " << cl7->name
+     << " (draco_encoder's default) unless named; the families are the generated meshes of `--families` with at "
+        "least " << kSummaryMinFaces << " faces (their size is reported, not judged).\n\n";
+  md << "| set | q | n | target 1: decode speed / " << cl7->name << " (>= " << sig3(kDecodeTarget)
+     << "x) | size / " << cl7->name << " (corpus: <= 0.89x at q 11, 0.88x at q 14) | target 4: encode speed / "
+     << cl7->name << " (>= " << sig3(kEncodeTarget) << "x) | target 3: size " << (level10 ? level10->name : "-")
+     << " / " << (cl10 ? cl10->name : "-") << " (<= " << fixed(kLevel10SizeTarget, 2) << "x) |\n"
+     << "| --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const Set& set : sets)
+    for (int bits : meta.bits) {
+      std::string what;
+      const std::vector<const MeshResult*> meshes = set.families ? familySet(results, bits) : summarySet(results, bits, what);
+      const Ratios def = ratiosOver(meshes, default_wfc->name, cl7->name);
+      const Ratios l10 = level10 && cl10 ? ratiosOver(meshes, level10->name, cl10->name) : Ratios{};
+      const double size_target = set.families ? NAN : corpusSizeTarget(bits);
+      md << "| " << set.label << " | " << bits << " | " << def.n << " | " << judged(def.decode, kDecodeTarget, true)
+         << " | "
+         << (std::isfinite(size_target) ? judged(def.size, size_target, false)
+                                        : (std::isfinite(def.size) ? fixed(def.size, 3) + "x" : std::string("-")))
+         << " | " << judged(def.encode, kEncodeTarget, true) << " | "
+         << (level10 && cl10 ? judged(l10.size, kLevel10SizeTarget, false) : std::string("- (level 10 not run)"))
+         << " |\n";
     }
-    const Ratios def = ratios(*default_wfc, *cl7, bits);
-    md << "- q " << bits << ": size of the best wfc (" << (best ? best->name : "-") << ") / " << cl10->name << " "
-       << fixed(best_size, 3) << ", target <= 0.85: " << verdict(best_size <= 0.85) << "; decode speed "
-       << default_wfc->name << " / " << cl7->name << " " << sig3(def.decode) << "x, target >= 4: "
-       << verdict(def.decode >= 4) << "; encode speed " << sig3(def.encode) << "x, target >= 1: "
-       << verdict(def.encode >= 1) << "; dominating wfc codec (smaller and faster to decode) per Draco level:";
+  md << "\n";
+
+  if (have_large) {
+    md << "Target 2, the large meshes (`--large`), " << default_wfc->name << " against " << cl7->name
+       << ": decode speed ratio (judged >= " << sig3(kLargeDecodeTarget) << "x) and decode heap ratio, wfc's peak "
+          "over Draco's (judged <= " << sig3(kLargeHeapTarget) << "x).\n\n";
+    md << "| mesh | faces | q | decode ms wfc / Draco | decode speed / " << cl7->name << " | decode heap MiB wfc / Draco "
+          "| decode heap / " << cl7->name << " |\n| --- | --- | --- | --- | --- | --- | --- |\n";
+    for (const MeshResult& m : results) {
+      if (m.source != "large") continue;
+      const CodecResult *w = find(m, default_wfc->name), *d = find(m, cl7->name);
+      md << "| " << m.name << " | " << m.faces << " | " << m.bits << " | ";
+      if (!usable(w) || !usable(d)) {
+        md << "- | - | - | - |\n";
+        continue;
+      }
+      const double speed = d->medianDecodeSeconds() / w->medianDecodeSeconds();
+      md << sig3(w->medianDecodeSeconds() * 1e3) << " / " << sig3(d->medianDecodeSeconds() * 1e3) << " | "
+         << judged(speed, kLargeDecodeTarget, true) << " | ";
+      if (w->decode_peak_bytes > 0 && d->decode_peak_bytes > 0) {
+        const double heap = double(w->decode_peak_bytes) / double(d->decode_peak_bytes);
+        md << sig3(mib(w->decode_peak_bytes)) << " / " << sig3(mib(d->decode_peak_bytes)) << " | "
+           << judged(heap, kLargeHeapTarget, false) << " |\n";
+      } else {
+        md << "n/a | n/a |\n";
+      }
+    }
+    md << "\n";
+  }
+
+  // Issue 5's question, still asked: for each Draco level, a wfc codec both
+  // smaller and faster to decode over the summary's meshes.
+  md << "Dominating wfc codec (smaller and faster to decode, geometric means over the summary's meshes) per Draco "
+        "level:";
+  for (int bits : meta.bits) {
+    std::string what;
+    const std::vector<const MeshResult*> meshes = summarySet(results, bits, what);
+    md << " q " << bits << ":";
     for (const CodecInfo& d : draco_infos) {
       std::string dominating = "none";
       for (const CodecInfo& w : wfc_infos) {
-        const Ratios r = ratios(w, d, bits);
+        const Ratios r = ratiosOver(meshes, w.name, d.name);
         if (r.size < 1 && r.decode > 1) {
           dominating = w.name;
           break;
@@ -203,9 +312,8 @@ void writeTargets(std::ostringstream& md, const std::vector<MeshResult>& results
       }
       md << ' ' << d.name << ": " << dominating << ';';
     }
-    md << "\n";
   }
-  md << "\n";
+  md << "\n\n";
 }
 
 // Issue 5's fallback when a target is missed: where the bits go, wfc's
@@ -223,7 +331,7 @@ void writeBitBudget(std::ostringstream& md, const std::vector<MeshResult>& resul
   md << "### Bit budget against Draco\n\n";
   md << "Bits per vertex, arithmetic means over the summary's meshes (the parts add up to the total). wfc: "
         "connectivity = edge + winding + order streams, geometry = vertex stream, corrections = correction + hint "
-        "streams, header = the 120-byte header and the zstd frames. Draco: connectivity = the bytes its "
+        "streams, header = the header and its stream table (format 5: no zstd frames). Draco: connectivity = the bytes its "
         "EncodeConnectivity step writes (edgebreaker symbols and their entropy coding), geometry = everything after "
         "it (the position attribute with its prediction scheme), header = everything before it; the split is taken "
         "from a second, untimed encoding through Draco's own encoder classes and used only when that encoding is "
@@ -258,13 +366,234 @@ void writeBitBudget(std::ostringstream& md, const std::vector<MeshResult>& resul
         "[COMPRESSION.md](COMPRESSION.md).\n\n";
 }
 
+// The families of --families, one row per family and q: the same ratios as
+// the summary, and the meshes where wfc fares worst against Draco.
+void writeFamilies(std::ostringstream& md, const std::vector<MeshResult>& results, const RunMetadata& meta,
+                   const std::vector<CodecInfo>& wfc_infos, const std::vector<CodecInfo>& draco_infos) {
+  const std::vector<std::string> groups = familyGroups(results);
+  const CodecInfo *cl7 = nullptr, *cl10 = nullptr, *default_wfc = nullptr, *level10 = nullptr;
+  for (const CodecInfo& d : draco_infos) {
+    if (d.level == 7) cl7 = &d;
+    if (d.level == 10) cl10 = &d;
+  }
+  for (const CodecInfo& w : wfc_infos)
+    if (w.is_default) default_wfc = &w;
+  if (groups.empty() || !cl7 || !default_wfc) return;
+  for (const CodecInfo& w : wfc_infos)
+    if (w.level == 10 && w.reconstruction == default_wfc->reconstruction) level10 = &w;
+  md << "## Families\n\n";
+  md << "The generated meshes of `--families` (`families.cpp`; the list with sizes and parameters is in README.md, "
+        "\"Inputs\"), each in its natural vertex and face order, with at least " << kSummaryMinFaces
+     << " faces. Bits per vertex: arithmetic means; ratios: geometric means, " << default_wfc->name << " against "
+     << cl7->name << " unless named.\n\n";
+  md << "| family | q | n | faces | " << default_wfc->name << " bits/vertex | " << cl7->name
+     << " bits/vertex | size / " << cl7->name << " | decode speed / " << cl7->name << " | encode speed / "
+     << cl7->name << " | size " << (level10 ? level10->name : "-") << " / " << (cl10 ? cl10->name : "-")
+     << " |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  std::vector<std::string> rows = groups;
+  rows.push_back("");  // every family
+  for (int bits : meta.bits)
+    for (const std::string& g : rows) {
+      const std::vector<const MeshResult*> set = familySet(results, bits, g);
+      const Ratios r = ratiosOver(set, default_wfc->name, cl7->name);
+      const Ratios l10 = level10 && cl10 ? ratiosOver(set, level10->name, cl10->name) : Ratios{};
+      double wbpv = 0, dbpv = 0;
+      int n = 0;
+      uint64_t lo = UINT64_MAX, hi = 0;
+      for (const MeshResult* m : set) {
+        const CodecResult *w = find(*m, default_wfc->name), *d = find(*m, cl7->name);
+        lo = std::min(lo, m->faces);
+        hi = std::max(hi, m->faces);
+        if (!usable(w) || !usable(d)) continue;
+        ++n;
+        wbpv += bitsPerVertex(w->sizes.total, m->vertices);
+        dbpv += bitsPerVertex(d->sizes.total, m->vertices);
+      }
+      if (set.empty()) continue;
+      md << "| " << (g.empty() ? std::string("**all families**") : g) << " | " << bits << " | " << r.n << " | "
+         << lo << "-" << hi << " | " << (n ? fixed(wbpv / n, 2) : "-") << " | " << (n ? fixed(dbpv / n, 2) : "-")
+         << " | " << fixed(r.size, 3) << " | " << sig3(r.decode) << " | " << sig3(r.encode) << " | "
+         << fixed(l10.size, 3) << " |\n";
+    }
+  md << "\n";
+
+  // Where wfc loses most, corpus and families alike, at the largest q.
+  if (meta.bits.empty()) return;
+  const int bits = *std::max_element(meta.bits.begin(), meta.bits.end());
+  struct Row {
+    const MeshResult* m;
+    double size, decode;
+  };
+  std::vector<Row> all;
+  for (const MeshResult& m : results) {
+    if (m.bits != bits || m.faces < kSummaryMinFaces || (m.source != "family" && m.source != "corpus")) continue;
+    const CodecResult *w = find(m, default_wfc->name), *d = find(m, cl7->name);
+    if (!usable(w) || !usable(d)) continue;
+    all.push_back({&m, double(w->sizes.total) / double(d->sizes.total),
+                   d->medianDecodeSeconds() / w->medianDecodeSeconds()});
+  }
+  if (all.empty()) return;
+  auto list = [&](const char* title, auto better) {
+    std::vector<Row> sorted = all;
+    std::sort(sorted.begin(), sorted.end(), better);
+    md << title;
+    for (size_t i = 0; i < std::min<size_t>(8, sorted.size()); ++i)
+      md << (i ? "; " : " ") << mdEscape(sorted[i].m->name) << " (" << (sorted[i].m->source == "family" ? sorted[i].m->group : "corpus")
+         << ", " << sorted[i].m->faces << " faces): size " << fixed(sorted[i].size, 2) << "x, decode speed "
+         << sig3(sorted[i].decode) << "x";
+    md << ".\n\n";
+  };
+  md << "Where " << default_wfc->name << " fares worst against " << cl7->name << " at q " << bits
+     << " (corpus and family meshes with at least " << kSummaryMinFaces << " faces):\n\n";
+  list("- largest size ratio:", [](const Row& a, const Row& b) { return a.size > b.size; });
+  list("- slowest decode ratio:", [](const Row& a, const Row& b) { return a.decode < b.decode; });
+}
+
+// Issue 16: wfc with keep_order against Draco's sequential coder (cl 0),
+// the only Draco mode that keeps the order, each mesh in its own order.
+void writeKeepOrder(std::ostringstream& md, const std::vector<MeshResult>& results,
+                    const std::vector<CodecInfo>& infos) {
+  const CodecInfo *keep = nullptr, *cl0 = nullptr, *plain = nullptr;
+  for (const CodecInfo& i : infos) {
+    if (i.keep_order && !keep) keep = &i;
+    if (i.family == "draco" && i.level == 0) cl0 = &i;
+  }
+  if (!keep) return;
+  for (const CodecInfo& i : infos)
+    if (i.family == "wfc" && !i.keep_order && i.level == keep->level && i.reconstruction == keep->reconstruction)
+      plain = &i;
+  const int bits = keep->only_bits;
+  md << "## Keep order (issue 16)\n\n";
+  md << "`" << keep->name << "`: wfc with `keep_order` (`--keep-order`) at level " << keep->level << ", q " << bits
+     << ", against " << (cl0 ? "`" + cl0->name + "`, Draco's sequential coder, the only Draco mode that keeps the "
+                               "order," : std::string("(Draco cl 0 was not run)"))
+     << " on every mesh in its own order: the corpus as its files store it, the families in their natural order "
+        "(row-major grids and scans, generation order otherwise). The order stream (stream 4 of `wfc::readInfo`) "
+        "maps the canonical mesh back to the input's vertex order, face order and first corners; its bits per "
+        "vertex and the totals are vertex-weighted (the sum of bits over the sum of vertices); the ratios are "
+        "geometric means over the meshes. Every keep-order round trip is checked by `wfc::verifyDecoded` with "
+        "`keep_order` set (the same vertex order, face order and first corners); Draco's order is checked the same "
+        "way, on cells.\n\n";
+  struct Row {
+    std::string label;
+    std::vector<const MeshResult*> meshes;
+  };
+  std::vector<Row> rows;
+  auto select = [&](auto pred) {
+    std::vector<const MeshResult*> set;
+    for (const MeshResult& m : results)
+      if (m.bits == bits && pred(m)) set.push_back(&m);
+    return set;
+  };
+  rows.push_back({"corpus, every mesh", select([](const MeshResult& m) { return m.source == "corpus"; })});
+  rows.push_back({"corpus, at least " + std::to_string(kSummaryMinFaces) + " faces",
+                  select([](const MeshResult& m) { return m.source == "corpus" && m.faces >= kSummaryMinFaces; })});
+  for (const std::string& g : familyGroups(results))
+    rows.push_back({"family " + g, select([&](const MeshResult& m) { return m.source == "family" && m.group == g; })});
+  rows.push_back({"every family", select([](const MeshResult& m) { return m.source == "family"; })});
+  if (!std::any_of(rows.begin(), rows.end(), [](const Row& r) { return !r.meshes.empty(); }))
+    rows.push_back({"every mesh", select([](const MeshResult& m) { return m.source != "large"; })});
+
+  double corpus_order_bpv = NAN, family_order_bpv = NAN;
+  std::ostringstream table;
+  table << "| set | n | vertices | order stream bits/vertex | " << keep->name << " bits/vertex | "
+        << (plain ? plain->name : "wfc") << " bits/vertex (canonical order) | " << (cl0 ? cl0->name : "draco-cl0")
+        << " bits/vertex | size / " << (cl0 ? cl0->name : "-") << " | decode speed / " << (cl0 ? cl0->name : "-")
+        << " | decode speed / " << (plain ? plain->name : "-") << " | exact with order | Draco kept the order |\n"
+        << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const Row& row : rows) {
+    if (row.meshes.empty()) continue;
+    uint64_t vertices = 0, order_bits = 0, keep_bits = 0, plain_bits = 0, draco_bits = 0;
+    uint64_t v_plain = 0, v_draco = 0;
+    int n = 0, exact = 0, draco_kept = 0, draco_checked = 0, fails = 0;
+    GeoMean size, decode, decode_plain;
+    for (const MeshResult* m : row.meshes) {
+      const CodecResult* k = find(*m, keep->name);
+      if (!k) continue;
+      if (k->failed()) {
+        ++fails;
+        continue;
+      }
+      ++n;
+      ++exact;
+      vertices += m->vertices;
+      order_bits += 8 * uint64_t(std::max<int64_t>(0, k->sizes.order_bytes));
+      keep_bits += 8 * k->sizes.total;
+      const CodecResult* p = plain ? find(*m, plain->name) : nullptr;
+      if (usable(p)) {
+        plain_bits += 8 * p->sizes.total;
+        v_plain += m->vertices;
+        if (usable(k)) decode_plain.add(p->medianDecodeSeconds() / k->medianDecodeSeconds());
+      }
+      const CodecResult* d = cl0 ? find(*m, cl0->name) : nullptr;
+      if (usable(d)) {
+        draco_bits += 8 * d->sizes.total;
+        v_draco += m->vertices;
+        size.add(double(k->sizes.total) / double(d->sizes.total));
+        if (usable(k)) decode.add(d->medianDecodeSeconds() / k->medianDecodeSeconds());
+        if (d->verification.order_kept >= 0) {
+          ++draco_checked;
+          draco_kept += d->verification.order_kept;
+        }
+      }
+    }
+    if (!n && !fails) continue;
+    const double order_bpv = vertices ? double(order_bits) / double(vertices) : NAN;
+    if (row.label == "corpus, every mesh") corpus_order_bpv = order_bpv;
+    if (row.label == "every family") family_order_bpv = order_bpv;
+    table << "| " << row.label << " | " << n << " | " << vertices << " | " << fixed(order_bpv, 2) << " | "
+          << fixed(vertices ? double(keep_bits) / double(vertices) : NAN, 2) << " | "
+          << fixed(v_plain ? double(plain_bits) / double(v_plain) : NAN, 2) << " | "
+          << fixed(v_draco ? double(draco_bits) / double(v_draco) : NAN, 2) << " | " << fixed(size.value(), 3)
+          << " | " << sig3(decode.value()) << " | " << sig3(decode_plain.value()) << " | " << exact << " of "
+          << exact + fails << (fails ? " **(" + std::to_string(fails) + " FAIL)**" : std::string()) << " | "
+          << draco_kept << " of " << draco_checked << " |\n";
+  }
+  if (std::isfinite(corpus_order_bpv)) {
+    md << "Issue 16's measure: the order stream takes **" << fixed(corpus_order_bpv, 2)
+       << " bits per vertex** over the corpus (every mesh in its file's order, vertex-weighted)";
+    if (std::isfinite(family_order_bpv)) md << " and " << fixed(family_order_bpv, 2) << " over the families";
+    md << ", at q " << bits << ".\n\n";
+  } else if (std::isfinite(family_order_bpv)) {
+    md << "The order stream takes **" << fixed(family_order_bpv, 2) << " bits per vertex** over the families "
+       << "(vertex-weighted), at q " << bits << ".\n\n";
+  }
+  md << table.str() << "\n";
+
+  // Per mesh.
+  md << "Per mesh, q " << bits << " (order = the order stream's bits per vertex; bits per vertex of the whole "
+        "stream otherwise; decode in million triangles per second):\n\n";
+  md << "| mesh | set | V | F | order | " << keep->name << " | " << (plain ? plain->name : "-") << " | "
+     << (cl0 ? cl0->name : "-") << " | decode " << keep->name << " | decode " << (cl0 ? cl0->name : "-")
+     << " | Draco kept the order |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const MeshResult& m : results) {
+    if (m.bits != bits || m.source == "large") continue;
+    const CodecResult* k = find(m, keep->name);
+    if (!k) continue;
+    const CodecResult* p = plain ? find(m, plain->name) : nullptr;
+    const CodecResult* d = cl0 ? find(m, cl0->name) : nullptr;
+    md << "| " << mdEscape(m.name) << " | " << (m.source == "family" ? m.group : m.source) << " | " << m.vertices
+       << " | " << m.faces << " | ";
+    if (k->failed()) md << "**FAIL** | **FAIL** | ";
+    else
+      md << fixed(bitsPerVertex(uint64_t(std::max<int64_t>(0, k->sizes.order_bytes)), m.vertices), 2) << " | "
+         << fixed(bitsPerVertex(k->sizes.total, m.vertices), 2) << " | ";
+    md << (usable(p) ? fixed(bitsPerVertex(p->sizes.total, m.vertices), 2) : "-") << " | "
+       << (usable(d) ? fixed(bitsPerVertex(d->sizes.total, m.vertices), 2) : "-") << " | "
+       << (usable(k) ? sig3(mtriPerSecond(m.faces, k->medianDecodeSeconds())) : "-") << " | "
+       << (usable(d) ? sig3(mtriPerSecond(m.faces, d->medianDecodeSeconds())) : "-") << " | "
+       << (d && d->verification.order_kept >= 0 ? (d->verification.order_kept ? "yes" : "**no**") : "-") << " |\n";
+  }
+  md << "\n";
+}
+
 bool writeMarkdown(const std::string& path, const std::vector<MeshResult>& results,
                    const std::vector<LoadFailure>& failures, const RunMetadata& meta) {
   std::ostringstream md;
   const std::vector<CodecInfo> infos = codecInfos(results);
   std::vector<CodecInfo> wfc_infos, draco_infos;
   for (const CodecInfo& i : infos) {
-    if (i.family == "wfc") wfc_infos.push_back(i);
+    if (i.family == "wfc" && !i.keep_order) wfc_infos.push_back(i);  // the keep-order column has its own section
     if (i.family == "draco") draco_infos.push_back(i);
   }
 
@@ -344,7 +673,7 @@ bool writeMarkdown(const std::string& path, const std::vector<MeshResult>& resul
     std::string what;
     summarySet(results, meta.bits.empty() ? 14 : meta.bits[0], what);
     md << "Geometric means over the " << what << " with at least " << kSummaryMinFaces
-       << " faces (large generated meshes are in their own table below). Size ratio = wfc bytes / Draco bytes "
+       << " faces (the large subdivided meshes and the families are in their own sections below). Size ratio = wfc bytes / Draco bytes "
           "(below 1: wfc is smaller). Decode speed ratio = wfc decoded triangles per second / Draco's (above 1: wfc "
           "decodes faster). Encode speed ratio likewise. n = meshes in the mean (both codecs ran; a wfc FAIL is "
           "left out and listed above).\n\n";
@@ -408,6 +737,8 @@ bool writeMarkdown(const std::string& path, const std::vector<MeshResult>& resul
   md << '\n';
   writeTargets(md, results, meta, wfc_infos, draco_infos);
   writeBitBudget(md, results, meta, wfc_infos, draco_infos);
+  writeFamilies(md, results, meta, wfc_infos, draco_infos);
+  writeKeepOrder(md, results, infos);
 
   // Every codec over the same meshes.
   md << "## All codecs\n\n";

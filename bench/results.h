@@ -30,6 +30,7 @@ struct CodecResult {
 
 struct MeshResult {
   std::string name, source, note;
+  std::string group;  // the family of a --families mesh
   uint64_t vertices = 0, faces = 0;
   int bits = 0;
   int runs = 0;

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The full benchmark: build wfc_bench (Release), run it on the corpus plus the
-# large subdivided meshes, and plot. Writes bench/RESULTS.md, bench/results.csv
-# and bench/*.png. About 20-25 minutes on 2 cores.
+# The full benchmark: build wfc_bench (Release), run it on the corpus, the
+# generated families and the large subdivided meshes, and plot. Writes
+# bench/RESULTS.md, bench/results.csv and bench/*.png. About 30-40 minutes on
+# 2 cores.
 #   bench/run_full.sh [CORPUS_DIR]          (default /work/shared/corpus)
 # Environment: WFC_BENCH_BUILD (build dir, default /tmp/bench_build),
 # WFC_BENCH_CMAKE_ARGS (extra cmake arguments, e.g. -DWFC_BUILD_TESTS=OFF).
@@ -19,5 +20,5 @@ rev="$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
 if [ -n "$(git -C "$root" status --porcelain -- codec 2>/dev/null)" ]; then
   rev="$rev with uncommitted changes in codec/"
 fi
-"$build/bench/wfc_bench" --corpus "$corpus" --large --out "$here" --note "git $rev"
+"$build/bench/wfc_bench" --corpus "$corpus" --families --large --out "$here" --note "git $rev"
 python3 "$here/plot.py" "$here/results.csv"

@@ -28,17 +28,24 @@ int timedRunsFor(const RunOptions& options, uint64_t faces) {
   return faces >= options.large_faces ? options.large_runs : options.runs;
 }
 
-MeshResult measureMesh(const BenchMesh& mesh, int bits, std::vector<std::unique_ptr<Codec>>& codecs,
+MeshResult measureMesh(const BenchMesh& mesh, int bits, std::vector<std::unique_ptr<Codec>>& all_codecs,
                        const RunOptions& options, Progress& progress) {
   MeshResult result;
   result.name = mesh.name;
   result.source = mesh.source;
+  result.group = mesh.group;
   result.note = mesh.note;
   result.vertices = mesh.mesh.vertexCount();
   result.faces = mesh.mesh.triangleCount();
   result.bits = bits;
   result.runs = timedRunsFor(options, result.faces);
   const double units_per_pass = workUnits(result.faces, 1);
+
+  // The codecs measured at this q (a codec may be limited to one, as the
+  // keep-order column is to q 14).
+  std::vector<Codec*> codecs;
+  for (auto& c : all_codecs)
+    if (c->info().only_bits == 0 || c->info().only_bits == bits) codecs.push_back(c.get());
 
   std::vector<std::vector<uint8_t>> streams(codecs.size());
   result.codecs.resize(codecs.size());
@@ -48,7 +55,6 @@ MeshResult measureMesh(const BenchMesh& mesh, int bits, std::vector<std::unique_
     const wfc::Status st = codecs[c]->setInput(mesh.mesh, bits);
     if (!st.ok()) r.error = "input: " + st.message;
   }
-
   // Verification pass: nothing is timed for the report before its round
   // trip has been checked. Heap peaks are taken here, one call each.
   for (size_t c = 0; c < codecs.size(); ++c) {

@@ -1,6 +1,7 @@
 // wfc at one --level and one reconstruction. The decoded mesh must equal the
 // input (wfc::verifyDecoded); anything else is a FAIL in the report.
 #include <iterator>
+#include <string>
 
 #include "codec.h"
 #include "wfc/verify.h"
@@ -21,7 +22,8 @@ const ReconstructionName kReconstructions[] = {
 
 class WfcCodec : public Codec {
  public:
-  WfcCodec(int level, const ReconstructionName& reconstruction) {
+  // keep_order_bits > 0: EncodeOptions::keep_order, measured at that q only.
+  WfcCodec(int level, const ReconstructionName& reconstruction, int keep_order_bits = 0) {
     info_.family = "wfc";
     info_.level = level;
     info_.reconstruction = reconstruction.name;
@@ -32,6 +34,16 @@ class WfcCodec : public Codec {
     const wfc::EncodeOptions defaults;
     info_.is_default = level == defaults.level && reconstruction.reconstruction == defaults.reconstruction;
     info_.description = "wfc::encode at the named --level and reconstruction; verdict by wfc::verifyDecoded";
+    if (keep_order_bits > 0) {
+      options_.keep_order = true;
+      info_.keep_order = true;
+      info_.only_bits = keep_order_bits;
+      info_.is_default = false;
+      info_.name += "-keep";
+      info_.description = "wfc::encode with keep_order (--keep-order) at q " + std::to_string(keep_order_bits) +
+                          " only; verdict by wfc::verifyDecoded, which then also requires the input's vertex "
+                          "order, face order and first corners";
+    }
   }
 
   const CodecInfo& info() const override { return info_; }
@@ -67,6 +79,8 @@ class WfcCodec : public Codec {
     s.other = s.total - s.geometry - s.connectivity - s.corrections;
     s.streams += ";header:" + std::to_string(s.other);
     s.correction_count = int64_t(info.correction_count);
+    for (int k = 0; k < wfc::StreamInfo::kStreamCount; ++k)
+      if (std::string(info.stream_names[k]) == "order") s.order_bytes = int64_t(info.stored_bytes[k]);
     return s;
   }
 
@@ -83,6 +97,8 @@ class WfcCodec : public Codec {
     v.max_position_error = wfc::maxPositionError(*input_, options_, decoded_);
     v.changes = compareByCells(*input_, decoded_, CellGrid::wfcGrid(*input_, options_.quantization_bits));
     v.unchanged = v.ok && v.changes.unchanged();
+    // verifyDecoded checks the order itself when keep_order is set.
+    v.order_kept = options_.keep_order && v.ok ? 1 : 0;
     // Both checks must agree; if the benchmark's own comparison sees a change
     // that verifyDecoded accepted, one of the two is wrong and the report says so.
     if (v.ok && !v.changes.unchanged()) v.message = "verifyDecoded passed but cells differ: " + v.changes.summary();
@@ -106,6 +122,10 @@ std::vector<std::unique_ptr<Codec>> makeWfcCodecs(const std::vector<int>& levels
   for (const ReconstructionName& r : kReconstructions)
     for (int level : levels) codecs.push_back(std::make_unique<WfcCodec>(level, r));
   return codecs;
+}
+
+std::unique_ptr<Codec> makeWfcKeepOrderCodec(int level, int bits) {
+  return std::make_unique<WfcCodec>(level, kReconstructions[1], bits);
 }
 
 }  // namespace wfc_bench
