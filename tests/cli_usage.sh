@@ -254,6 +254,21 @@ head -1 ascii.stl | grep -q '^solid' || fail "decode --ascii did not write an AS
 run decode -i good.wfc -o - --format ply --ascii
 grep -q '^format ascii 1.0$' out.txt || fail "decode -o - --format ply --ascii did not write an ASCII PLY"
 
+# decode --max-memory (issue 12: the memory budget, raisable from the CLI).
+# good.wfc's counts alone take more than 1 MiB (format-spec 13).
+run decode -i good.wfc -o budget.off --max-memory 1M
+want_rc 21 "decode --max-memory 1M"
+want_err 'max_memory_bytes.*raise it with --max-memory' "decode --max-memory 1M"
+[ ! -e budget.off ] || fail "decode past the memory budget wrote budget.off"
+run decode -i good.wfc -o budget.off --max-memory 1048577K
+want_rc 0 "decode --max-memory 1048577K"
+cmp -s budget.off quiet.off || fail "decode --max-memory 1048577K wrote another mesh than the default"
+for bad in 0 -5 12Q 1.5G '' M 99999999999999999999; do
+  run decode -i good.wfc -o budget.off --max-memory "$bad"
+  want_rc 2 "decode --max-memory '$bad'"
+  want_err 'max-memory' "decode --max-memory '$bad'"
+done
+
 # ---------------------------------------------------------------------------
 # Progress on a terminal for meshes over a million faces, never in a pipe,
 # with --quiet or on small meshes (issue 16.11). script(1) gives wfc a

@@ -3,7 +3,9 @@
 // "wfc: error: ..."; exit codes are 0 (success), 2 (usage), and 10 + the
 // wfc::Error value for library errors (README "Exit codes").
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -38,7 +40,7 @@ const char* kCommands =
     "  encode  -i IN -o OUT.wfc [-q BITS] [--level N] [--keep-order] [--lossless]\n"
     "          [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper] [--format EXT] [--strict]\n"
     "          [--quiet]\n"
-    "  decode  -i IN.wfc -o OUT [--format EXT] [--ascii] [--quiet]\n"
+    "  decode  -i IN.wfc -o OUT [--format EXT] [--ascii] [--max-memory SIZE] [--quiet]\n"
     "  info    -i IN.wfc [--json]\n"
     "  check   -i IN [-q BITS | --lossless | --grid X,Y,Z,STEP] [--reconstruct=propagate|paper]\n"
     "          [--format EXT] [--strict] [--json]\n"
@@ -108,7 +110,7 @@ const std::map<std::string, std::string> kCommandHelp = {
      "                      million faces); warnings still print\n"
      "The summary and the warnings go to stderr, so that -o - can be piped.\n"},
     {"decode",
-     "usage: wfc decode -i IN.wfc -o OUT [--format EXT] [--ascii] [--quiet]\n"
+     "usage: wfc decode -i IN.wfc -o OUT [--format EXT] [--ascii] [--max-memory SIZE] [--quiet]\n"
      "Decode a .wfc stream into a mesh file. STL stores no indices: unreferenced\n"
      "vertices and vertex identity are lost there.\n"
      "  -i IN.wfc           stream, or - for stdin\n"
@@ -119,6 +121,10 @@ const std::map<std::string, std::string> kCommandHelp = {
      "                      extension; required with -o -\n"
      "  --ascii             PLY and STL as text (shortest decimals that read back\n"
      "                      exactly), not binary; OBJ and OFF are text anyway\n"
+     "  --max-memory SIZE   the decoder's working-memory budget, bytes or with a\n"
+     "                      K, M, G or T suffix (powers of 1024); default 2G, about\n"
+     "                      9 million triangles; a stream that needs more fails\n"
+     "                      with limit_exceeded before it is decoded\n"
      "  --quiet             no progress (shown on a terminal for a million faces)\n"},
     {"info",
      "usage: wfc info -i IN.wfc [--json]\n"
@@ -286,6 +292,25 @@ bool parseInt(const std::string& s, int lo, int hi, int& out) {
   long v = std::strtol(s.c_str(), &end, 10);
   if (s.empty() || *end != '\0' || v < lo || v > hi) return false;
   out = int(v);
+  return true;
+}
+
+// "1048576", "512M", "2G": bytes, or a count of KiB, MiB, GiB or TiB; at least 1.
+bool parseByteSize(const std::string& s, uint64_t& out) {
+  if (s.empty() || s[0] < '0' || s[0] > '9') return false;
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long v = std::strtoull(s.c_str(), &end, 10);
+  if (errno == ERANGE) return false;
+  int shift = 0;
+  const std::string suffix(end);
+  if (suffix == "K" || suffix == "k") shift = 10;
+  else if (suffix == "M" || suffix == "m") shift = 20;
+  else if (suffix == "G" || suffix == "g") shift = 30;
+  else if (suffix == "T" || suffix == "t") shift = 40;
+  else if (!suffix.empty()) return false;
+  if (v == 0 || v > (UINT64_MAX >> shift)) return false;
+  out = uint64_t(v) << shift;
   return true;
 }
 
@@ -505,9 +530,13 @@ int runEncode(int argc, char** argv) {
 }
 
 int runDecode(int argc, char** argv) {
-  Args args = parseArgs(argc, argv, 2, {"-i", "-o", "--format"}, {"--ascii", "--quiet"});
+  Args args = parseArgs(argc, argv, 2, {"-i", "-o", "--format", "--max-memory"}, {"--ascii", "--quiet"});
   if (!args.error.empty()) return usageError("decode", args.error);
   if (!args.has("-i") || !args.has("-o")) return usageError("decode", "decode needs -i and -o");
+  DecodeLimits limits;
+  if (args.has("--max-memory") && !parseByteSize(args.get("--max-memory"), limits.max_memory_bytes))
+    return usageError("decode", "--max-memory takes a size in bytes, or with a K, M, G or T suffix (512M, 4G), got '" +
+                                    args.get("--max-memory") + "'");
   const std::string out_path = args.get("-o");
   bool usage = false;
   MeshFileFormat format;
@@ -525,7 +554,9 @@ int runDecode(int argc, char** argv) {
                  info.triangle_count >= kProgressTriangles);
   progress.phase(5, "decoding " + std::to_string(info.triangle_count) + " triangles");
   Mesh mesh;
-  st = decode(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), DecodeLimits{}, mesh);
+  st = decode(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), limits, mesh);
+  if (st.code == Error::kLimitExceeded && st.message.find("max_memory_bytes") != std::string::npos)
+    st.message += "; raise it with --max-memory";
   if (!st.ok()) return fail(aboutStream(args.get("-i"), bytes, st));
   progress.phase(80, "writing " + out_path);
   std::string file;

@@ -41,6 +41,7 @@ from ._errors import (
     LimitExceeded,
     MalformedFile,
     ReservedBitsSet,
+    StrictViolation,
     TrailingBytes,
     Truncated,
     Unrepresentable,
@@ -62,7 +63,7 @@ __all__ = [
     "MESH_FORMATS", "ERROR_CLASSES", "WfcError", "InvalidArgument", "InvalidMesh", "Unrepresentable",
     "Truncated", "BadMagic", "UnsupportedVersion", "ReservedBitsSet", "ChecksumMismatch", "CorruptStream",
     "TrailingBytes", "LimitExceeded", "DecompressionFailed", "IoError", "UnsupportedFileFormat",
-    "MalformedFile",
+    "MalformedFile", "StrictViolation",
 ]
 
 ArrayLike = Any  # anything numpy.asarray reads as an (n, 3) array

@@ -114,11 +114,17 @@ class MalformedFile(WfcError):
     name, code = "malformed_file", 15
 
 
+class StrictViolation(WfcError):
+    """A mesh file the loader would have to change or drop something of, read
+    strictly (the CLI's --strict)."""
+    name, code = "strict_violation", 16
+
+
 ERROR_CLASSES: Dict[str, Type[WfcError]] = {
     cls.name: cls
     for cls in (InvalidArgument, InvalidMesh, Unrepresentable, Truncated, BadMagic, UnsupportedVersion,
                 ReservedBitsSet, ChecksumMismatch, CorruptStream, TrailingBytes, LimitExceeded,
-                DecompressionFailed, IoError, UnsupportedFileFormat, MalformedFile)
+                DecompressionFailed, IoError, UnsupportedFileFormat, MalformedFile, StrictViolation)
 }
 
 
