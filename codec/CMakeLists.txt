@@ -8,6 +8,9 @@ set(wfc_codec_sources
   src/common/byte_io.cpp
   src/common/crc32.cpp
   src/common/errors.cpp
+  src/attributes/attribute_types.cpp
+  src/attributes/attribute_coding.cpp
+  src/attributes/octahedral.cpp
   src/prepare/quantization.cpp
   src/prepare/canonical_order.cpp
   src/prepare/traversal_order.cpp
@@ -26,6 +29,7 @@ set(wfc_codec_sources
   src/streams/winding_stream.cpp
   src/streams/order_stream.cpp
   src/streams/hint_stream.cpp
+  src/streams/attribute_stream.cpp
   src/container/container.cpp
   src/encoder.cpp
   src/decoder.cpp

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "container/container.h"
+#include "support/attribute_text.h"
 #include "wfc/wfc.h"
 
 namespace {
@@ -110,6 +111,17 @@ void expectDecodesToExpectedMesh(const fs::path& stream_path) {
     ASSERT_TRUE(sameBits(decoded.positions[i], expected.positions[i]))
         << "vertex " << i / 3 << " axis " << i % 3 << ": " << decoded.positions[i] << " vs " << expected.positions[i];
   EXPECT_EQ(decoded.triangles, expected.triangles) << "faces, their order or their first corners differ";
+  // Attributes: NAME.attributes, when there is one, must be exactly what
+  // decoding gives (support/attribute_text.h).
+  fs::path attributes_path = stream_path;
+  attributes_path.replace_extension(".attributes");
+  std::string want_attributes;
+  if (fs::exists(attributes_path)) {
+    const std::vector<uint8_t> text = readBytes(attributes_path);
+    want_attributes.assign(text.begin(), text.end());
+    EXPECT_FALSE(decoded.attributes.empty()) << "an .attributes file for a stream without attributes";
+  }
+  EXPECT_EQ(wfc_test::attributesText(decoded), want_attributes);
 }
 
 TEST(Golden, everyMustDecodeStreamDecodesToItsExpectedMesh) {
@@ -131,7 +143,8 @@ TEST(Golden, everyGoldenFileIsAStreamOrItsMesh) {
   for (const char* kind : {"must-decode", "must-fail"})
     for (const auto& e : fs::directory_iterator(kGolden / kind)) {
       const std::string extension = e.path().extension().string();
-      EXPECT_TRUE(e.is_regular_file() && (extension == ".wfc" || (extension == ".off" && kind[5] == 'd')))
+      EXPECT_TRUE(e.is_regular_file() &&
+                  (extension == ".wfc" || ((extension == ".off" || extension == ".attributes") && kind[5] == 'd')))
           << kind << "/" << e.path().filename().string();
     }
 }

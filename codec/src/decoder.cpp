@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 
 #include "container/container.h"
+#include "streams/attribute_stream.h"
 #include "decode_profile.h"
 #include "prepare/quantization.h"
 #include "reconstruction/corrections.h"
@@ -130,6 +132,19 @@ Status decodePositions(const Header& h, const Streams& streams, const FaceModel&
   return Status::success();
 }
 
+// Attributes (format-spec 16): read after the positions, which the
+// octahedral normals are predicted from, in canonical vertex order.
+Status decodeAttributes(const Header& h, const FaceModel& model, const std::vector<uint32_t>& instances, Mesh& mesh) {
+  const AttributeContext context{h.vertex_count, &model.candidates, &instances, &model.edges,
+                                 mesh.positions.data(), mesh.triangles.data(), h.triangle_count};
+  mesh.attributes.resize(h.attributes.size());
+  for (size_t i = 0; i < h.attributes.size(); ++i) {
+    Status st = readAttributeStream(h.attributes[i], context, mesh.attributes[i]);
+    if (!st.ok()) return st;
+  }
+  return Status::success();
+}
+
 // KEEP_ORDER: move the canonical mesh into the input's order (format-spec 11).
 Status restoreOrder(const Header& h, const Streams& streams, const EdgeList& edges, Mesh& mesh) {
   std::vector<uint32_t> vertex_of_canonical;
@@ -142,6 +157,16 @@ Status restoreOrder(const Header& h, const Streams& streams, const EdgeList& edg
   out.positions.resize(mesh.positions.size());
   for (size_t i = 0; i < vertex_of_canonical.size(); ++i)
     for (int d = 0; d < 3; ++d) out.positions[3 * size_t(vertex_of_canonical[i]) + d] = mesh.positions[3 * i + d];
+  out.attributes.resize(mesh.attributes.size());
+  for (size_t a = 0; a < mesh.attributes.size(); ++a) {
+    const VertexAttribute& from = mesh.attributes[a];
+    VertexAttribute& to = out.attributes[a];
+    to = from;
+    const size_t value_bytes = attributeTypeSize(from.type) * from.components;
+    for (size_t i = 0; i < vertex_of_canonical.size(); ++i)
+      std::memcpy(to.data.data() + size_t(vertex_of_canonical[i]) * value_bytes, from.data.data() + i * value_bytes,
+                  value_bytes);
+  }
   out.triangles.resize(mesh.triangles.size());
   for (size_t k = 0; k < face_codes.size(); ++k) {
     const uint32_t* t = &mesh.triangles[3 * (face_codes[k] / 3)];
@@ -175,6 +200,7 @@ Status decodeProfiled(const uint8_t* data, size_t size, const DecodeLimits& limi
   clock.stageDone(0);
   if (st.ok()) st = decodeFaces(h, streams, limits, model, instances, out, clock);
   if (st.ok()) st = decodePositions(h, streams, model, instances, out.positions);
+  if (st.ok() && !h.attributes.empty()) st = decodeAttributes(h, model, instances, out);
   clock.stageDone(7);
   if (st.ok() && (h.flags & kFlagKeepOrder)) st = restoreOrder(h, streams, model.edges, out);
   clock.stageDone(8);

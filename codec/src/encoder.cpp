@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "attributes/attribute_coding.h"
 #include "container/container.h"
 #include "prepare/canonical_order.h"
 #include "prepare/quantization.h"
@@ -15,6 +16,7 @@
 #include "streams/correction_stream.h"
 #include "streams/edge_stream.h"
 #include "streams/hint_stream.h"
+#include "streams/attribute_stream.h"
 #include "streams/order_stream.h"
 #include "streams/vertex_stream.h"
 #include "streams/winding_stream.h"
@@ -51,6 +53,12 @@ Status validateMesh(const Mesh& mesh) {
     if (mesh.triangles[i] >= n)
       return Status::failure(Error::kInvalidMesh, "triangle " + std::to_string(i / 3) + " references vertex " +
                                                       std::to_string(mesh.triangles[i]) + " of " + std::to_string(n));
+  if (mesh.attributes.size() > kMaxAttributes)
+    return Status::failure(Error::kUnrepresentable, "more than 255 attributes");
+  for (size_t i = 0; i < mesh.attributes.size(); ++i) {
+    Status st = validateAttribute(mesh.attributes[i], mesh.vertexCount(), i);
+    if (!st.ok()) return st;
+  }
   return Status::success();
 }
 
@@ -345,6 +353,12 @@ Status encode(const Mesh& mesh, const EncodeOptions& options, std::vector<uint8_
     h.grid_step = p.grid.step;
   }
 
+  std::vector<AttributeHeader> attribute_codings(mesh.attributes.size());
+  for (size_t i = 0; i < mesh.attributes.size(); ++i) {
+    st = chooseAttributeCoding(mesh.attributes[i], options, attribute_codings[i]);
+    if (!st.ok()) return st;
+  }
+
   RawStreams raw;
   if (options.lossless_positions) {
     writeFloatVertices(p.float_positions, raw[kVertexStream]);
@@ -361,22 +375,34 @@ Status encode(const Mesh& mesh, const EncodeOptions& options, std::vector<uint8_
   if (!st.ok()) return st;
   writeCorrections(p.corrections, raw[kCorrectionStream]);
   writeWinding(p.winding, raw[kWindingStream]);
-  if (options.keep_order) {
-    // What the decoder has when it reads the order stream: the canonical
-    // faces and the decoded positions.
-    std::vector<uint32_t> triangles;
+  // What the decoder has when it reads the order and attribute streams:
+  // the canonical faces and the decoded positions.
+  std::vector<uint32_t> triangles;
+  std::vector<float> positions;
+  if (options.keep_order || !mesh.attributes.empty()) {
     canonicalFaces(p.model.candidates, p.instances, p.orientation, p.corrections, triangles);
-    std::vector<float> positions = p.float_positions;
+    positions = p.float_positions;
     if (!options.lossless_positions) {
       positions.resize(p.cells.size());
       for (size_t i = 0; i < p.cells.size(); ++i) positions[i] = dequantize(h.grid_origin[i % 3], h.grid_step, p.cells[i]);
     }
+  }
+  if (options.keep_order) {
     const CanonicalMesh canonical{h.vertex_count, positions.data(), triangles.data(), h.triangle_count, &p.model.edges};
     writeOrder(canonical, p.vertex_of_canonical, faceCodes(p), raw[kOrderStream]);
   }
   writeHints(p.hints, raw[kHintStream]);
 
-  st = writeContainer(h, raw, out);
+  // Attributes (format-spec 16), in canonical vertex order.
+  AttributeContext context{h.vertex_count, &p.model.candidates, &p.instances, &p.model.edges,
+                           positions.data(), triangles.data(), h.triangle_count};
+  std::vector<std::vector<uint8_t>> attribute_streams(mesh.attributes.size());
+  for (size_t i = 0; i < mesh.attributes.size(); ++i)
+    writeAttributeStream(mesh.attributes[i], attribute_codings[i], p.vertex_of_canonical, context,
+                         options.level >= kSnappingLevel, attribute_streams[i]);
+  h.attributes = std::move(attribute_codings);
+
+  st = writeContainer(h, raw, attribute_streams, out);
   if (!st.ok()) {
     out.clear();
     return st;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "attributes/attribute_coding.h"
 #include "prepare/canonical_order.h"
 #include "prepare/quantization.h"
 
@@ -37,6 +38,54 @@ using Triple = std::array<uint32_t, 3>;
 Triple smallestRotationOf(const uint32_t* t) {
   int r = smallestRotation(t);
   return {t[r], t[(r + 1) % 3], t[(r + 2) % 3]};
+}
+
+// Attribute a of decoded against the input's, vertex i against input
+// vertex input_of_decoded[i], within the error of the coding the encoder
+// chooses for it (format-spec 16).
+Status verifyAttribute(const VertexAttribute& want, const VertexAttribute& got, const EncodeOptions& options,
+                       const std::vector<uint32_t>& input_of_decoded, size_t index) {
+  const std::string which = "attribute " + std::to_string(index) + " ('" + want.name + "')";
+  auto differ = [&](const std::string& why) {
+    return Status::failure(Error::kInvalidMesh, "decoded mesh differs: " + which + " " + why);
+  };
+  if (got.name != want.name || got.kind != want.kind || got.type != want.type || got.components != want.components)
+    return differ("has another name, kind, type or component count");
+  if (got.data.size() != want.data.size()) return differ("has another size");
+  AttributeHeader coding;
+  Status st = chooseAttributeCoding(want, options, coding);
+  if (!st.ok()) return st;
+  const uint32_t k = want.components;
+  const size_t value_bytes = attributeTypeSize(want.type) * k;
+  for (size_t i = 0; i < input_of_decoded.size(); ++i) {
+    const uint8_t* w = want.data.data() + size_t(input_of_decoded[i]) * value_bytes;
+    const uint8_t* g = got.data.data() + i * value_bytes;
+    if (coding.coding == kCodingRaw || coding.coding == kCodingInteger) {
+      if (std::memcmp(w, g, value_bytes) != 0) return differ("vertex " + std::to_string(i) + " changed");
+      continue;
+    }
+    float wf[4], gf[4];
+    std::memcpy(wf, w, 4 * k);
+    std::memcpy(gf, g, 4 * k);
+    if (coding.coding == kCodingGrid) {
+      for (uint32_t c = 0; c < k; ++c) {
+        const float ulp = std::nextafter(std::fabs(gf[c]), INFINITY) - std::fabs(gf[c]);
+        if (!(std::fabs(double(gf[c]) - double(wf[c])) <= coding.step / 2 * (1 + 1e-12) + 0.5 * double(ulp)))
+          return differ("vertex " + std::to_string(i) + " component " + std::to_string(c) + " is " +
+                        std::to_string(gf[c]) + ", input " + std::to_string(wf[c]));
+      }
+      continue;
+    }
+    // Octahedral: a unit vector within the angle bound of the input's direction.
+    const double cx = double(wf[1]) * gf[2] - double(wf[2]) * gf[1], cy = double(wf[2]) * gf[0] - double(wf[0]) * gf[2],
+                 cz = double(wf[0]) * gf[1] - double(wf[1]) * gf[0];
+    const double dot = double(wf[0]) * gf[0] + double(wf[1]) * gf[1] + double(wf[2]) * gf[2];
+    const double angle = std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), dot);
+    const double length = std::sqrt(double(gf[0]) * gf[0] + double(gf[1]) * gf[1] + double(gf[2]) * gf[2]);
+    if (!(angle <= attributeErrorBound(coding)) || !(std::fabs(length - 1) <= 1e-6))
+      return differ("vertex " + std::to_string(i) + " normal is " + std::to_string(angle) + " rad from the input's");
+  }
+  return Status::success();
 }
 
 }  // namespace
@@ -81,6 +130,13 @@ Status verifyDecoded(const Mesh& input, const EncodeOptions& options, const Mesh
         return differ("vertex " + std::to_string(i) + " coordinate " + std::to_string(d) + " is " +
                       std::to_string(got) + ", input " + std::to_string(want));
     }
+  if (decoded.attributes.size() != input.attributes.size())
+    return differ(std::to_string(decoded.attributes.size()) + " attributes, input has " +
+                  std::to_string(input.attributes.size()));
+  for (size_t a = 0; a < input.attributes.size(); ++a) {
+    Status st = verifyAttribute(input.attributes[a], decoded.attributes[a], options, input_of_decoded, a);
+    if (!st.ok()) return st;
+  }
   std::vector<uint32_t> decoded_of_input(input_of_decoded.size());
   for (size_t i = 0; i < input_of_decoded.size(); ++i) decoded_of_input[input_of_decoded[i]] = uint32_t(i);
   const size_t f = input.triangleCount();

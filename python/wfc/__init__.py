@@ -119,7 +119,7 @@ class DecodeLimits:
 
 class StreamSize(NamedTuple):
     stored_bytes: int  # as in the file
-    raw_bytes: int  # the same: streams are stored as coded (format 5)
+    raw_bytes: int  # the same: streams are stored as coded (since format 5)
 
 
 @dataclass(frozen=True)

@@ -15,7 +15,12 @@
 //   per stream (six):
 //     u32      length n (little-endian; clamped to the bytes left)
 //     n bytes  the stream
-// Bytes after the last stream are ignored.
+//   then, optionally, per attribute (format-spec 16.2; at most 255):
+//     u32      length, then the descriptor's bytes without its stream size
+//     u32      length, then the attribute's stream
+// Bytes after the last complete attribute are ignored. packStream writes
+// the attribute count and the descriptors after the six stream sizes when
+// there is an attribute, whatever the ATTRIBUTES flag says.
 #pragma once
 
 #include <array>
@@ -33,6 +38,8 @@ struct RawContainer {
   // 8..23: the four counts (u32 LE); 24..43: grid origin and step.
   uint8_t fixed[kFixedHeaderBytes] = {};
   std::array<std::vector<uint8_t>, kStreams> raw;
+  std::vector<std::vector<uint8_t>> attribute_fields;  // each descriptor without its stream size
+  std::vector<std::vector<uint8_t>> attribute_raw;     // each attribute's stream
 
   uint8_t version() const { return fixed[4]; }
 };

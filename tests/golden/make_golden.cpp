@@ -44,6 +44,7 @@
 #include "streams/hint_stream.h"
 #include "streams/winding_stream.h"
 #include "streams/vertex_stream.h"
+#include "support/attribute_text.h"
 #include "support/reference_faces.h"
 #include "wfc/verify.h"
 #include "wfc/wfc.h"
@@ -163,6 +164,39 @@ wfc::Mesh mobiusStrip(uint32_t n) {
 
 wfc::Mesh pointCloud() { return {{0, 0, 0, 1, 2, 3, -1, 0.5f, 2, 1, 2, 3}, {}}; }
 
+template <typename T>
+wfc::VertexAttribute makeAttribute(const char* name, wfc::AttributeKind kind, wfc::AttributeType type,
+                                   uint32_t components, std::initializer_list<T> values) {
+  wfc::VertexAttribute a;
+  a.name = name;
+  a.kind = kind;
+  a.type = type;
+  a.components = components;
+  a.data.resize(values.size() * sizeof(T));
+  std::memcpy(a.data.data(), values.begin(), a.data.size());
+  return a;
+}
+
+// The two tetrahedra of Fig. 9 with one attribute of each coding (format-
+// spec 16): unit normals (octahedral), texture coordinates (grid), RGBA
+// colours (integer), a signed 16-bit label (integer) and a float weight
+// with a NaN (raw).
+wfc::Mesh attributed() {
+  using K = wfc::AttributeKind;
+  using T = wfc::AttributeType;
+  wfc::Mesh m = twoTetrahedra();
+  const float r = 0.57735027f, nan = std::nanf("");
+  m.attributes = {
+      makeAttribute<float>("normal", K::kNormal, T::kFloat32, 3,
+                           {-r, -r, -r, 0.6f, -0.8f, 0, 0, 0.6f, 0.8f, 0, 0.8f, -0.6f, 0.8f, -0.6f, 0}),
+      makeAttribute<float>("texcoord", K::kTexCoord, T::kFloat32, 2, {0, 0, 1, 0, 0.25f, 0.75f, 0.5f, 1, 1, 1}),
+      makeAttribute<uint8_t>("color", K::kColor, T::kUint8, 4,
+                             {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 128, 255, 255, 0, 0, 10, 20, 30, 40}),
+      makeAttribute<int16_t>("label", K::kGeneric, T::kInt16, 1, {-300, 7, 7, 1000, -1}),
+      makeAttribute<float>("weight", K::kGeneric, T::kFloat32, 1, {0.5f, nan, -2.25f, 1e-20f, 3})};
+  return m;
+}
+
 struct Mode {
   const char* suffix;
   wfc::EncodeOptions options;
@@ -277,8 +311,13 @@ void writeMustDecode(const fs::path& dir, const std::string& name, const Bytes& 
       check(decoded.positions == input->positions && decoded.triangles == input->triangles,
             name + ": lossless keep-order mesh differs bitwise");
   }
+  if (input && !options.keep_order && !input->attributes.empty()) {
+    st = wfc::verifyDecoded(*input, options, decoded);
+    check(st.ok(), name + ": decodes to other attributes: " + st.message);
+  }
   writeFile(dir / (name + ".wfc"), stream);
   writeFile(dir / (name + ".off"), offText(decoded));
+  if (!decoded.attributes.empty()) writeFile(dir / (name + ".attributes"), wfc_test::attributesText(decoded));
 }
 
 // ---------------------------------------------------------------------------
@@ -640,6 +679,18 @@ int main(int argc, char** argv) {
   writeMustDecode(decode_dir, "point-cloud-q14", encodeOrDie(cloud, plain), &cloud, plain);
   wfc::Mesh mobius_mesh = mobiusStrip(5);
   writeMustDecode(decode_dir, "moebius-strip-q14", encodeOrDie(mobius_mesh, plain), &mobius_mesh, plain);
+  {
+    // Attributes (format-spec 16) in the default, keep-order and lossless
+    // (every attribute bit 0) modes.
+    const wfc::Mesh mesh = attributed();
+    wfc::EncodeOptions keep_order, lossless;
+    keep_order.keep_order = true;
+    lossless.lossless_positions = true;
+    lossless.normal_bits = lossless.texcoord_bits = lossless.color_bits = lossless.generic_bits = 0;
+    writeMustDecode(decode_dir, "attributes-q14", encodeOrDie(mesh, plain), &mesh, plain);
+    writeMustDecode(decode_dir, "attributes-q14-keep-order", encodeOrDie(mesh, keep_order), &mesh, keep_order);
+    writeMustDecode(decode_dir, "attributes-lossless", encodeOrDie(mesh, lossless), &mesh, lossless);
+  }
 
   // Streams no encoder writes that a decoder MUST still decode (format-spec
   // 13, "Not corrupted"): an edge that no face uses, vertices out of
@@ -808,7 +859,8 @@ int main(int argc, char** argv) {
   writeMustFail(fail_dir, "bad_magic-ply-file", Bytes{'p', 'l', 'y', '\n', 'f', 'o', 'r', 'm', 'a', 't'});
   writeMustFail(fail_dir, "unsupported_version-0", header(tet, 4, {0}));
   // An older version: never released, so no longer decodable (format-spec 1.3).
-  writeMustFail(fail_dir, "unsupported_version-4-older", header(tet, 4, {uint8_t(kCurrentVersion - 1)}));
+  writeMustFail(fail_dir, "unsupported_version-" + std::to_string(kCurrentVersion - 1) + "-older",
+                header(tet, 4, {uint8_t(kCurrentVersion - 1)}));
   writeMustFail(fail_dir, "unsupported_version-" + std::to_string(kCurrentVersion + 1), header(tet, 4, {uint8_t(kCurrentVersion + 1)}));
   writeMustFail(fail_dir, "unsupported_version-255", header(tet, 4, {255}));
   writeMustFail(fail_dir, "unsupported_version-reconstruction-2", header(tet, 7, {2}));
@@ -837,7 +889,7 @@ int main(int argc, char** argv) {
     s.back() ^= 1;
     return s;
   }());
-  writeMustFail(fail_dir, "reserved_bits_set-flags", header(tet, 5, {0x08}));
+  writeMustFail(fail_dir, "reserved_bits_set-flags", header(tet, 5, {0x10}));
   writeMustFail(fail_dir, "reserved_bits_set-flags-bit7", header(tet, 5, {0x80}));
   writeMustFail(fail_dir, "corrupt_stream-quantization-bits-31", header(tet, 6, {31}));
   writeMustFail(fail_dir, "corrupt_stream-quantization-bits-0", header(tet, 6, {0}));
@@ -1053,6 +1105,84 @@ int main(int argc, char** argv) {
     writeMustFail(fail_dir, "corrupt_stream-hint-listed-edge-out-of-range", withHints(strip, h));
     h.edge_face_counts = {{0, 0}};  // written as the code 2^32 - 2, one past the largest count
     writeMustFail(fail_dir, "corrupt_stream-hint-edge-face-count-too-large", withHints(strip, h));
+  }
+
+  // Attributes (format-spec 16): descriptors (16.2) and streams. The
+  // attributes of attributed(): 0 normal (octahedral), 1 texcoord (grid),
+  // 2 color (integer), 3 label (integer), 4 weight (raw). A descriptor's
+  // bytes: kind, type, components, coding, name length, name, fields.
+  {
+    const Bytes attr = encodeOrDie(attributed(), plain);
+    auto descriptor = [&](size_t a, size_t at, uint8_t value) {
+      return raw(attr, [=](RawContainer& c) { c.attribute_fields[a][at] = value; });
+    };
+    const size_t fields_of_texcoord = 5 + std::strlen("texcoord");  // its bits byte
+    writeMustFail(fail_dir, "corrupt_stream-attribute-unknown-kind", descriptor(3, 0, 4));
+    writeMustFail(fail_dir, "corrupt_stream-attribute-unknown-type", descriptor(2, 1, 7));
+    writeMustFail(fail_dir, "corrupt_stream-attribute-components-zero", descriptor(2, 2, 0));
+    writeMustFail(fail_dir, "corrupt_stream-attribute-unknown-coding", descriptor(4, 3, 4));
+    writeMustFail(fail_dir, "corrupt_stream-attribute-octahedral-not-a-normal", descriptor(0, 0, 3));
+    writeMustFail(fail_dir, "corrupt_stream-attribute-octahedral-bits-17", descriptor(0, 5 + 6, 17));
+    writeMustFail(fail_dir, "corrupt_stream-attribute-grid-bits-31", descriptor(1, fields_of_texcoord, 31));
+    writeMustFail(fail_dir, "corrupt_stream-attribute-grid-of-an-integer-type", descriptor(1, 1, 2));
+    // label: int16 with minimum -300 (zigzag 599: 0xd7 0x04) and range 1300;
+    // a minimum of 32767 (zigzag 65534: 0xfe 0xff 0x03) puts the range past
+    // the type's largest value.
+    writeMustFail(fail_dir, "corrupt_stream-attribute-integer-range-outside-type", raw(attr, [](RawContainer& c) {
+      std::vector<uint8_t>& f = c.attribute_fields[3];
+      const size_t at = 5 + std::strlen("label");
+      f.erase(f.begin() + long(at), f.begin() + long(at) + 2);
+      f.insert(f.begin() + long(at), {0xfe, 0xff, 0x03});
+    }));
+    writeMustFail(fail_dir, "corrupt_stream-attribute-raw-stream-size",
+                  raw(attr, [](RawContainer& c) { c.attribute_raw[4].pop_back(); }));
+    for (size_t a : {size_t(0), size_t(1), size_t(2)}) {
+      const std::string what = a == 0 ? "normal" : a == 1 ? "grid" : "integer";
+      writeMustFail(fail_dir, "corrupt_stream-attribute-" + what + "-stream-cut-short",
+                    raw(attr, [=](RawContainer& c) { c.attribute_raw[a].resize(c.attribute_raw[a].size() - 2); }));
+      writeMustFail(fail_dir, "corrupt_stream-attribute-" + what + "-stream-trailing-word",
+                    raw(attr, [=](RawContainer& c) { c.attribute_raw[a].insert(c.attribute_raw[a].end(), {0, 0}); }));
+    }
+    // A cell outside its grid: the first single-byte change of the normal
+    // stream that the range check catches.
+    {
+      const RawContainer c0 = unpack(attr);
+      bool found = false;
+      for (size_t i = 0; i < c0.attribute_raw[0].size() && !found; ++i)
+        for (int v = 0; v < 256 && !found; ++v) {
+          RawContainer c = c0;
+          c.attribute_raw[0][i] = uint8_t(v);
+          const Bytes s = pack(c);
+          const wfc::Status st = decodeStatus(s);
+          if (st.code == wfc::Error::kCorruptStream && st.message.find("outside the grid") != std::string::npos) {
+            writeMustFail(fail_dir, "corrupt_stream-attribute-normal-outside-grid", s);
+            found = true;
+          }
+        }
+      check(found, "no single-byte change of the normal stream leaves the grid");
+    }
+    // ATTRIBUTES set and a count of 0.
+    {
+      Bytes s = tet;
+      wfc::Header h;
+      check(wfc::readHeader(s.data(), s.size(), h).ok(), "tetrahedron header");
+      s.insert(s.begin() + long(h.header_bytes), 0);
+      s[5] |= wfc::kFlagAttributes;
+      s.resize(s.size() - 4);
+      const uint32_t crc = wfc::crc32(s.data(), s.size());
+      for (int i = 0; i < 4; ++i) s.push_back(uint8_t(crc >> (8 * i)));
+      writeMustFail(fail_dir, "corrupt_stream-attribute-flag-without-attributes", s);
+    }
+    // The memory budget counts the attributes (format-spec 13).
+    writeMustFail(fail_dir, "limit_exceeded-attribute-memory", raw(attr, [](RawContainer& c) {
+      // Many 4-component attributes over 2^22 vertices: within the count
+      // limits, past 2 GiB only with the attributes' working memory.
+      putU32(c.fixed + 8, 1u << 22);
+      for (int k = 0; k < 60; ++k) {
+        c.attribute_fields.push_back({3, 2, 4, 0, 0});  // generic uint8 x4, raw, no name
+        c.attribute_raw.push_back({});
+      }
+    }));
   }
 
   if (failures) {

@@ -49,7 +49,8 @@ for kind in static shared; do
   if [ "$kind" = shared ]; then
     lib=$(ls "$prefix"/lib/libwfc.so.* | head -n 1)
     exported=$(nm -DC --defined-only "$lib" | grep ' T ' | sed 's/^.* T //' | grep '^wfc::' | sed 's/(.*//' | sort -u)
-    expected=$(printf '%s\n' wfc::analyze wfc::decode wfc::defaultMesh wfc::encode wfc::errorName \
+    expected=$(printf '%s\n' wfc::analyze wfc::attributeKindName wfc::attributeTypeName wfc::attributeTypeSize \
+                 wfc::decode wfc::defaultMesh wfc::encode wfc::errorName \
                  wfc::formatVersion wfc::gridStep wfc::maxPositionError wfc::readInfo wfc::verifyDecoded | sort -u)
     [ "$exported" = "$expected" ] || fail "shared: exported functions differ from the public API:
 $exported"

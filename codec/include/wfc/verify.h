@@ -1,5 +1,6 @@
 // Checks that a decoded mesh is exactly the encoded one: the same vertex
-// count, positions within half a grid step (bit for bit when lossless), and
+// count, positions within half a grid step (bit for bit when lossless),
+// every attribute within the error of its coding (format-spec 16), and
 // the same face multiset with the same winding, under the canonical vertex
 // order of format-spec 5.1 (or the identity with keep_order, where face order
 // and first corners must match too). Used by `wfc demo`, the benchmark and

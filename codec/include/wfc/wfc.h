@@ -19,11 +19,56 @@
 
 namespace wfc {
 
+// What a vertex attribute is (format-spec 16). The kind decides how the
+// encoder quantizes and predicts it: normals as directions on an octahedral
+// grid, predicted from the decoded faces; texture coordinates, colours and
+// generic values on a grid of their own, predicted along the faces like the
+// positions.
+enum class AttributeKind : uint8_t { kNormal = 0, kTexCoord = 1, kColor = 2, kGeneric = 3 };
+
+// The type of each component, as the file or the caller gave it; decoding
+// gives the same type back.
+enum class AttributeType : uint8_t {
+  kFloat32 = 0,
+  kInt8 = 1,
+  kUint8 = 2,
+  kInt16 = 3,
+  kUint16 = 4,
+  kInt32 = 5,
+  kUint32 = 6,
+};
+
+// Bytes of one component of a type (4 for float32).
+WFC_API size_t attributeTypeSize(AttributeType type);
+// Stable lower_snake_case names: "normal", "texcoord", "color", "generic";
+// "float32", "int8", "uint8", "int16", "uint16", "int32", "uint32".
+WFC_API const char* attributeKindName(AttributeKind kind);
+WFC_API const char* attributeTypeName(AttributeType type);
+
+// One value per vertex, of 1 to 4 components. data holds the values vertex
+// after vertex, each component in the machine's byte order (values<T>()
+// views them typed). The name is free text (at most 255 bytes) that the
+// stream carries: the mesh-file library uses "normal", "texcoord",
+// "texcoord1", ..., "color", and a generic attribute's file property name.
+struct VertexAttribute {
+  std::string name;
+  AttributeKind kind = AttributeKind::kGeneric;
+  AttributeType type = AttributeType::kFloat32;
+  uint32_t components = 1;
+  std::vector<uint8_t> data;
+
+  size_t valueCount() const { return data.size() / (attributeTypeSize(type) * components); }
+  template <typename T> T* values() { return reinterpret_cast<T*>(data.data()); }
+  template <typename T> const T* values() const { return reinterpret_cast<const T*>(data.data()); }
+};
+
 // A triangle mesh as flat arrays. positions holds x,y,z per vertex; triangles
-// holds three vertex indices per face, in the face's winding order.
+// holds three vertex indices per face, in the face's winding order;
+// attributes, each with one value per vertex, travel with their vertex.
 struct Mesh {
   std::vector<float> positions;
   std::vector<uint32_t> triangles;
+  std::vector<VertexAttribute> attributes;
 
   size_t vertexCount() const { return positions.size() / 3; }
   size_t triangleCount() const { return triangles.size() / 3; }
@@ -94,6 +139,21 @@ struct EncodeOptions {
   // predicts the vertices in prediction order (9.1.2), about 3% smaller and
   // slower to decode; level 10 tries both orders and keeps the smaller.
   int level = 7;
+  // Attribute quantization, as Draco's draco_encoder -qn, -qt, -qg (and its
+  // defaults); 0 keeps an attribute's float32 values bit for bit. Integer
+  // attributes (8-bit colours among them) are always exact.
+  //   normal_bits 0 or 2..16: normals as unit directions on an octahedral
+  //     grid of 2^bits - 1 steps per side (format-spec 16.4; the largest
+  //     angle error per bits is stated there).
+  //   texcoord_bits, color_bits, generic_bits 0 or 1..30: each float
+  //     attribute on a grid whose step is its largest per-component extent
+  //     / (2^bits - 1); decoded values within half a step.
+  // lossless_positions does not change these: --lossless in the CLI sets
+  // them all to 0.
+  int normal_bits = 8;
+  int texcoord_bits = 10;
+  int color_bits = 8;
+  int generic_bits = 8;
   // Preserve vertex order, face order and the first corner of each face.
   bool keep_order = false;
   Reconstruction reconstruction = Reconstruction::kPropagate;
@@ -147,6 +207,17 @@ struct StreamInfo {
   uint64_t raw_bytes[kStreamCount] = {0, 0, 0, 0, 0, 0};
   uint64_t header_bytes = 0;
   uint64_t total_bytes = 0;
+  // The vertex attributes (format-spec 16), in stream order.
+  struct Attribute {
+    std::string name;
+    AttributeKind kind = AttributeKind::kGeneric;
+    AttributeType type = AttributeType::kFloat32;
+    uint32_t components = 1;
+    const char* coding = "";  // "raw", "grid", "integer", "octahedral"
+    int bits = 0;             // grid and octahedral: quantization bits
+    uint64_t bytes = 0;       // its stream's bytes
+  };
+  std::vector<Attribute> attributes;
 };
 
 // What the encoder did, for reports (wfc info, wfc check, the benchmark).

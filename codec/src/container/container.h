@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "wfc/wfc.h"
@@ -21,7 +22,7 @@ constexpr uint8_t kMagic[4] = {'W', 'F', 'C', 0x1A};
 // The one format version this code writes and reads. Until a release is
 // tagged, a format change replaces it (format-spec 1.3): the decoder reads
 // no other version.
-constexpr uint8_t kFormatVersion = 5;
+constexpr uint8_t kFormatVersion = 6;
 constexpr int kStreamCount = StreamInfo::kStreamCount;
 enum StreamId {
   kVertexStream = 0,
@@ -36,7 +37,41 @@ enum StreamId {
 constexpr uint8_t kFlagKeepOrder = 1 << 0;
 constexpr uint8_t kFlagFloatPositions = 1 << 1;
 constexpr uint8_t kFlagExplicitGrid = 1 << 2;
-constexpr uint8_t kReservedFlags = 0xF8;
+constexpr uint8_t kFlagAttributes = 1 << 3;
+constexpr uint8_t kReservedFlags = 0xF0;
+
+// How an attribute's values are coded (format-spec 16.2).
+enum AttributeCoding : uint8_t {
+  kCodingRaw = 0,         // the values' bytes as they are (16.5)
+  kCodingGrid = 1,        // float32 on a grid of its own, predicted along the faces (16.3)
+  kCodingInteger = 2,     // integers minus their minimum, predicted along the faces (16.3)
+  kCodingOctahedral = 3,  // unit normals on an octahedral grid, predicted from the faces (16.4)
+};
+constexpr uint8_t kAttributeCodingCount = 4;
+constexpr size_t kMaxAttributes = 255;
+constexpr size_t kMaxAttributeNameBytes = 255;
+
+// A view of the streams inside the caller's buffer (no copy).
+struct StreamView {
+  const uint8_t* data = nullptr;
+  size_t size = 0;
+};
+
+// An attribute descriptor of the header (format-spec 3.1, 16.2).
+struct AttributeHeader {
+  std::string name;
+  AttributeKind kind = AttributeKind::kGeneric;
+  AttributeType type = AttributeType::kFloat32;
+  uint8_t components = 1;
+  uint8_t coding = kCodingRaw;
+  uint8_t bits = 0;                // grid, octahedral
+  float origin[4] = {0, 0, 0, 0};  // grid: per component
+  double step = 0;                 // grid
+  int64_t min_value = 0;           // integer: the smallest value
+  uint32_t value_range = 0;        // integer: largest - smallest, < 2^31
+  uint32_t stream_size = 0;
+  StreamView stream;               // filled by readContainer
+};
 
 // The fixed part of the header (magic, version, flags, quantization bits,
 // reconstruction), the grid (quantized positions only) and the checksum.
@@ -56,22 +91,28 @@ struct Header {
   float grid_origin[3] = {0, 0, 0};
   double grid_step = 0;
   uint32_t stream_size[kStreamCount] = {};
+  std::vector<AttributeHeader> attributes;  // with kFlagAttributes only
   // Filled by readHeader: bytes of the header (fields up to the last
   // stream size) and of the whole stream.
   size_t header_bytes = 0;
   size_t total_bytes = 0;
 };
 
-// A view of the streams inside the caller's buffer (no copy).
-struct StreamView {
-  const uint8_t* data = nullptr;
-  size_t size = 0;
-};
 using Streams = std::array<StreamView, kStreamCount>;
 using RawStreams = std::array<std::vector<uint8_t>, kStreamCount>;
 
-// Fills the header's stream sizes and writes header, streams and checksum.
-Status writeContainer(Header header, const RawStreams& streams, std::vector<uint8_t>& out);
+// Fills the header's stream sizes (the six streams', and each attribute's
+// from attribute_streams) and writes header, streams and checksum.
+Status writeContainer(Header header, const RawStreams& streams,
+                      const std::vector<std::vector<uint8_t>>& attribute_streams, std::vector<uint8_t>& out);
+inline Status writeContainer(const Header& header, const RawStreams& streams, std::vector<uint8_t>& out) {
+  return writeContainer(header, streams, {}, out);
+}
+
+// The working memory of an attribute's decoding and its values, per vertex
+// (format-spec 13): its cells, contexts and decoded values, and for normals
+// the predicted directions.
+uint64_t attributeBytesPerVertex(const AttributeHeader& attribute);
 
 // Parses and validates the header (magic, version, field ranges, the total
 // size, the checksum over the whole stream, reserved bits).

@@ -10,6 +10,7 @@
 
 #include "common/byte_io.h"
 #include "common/rans_coder.h"
+#include "streams/residual_model.h"
 #include "streams/vertex_prediction_order.h"
 
 namespace wfc {
@@ -39,8 +40,6 @@ inline int64_t floorDiv(int64_t a, int64_t b) {  // b > 0
   return q;
 }
 
-inline int bitLength(uint64_t v) { return v == 0 ? 0 : 64 - __builtin_clzll(v); }
-
 // Median of count (1..16) values, sorted in place; for an even count the
 // rounded-up mean of the two middle values (for 2: the rounded mean).
 // Measured on the corpus: the mean of 3 or more parallelograms is 2% worse
@@ -52,12 +51,15 @@ inline int64_t median(int64_t* p, uint32_t count) {
   return count % 2 != 0 ? p[k] : floorDiv(p[k - 1] + p[k] + 1, 2);
 }
 
+// Components per vertex at most: positions have 3, attributes 1 to 4 (16.3).
+constexpr int kMaxComponents = 4;
+
 // What the residual contexts need from a prediction (spec 9.1.5).
 struct Prediction {
   Rule rule;
-  int64_t cell[3];
-  uint32_t ref[2];   // vertices whose residual sizes select the context (kNone: none)
-  int64_t scale[3];  // per axis, the size of the predicting shape (rules 0-2)
+  int64_t cell[kMaxComponents];
+  uint32_t ref[2];                // vertices whose residual sizes select the context (kNone: none)
+  int64_t scale[kMaxComponents];  // per component, the size of the predicting shape (rules 0-2)
 };
 
 // The faces and edges in the flat arrays the predictor walks (spec 9.1.1).
@@ -95,11 +97,12 @@ class Predictor {
   // neighbours of place p (latest first) other than prediction, at most
   // kMaxSnapValues, in that order (spec 9.1.6). cells by place. Returns how
   // many.
+  template <int K>
   uint32_t snapValues(uint32_t p, int d, int64_t prediction, const int32_t* cells, int32_t* out) const {
     uint32_t count = 0;
     const uint32_t end = std::min(earlier_offsets_[p + 1], earlier_offsets_[p] + kSnapScan);
     for (uint32_t k = earlier_offsets_[p]; k < end && count < kMaxSnapValues; ++k) {
-      const int32_t value = cells[3 * size_t(earlier_[k]) + d];
+      const int32_t value = cells[K * size_t(earlier_[k]) + d];
       if (value == prediction) continue;
       bool seen = false;
       for (uint32_t j = 0; j < count; ++j) seen |= out[j] == value;
@@ -108,23 +111,24 @@ class Predictor {
     return count;
   }
 
-  // The prediction of place p from the cells (by place) of the places
-  // before it (spec 9.1.4); out.ref holds places.
+  // The prediction of place p from the cells (by place, K per vertex) of
+  // the places before it (spec 9.1.4); out.ref holds places.
+  template <int K>
   void predict(uint32_t p, const int32_t* cells, Prediction& out) const {
     const Edge* ends = ends_;
     const uint32_t owned_begin = owned_offsets_[p], owned_end = owned_offsets_[p + 1];
-    int64_t candidates[3][kMaxParallelograms];
+    int64_t candidates[K][kMaxParallelograms];
     uint32_t count = 0;
     for (uint32_t i = owned_begin; i < owned_end && count < kMaxParallelograms; ++i) {
       const uint32_t e = owned_edge_[i];
-      const int32_t* a = cells + 3 * size_t(ends[e].first);
-      const int32_t* b = cells + 3 * size_t(ends[e].second);
+      const int32_t* a = cells + K * size_t(ends[e].first);
+      const int32_t* b = cells + K * size_t(ends[e].second);
       const uint32_t scan_end = std::min(edge_offsets_[e + 1], edge_offsets_[e] + kMaxEdgeFaceScan);
       for (uint32_t j = edge_offsets_[e]; j < scan_end && count < kMaxParallelograms; ++j) {
         const uint32_t c_place = apex_[j];
         if (c_place >= p) continue;
-        const int32_t* c = cells + 3 * size_t(c_place);
-        for (int d = 0; d < 3; ++d) {
+        const int32_t* c = cells + K * size_t(c_place);
+        for (int d = 0; d < K; ++d) {
           if (count == 0) out.scale[d] = std::abs(int64_t(a[d]) - c[d]) + std::abs(int64_t(b[d]) - c[d]);
           candidates[d][count] = int64_t(a[d]) + int64_t(b[d]) - int64_t(c[d]);
         }
@@ -136,20 +140,20 @@ class Predictor {
       // Spec 9.1.5: with two or more parallelograms, how far they disagree
       // says more about the residual than the first one's size.
       if (count >= 2)
-        for (int d = 0; d < 3; ++d) {
+        for (int d = 0; d < K; ++d) {
           int64_t lo = candidates[d][0], hi = lo;
           for (uint32_t k = 1; k < count; ++k) lo = std::min(lo, candidates[d][k]), hi = std::max(hi, candidates[d][k]);
           out.scale[d] = 4 * (hi - lo);
         }
       // A parallelogram can leave int32 (a + b - c); the clamp keeps |residual| < 2^32.
-      for (int d = 0; d < 3; ++d)
+      for (int d = 0; d < K; ++d)
         out.cell[d] = std::clamp<int64_t>(median(candidates[d], count), std::numeric_limits<int32_t>::min(),
                                           std::numeric_limits<int32_t>::max());
     } else if (owned_begin < owned_end) {
       const auto& e = ends[owned_edge_[owned_begin]];
-      const int32_t* a = cells + 3 * size_t(e.first);
-      const int32_t* b = cells + 3 * size_t(e.second);
-      for (int d = 0; d < 3; ++d) {
+      const int32_t* a = cells + K * size_t(e.first);
+      const int32_t* b = cells + K * size_t(e.second);
+      for (int d = 0; d < K; ++d) {
         out.cell[d] = floorDiv(int64_t(a[d]) + int64_t(b[d]), 2);
         out.scale[d] = std::abs(int64_t(a[d]) - b[d]);
       }
@@ -160,7 +164,7 @@ class Predictor {
       const uint32_t q = earlier_offsets_[p] != earlier_offsets_[p + 1] ? earlier_[earlier_offsets_[p + 1] - 1]
                          : p > 0                                       ? p - 1
                                                                        : kNone;
-      for (int d = 0; d < 3; ++d) out.cell[d] = q != kNone ? cells[3 * size_t(q) + d] : 0;
+      for (int d = 0; d < K; ++d) out.cell[d] = q != kNone ? cells[K * size_t(q) + d] : 0;
       out.rule = kRuleNeighbour;
       out.ref[0] = out.ref[1] = q;
       return;
@@ -268,7 +272,8 @@ class Predictor {
   std::vector<uint32_t> apex_;             // per (edge, face), ascending face index: the third vertex's place
 };
 
-// Residual contexts (spec 9.1.5): rule x axis x size bucket, 72 in all. The
+// Residual contexts (spec 9.1.5): rule x axis x size bucket, 72 in all
+// (rule x component x bucket for the K components of an attribute, 16.3). The
 // bucket estimates the residual's bit length from three sizes: the shape
 // that predicted (a parallelogram spanning s cells gives residuals ~ s/4),
 // the same axis's residuals at the two reference vertices, and this vertex's
@@ -277,38 +282,22 @@ class Predictor {
 // they gain on the small meshes.
 constexpr int kBuckets = 6;
 
-// Per context, the residual's size class: 0 for a zero residual, else the
-// bit length of |residual| (spec 9.1.6); then the sign, the bit below the
-// top one (modelled per class) and the rest raw.
-struct ResidualModel {
-  explicit ResidualModel(int classes) : size_class(classes - 1) {}
-  BitModel nonzero;
-  SymbolModel size_class;  // class - 1
-  BitModel sign;
-  BitModel below_top[34];
-};
-
-// Size classes a residual can have: |residual| <= 2 (max_cell - min_cell),
-// since every prediction is a median of values a + b - c of cells in range.
-inline int sizeClasses(int64_t min_cell, int64_t max_cell) {
-  return std::min(33, bitLength(uint64_t(2 * (max_cell - min_cell))) + 1);
-}
-
 // The snap decision (spec 9.1.6): [rule][axis][an earlier axis of this
 // vertex snapped], and the value's rank.
 struct SnapModels {
-  BitModel snap[kRuleCount][3][2];
+  BitModel snap[kRuleCount][kMaxComponents][2];
   BitModel rank[4];
 };
 
+template <int K>
 class Contexts {
  public:
-  Contexts(uint32_t n, int classes) : bits_(size_t(n) * 3, 0), models_(kRuleCount * 3 * kBuckets, ResidualModel(classes)) {}
+  Contexts(uint32_t n, int classes) : bits_(size_t(n) * K, 0), models_(kRuleCount * K * kBuckets, ResidualModel(classes)) {}
 
-  ResidualModel& model(const Prediction& p, int axis, const int current_bits[3]) const {
+  ResidualModel& model(const Prediction& p, int axis, const int current_bits[K]) const {
     int neighbours = 0;
     if (p.ref[0] != kNone)
-      neighbours = (bits_[3 * size_t(p.ref[0]) + axis] + bits_[3 * size_t(p.ref[1]) + axis] + 1) / 2;
+      neighbours = (bits_[K * size_t(p.ref[0]) + axis] + bits_[K * size_t(p.ref[1]) + axis] + 1) / 2;
     int bucket = neighbours;
     if (p.rule != kRuleNeighbour) {
       const int previous = axis > 0 ? current_bits[axis - 1] : neighbours;
@@ -318,11 +307,11 @@ class Contexts {
                    : std::max(0, bitLength(uint64_t(p.scale[axis])) + neighbours + previous - 1) / 3;
     }
     bucket = std::min(bucket, kBuckets - 1);
-    return models_[(p.rule * 3 + axis) * kBuckets + bucket];
+    return models_[(p.rule * K + axis) * kBuckets + bucket];
   }
   // Returns the residual's bit length.
   int record(uint32_t v, int axis, uint64_t magnitude) {
-    return bits_[3 * size_t(v) + axis] = uint8_t(bitLength(magnitude));
+    return bits_[K * size_t(v) + axis] = uint8_t(bitLength(magnitude));
   }
 
  private:
@@ -336,54 +325,55 @@ namespace {
 
 // The cells by place (spec 9.1.2): a copy in prediction order, the cells
 // themselves in vertex id order.
+template <int K>
 const std::vector<int32_t>& cellsByPlace(const Predictor& predictor, const std::vector<int32_t>& cells,
                                          std::vector<int32_t>& copy) {
   if (predictor.inIdOrder()) return cells;
   copy.resize(cells.size());
-  for (size_t p = 0; p < cells.size() / 3; ++p)
-    for (int d = 0; d < 3; ++d) copy[3 * p + d] = cells[3 * size_t(predictor.vertexAt(uint32_t(p))) + d];
+  for (size_t p = 0; p < cells.size() / K; ++p)
+    for (int d = 0; d < K; ++d) copy[K * p + d] = cells[K * size_t(predictor.vertexAt(uint32_t(p))) + d];
   return copy;
 }
 
-// One stream: the order decision (spec 9.1.1), the snapping decision, the
-// cells. cells: by place.
+// No order decision in the stream: attribute streams (16.3) predict in
+// vertex id order.
+constexpr int kNoOrderDecision = -1;
+
+// One stream: the order decision (spec 9.1.1) unless kNoOrderDecision, the
+// snapping decision, the cells. cells: by place, K per vertex.
+template <int K>
 void writeWithPredictor(const Predictor& predictor, const std::vector<int32_t>& cells, bool snapping,
                         int order_decision, int classes, std::vector<uint8_t>& out) {
   out.clear();
-  const uint32_t n = uint32_t(cells.size() / 3);
-  Contexts contexts(n, classes);
+  const uint32_t n = uint32_t(cells.size() / K);
+  Contexts<K> contexts(n, classes);
   SnapModels snap;
   RansEncoder rc;
-  rc.putBits(uint32_t(order_decision != 0), 1);
+  if (order_decision != kNoOrderDecision) rc.putBits(uint32_t(order_decision != 0), 1);
   rc.putBits(snapping, 1);
   for (uint32_t v = 0; v < n; ++v) {  // v: a place
     Prediction p;
-    predictor.predict(v, cells.data(), p);
-    int current_bits[3] = {0, 0, 0};
+    predictor.predict<K>(v, cells.data(), p);
+    int current_bits[K] = {};
     int snapped = 0;
-    for (int d = 0; d < 3; ++d) {
+    for (int d = 0; d < K; ++d) {
       ResidualModel& m = contexts.model(p, d, current_bits);
-      const int64_t r = int64_t(cells[3 * size_t(v) + d]) - p.cell[d];
+      const int64_t r = int64_t(cells[K * size_t(v) + d]) - p.cell[d];
       const uint64_t magnitude = uint64_t(r < 0 ? -r : r);  // < 2^32: both sides are in int32
       const int size_class = bitLength(magnitude);
       m.nonzero.encode(rc, size_class != 0);
       if (size_class != 0) {
         int32_t values[kMaxSnapValues];
-        const uint32_t count = snapping ? predictor.snapValues(v, d, p.cell[d], cells.data(), values) : 0;
+        const uint32_t count = snapping ? predictor.snapValues<K>(v, d, p.cell[d], cells.data(), values) : 0;
         uint32_t rank = 0;
-        while (rank < count && values[rank] != cells[3 * size_t(v) + d]) ++rank;
+        while (rank < count && values[rank] != cells[K * size_t(v) + d]) ++rank;
         if (count > 0) snap.snap[p.rule][d][snapped].encode(rc, rank < count);
         if (rank < count) {
           for (uint32_t i = 0; i < rank; ++i) snap.rank[std::min<uint32_t>(i, 3)].encode(rc, 1);
           if (rank + 1 < count) snap.rank[std::min<uint32_t>(rank, 3)].encode(rc, 0);
           snapped = 1;
         } else {
-          m.size_class.encode(rc, uint32_t(size_class - 1));
-          m.sign.encode(rc, r < 0);
-          if (size_class > 1) {
-            m.below_top[size_class].encode(rc, uint32_t(magnitude >> (size_class - 2)) & 1);
-            rc.putWideBits(uint32_t(magnitude) & ((uint32_t(1) << (size_class - 2)) - 1), size_class - 2);
-          }
+          m.encodeMagnitude(rc, magnitude, r < 0);
         }
       }
       current_bits[d] = contexts.record(v, d, magnitude);
@@ -400,16 +390,17 @@ void writeWithPredictor(const Predictor& predictor, const std::vector<int32_t>& 
 // encoder choice only (the stream says whether it snaps), so that meshes
 // without axis-aligned edges, scans and organic models, skip a second
 // vertex-stream pass that could not win.
+template <int K>
 double snapOpportunity(const std::vector<int32_t>& cells, const EdgeList& edges) {
-  const size_t n = cells.size() / 3;
+  const size_t n = cells.size() / K;
   if (n == 0) return 0;
   std::vector<uint8_t> axes(n, 0);
   for (const Edge& e : edges)
-    for (int d = 0; d < 3; ++d)
-      if (cells[3 * size_t(e.first) + d] == cells[3 * size_t(e.second) + d]) axes[e.second] |= uint8_t(1u << d);
+    for (int d = 0; d < K; ++d)
+      if (cells[K * size_t(e.first) + d] == cells[K * size_t(e.second) + d]) axes[e.second] |= uint8_t(1u << d);
   size_t marked = 0;
-  for (uint8_t a : axes) marked += (a & 1) + ((a >> 1) & 1) + ((a >> 2) & 1);
-  return double(marked) / double(3 * n);
+  for (uint8_t a : axes) marked += size_t(__builtin_popcount(a));
+  return double(marked) / double(K * n);
 }
 
 // Below this snapOpportunity the encoder does not try snapping: snapping can
@@ -417,15 +408,16 @@ double snapOpportunity(const std::vector<int32_t>& cells, const EdgeList& edges)
 // stream changes at q 11 or q 14 with it (the same bytes as trying always).
 constexpr double kSnapOpportunityToTry = 0.02;
 
+template <int K>
 void writeSmaller(const Predictor& predictor, const std::vector<int32_t>& cells_by_id, const EdgeList& edges,
                   int order_decision, const VertexStreamOptions& options, std::vector<uint8_t>& out) {
   std::vector<int32_t> copy;
-  const std::vector<int32_t>& cells = cellsByPlace(predictor, cells_by_id, copy);
+  const std::vector<int32_t>& cells = cellsByPlace<K>(predictor, cells_by_id, copy);
   const int classes = sizeClasses(options.min_cell, options.max_cell);
   std::vector<uint8_t> snapped;
-  writeWithPredictor(predictor, cells, false, order_decision, classes, out);
-  if (!options.try_snapping || snapOpportunity(cells_by_id, edges) < kSnapOpportunityToTry) return;
-  writeWithPredictor(predictor, cells, true, order_decision, classes, snapped);
+  writeWithPredictor<K>(predictor, cells, false, order_decision, classes, out);
+  if (!options.try_snapping || snapOpportunity<K>(cells_by_id, edges) < kSnapOpportunityToTry) return;
+  writeWithPredictor<K>(predictor, cells, true, order_decision, classes, snapped);
   if (snapped.size() < out.size()) out.swap(snapped);
 }
 
@@ -443,31 +435,33 @@ void writeSmallest(const std::vector<int32_t>& cells, const EdgeList& edges, con
     Predictor predictor;
     build(predictor, order);
     std::vector<uint8_t> stream;
-    writeSmaller(predictor, cells, edges, int(prediction), options, stream);
+    writeSmaller<3>(predictor, cells, edges, int(prediction), options, stream);
     if (!written || stream.size() < out.size()) out.swap(stream);
     written = true;
   }
 }
 
-// rc: positioned after the order decision.
+// rc: positioned after the order decision, if any. what: "vertex stream"
+// or an attribute stream's name, for messages.
+template <int K>
 Status readWithPredictor(const Predictor& predictor, RansDecoder& rc, uint32_t vertex_count, int64_t min_cell,
-                         int64_t max_cell, std::vector<int32_t>& cells) {
-  Contexts contexts(vertex_count, sizeClasses(min_cell, max_cell));
+                         int64_t max_cell, const char* what, std::vector<int32_t>& cells) {
+  Contexts<K> contexts(vertex_count, sizeClasses(min_cell, max_cell));
   SnapModels snap;
-  cells.resize(size_t(vertex_count) * 3);
+  cells.resize(size_t(vertex_count) * K);
   const bool snapping = rc.bits(1) != 0;
   for (uint32_t v = 0; v < vertex_count; ++v) {  // v: a place; cells by place until the end
     Prediction p;
-    predictor.predict(v, cells.data(), p);
-    int current_bits[3] = {0, 0, 0};
+    predictor.predict<K>(v, cells.data(), p);
+    int current_bits[K] = {};
     int snapped = 0;
-    for (int d = 0; d < 3; ++d) {
+    for (int d = 0; d < K; ++d) {
       ResidualModel& m = contexts.model(p, d, current_bits);
       uint64_t magnitude = 0;
       int64_t c = p.cell[d];
       if (m.nonzero.decode(rc)) {
         int32_t values[kMaxSnapValues];
-        const uint32_t count = snapping ? predictor.snapValues(v, d, p.cell[d], cells.data(), values) : 0;
+        const uint32_t count = snapping ? predictor.snapValues<K>(v, d, p.cell[d], cells.data(), values) : 0;
         if (count > 0 && snap.snap[p.rule][d][snapped].decode(rc)) {
           uint32_t rank = 0;
           while (rank + 1 < count && snap.rank[std::min<uint32_t>(rank, 3)].decode(rc)) ++rank;
@@ -475,24 +469,18 @@ Status readWithPredictor(const Predictor& predictor, RansDecoder& rc, uint32_t v
           magnitude = uint64_t(c < p.cell[d] ? p.cell[d] - c : c - p.cell[d]);
           snapped = 1;
         } else {
-          const int size_class = int(m.size_class.decode(rc)) + 1;
-          const bool negative = m.sign.decode(rc) != 0;
-          // The top bit is implied by the class: < 2^32, c stays far inside int64.
-          magnitude = uint64_t(1) << (size_class - 1);
-          if (size_class > 1) {
-            magnitude |= uint64_t(m.below_top[size_class].decode(rc)) << (size_class - 2);
-            magnitude |= rc.wideBits(size_class - 2);
-          }
+          bool negative = false;
+          magnitude = m.decodeMagnitude(rc, negative);  // < 2^33: c stays far inside int64
           c = negative ? c - int64_t(magnitude) : c + int64_t(magnitude);
         }
       }
       if (c < min_cell || c > max_cell) {
         cells.clear();
-        return Status::failure(Error::kCorruptStream, "vertex stream: cell " + std::to_string(c) + " of vertex " +
-                                                          std::to_string(predictor.vertexAt(v)) + " axis " +
-                                                          std::to_string(d) + " outside the grid");
+        return Status::failure(Error::kCorruptStream, std::string(what) + ": cell " + std::to_string(c) +
+                                                          " of vertex " + std::to_string(predictor.vertexAt(v)) +
+                                                          " component " + std::to_string(d) + " outside the grid");
       }
-      cells[3 * size_t(v) + d] = int32_t(c);
+      cells[K * size_t(v) + d] = int32_t(c);
       current_bits[d] = contexts.record(v, d, magnitude);
     }
     // A truncated stream decodes zeros from here on; its end is rejected below.
@@ -500,14 +488,14 @@ Status readWithPredictor(const Predictor& predictor, RansDecoder& rc, uint32_t v
   }
   if (!rc.finishedExactly()) {
     cells.clear();
-    return Status::failure(Error::kCorruptStream, rc.overrun()
-                                                      ? "vertex stream: truncated (read past the end)"
-                                                      : "vertex stream: bytes left after the last vertex, or a bad coder state");
+    return Status::failure(Error::kCorruptStream, std::string(what) +
+                                                      (rc.overrun() ? ": truncated (read past the end)"
+                                                                    : ": bytes left after the last vertex, or a bad coder state"));
   }
   if (!predictor.inIdOrder()) {
     std::vector<int32_t> by_id(cells.size());
     for (uint32_t p = 0; p < vertex_count; ++p)
-      for (int d = 0; d < 3; ++d) by_id[3 * size_t(predictor.vertexAt(p)) + d] = cells[3 * size_t(p) + d];
+      for (int d = 0; d < K; ++d) by_id[K * size_t(predictor.vertexAt(p)) + d] = cells[K * size_t(p) + d];
     cells.swap(by_id);
   }
   return Status::success();
@@ -515,7 +503,7 @@ Status readWithPredictor(const Predictor& predictor, RansDecoder& rc, uint32_t v
 
 Status checkCellRange(int64_t min_cell, int64_t max_cell, uint32_t vertex_count) {
   if (min_cell < std::numeric_limits<int32_t>::min() || max_cell > std::numeric_limits<int32_t>::max() ||
-      vertex_count == kNone)
+      min_cell > max_cell || vertex_count == kNone)
     return Status::failure(Error::kInvalidArgument, "vertex stream: cell range outside int32");
   return Status::success();
 }
@@ -543,7 +531,42 @@ Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_coun
       rc.bits(1) ? VertexPredictionOrder::kPredictionDegree : VertexPredictionOrder::kVertexIds;
   Predictor predictor;
   predictor.build(vertex_count, candidates, instances, edges, order);
-  return readWithPredictor(predictor, rc, vertex_count, min_cell, max_cell, cells);
+  return readWithPredictor<3>(predictor, rc, vertex_count, min_cell, max_cell, "vertex stream", cells);
+}
+
+void writePredictedComponents(const std::vector<int32_t>& cells, int components, const std::vector<Candidate>& candidates,
+                              const std::vector<uint32_t>& instances, const EdgeList& edges,
+                              const VertexStreamOptions& options, std::vector<uint8_t>& out) {
+  assert(components >= 1 && components <= kMaxComponents && cells.size() % components == 0);
+  const uint32_t n = uint32_t(cells.size() / components);
+  Predictor predictor;
+  predictor.build(n, candidates, instances, edges, VertexPredictionOrder::kVertexIds);
+  switch (components) {
+    case 1: writeSmaller<1>(predictor, cells, edges, kNoOrderDecision, options, out); break;
+    case 2: writeSmaller<2>(predictor, cells, edges, kNoOrderDecision, options, out); break;
+    case 3: writeSmaller<3>(predictor, cells, edges, kNoOrderDecision, options, out); break;
+    default: writeSmaller<4>(predictor, cells, edges, kNoOrderDecision, options, out); break;
+  }
+}
+
+Status readPredictedComponents(const uint8_t* data, size_t size, uint32_t vertex_count, int components,
+                               const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
+                               const EdgeList& edges, int64_t min_cell, int64_t max_cell, const char* what,
+                               std::vector<int32_t>& cells) {
+  cells.clear();
+  Status st = checkCellRange(min_cell, max_cell, vertex_count);
+  if (!st.ok()) return st;
+  if (components < 1 || components > kMaxComponents)
+    return Status::failure(Error::kInvalidArgument, "attribute: components must be 1..4");
+  RansDecoder rc(data, size);
+  Predictor predictor;
+  predictor.build(vertex_count, candidates, instances, edges, VertexPredictionOrder::kVertexIds);
+  switch (components) {
+    case 1: return readWithPredictor<1>(predictor, rc, vertex_count, min_cell, max_cell, what, cells);
+    case 2: return readWithPredictor<2>(predictor, rc, vertex_count, min_cell, max_cell, what, cells);
+    case 3: return readWithPredictor<3>(predictor, rc, vertex_count, min_cell, max_cell, what, cells);
+    default: return readWithPredictor<4>(predictor, rc, vertex_count, min_cell, max_cell, what, cells);
+  }
 }
 
 void writeFloatVertices(const std::vector<float>& positions, std::vector<uint8_t>& out) {

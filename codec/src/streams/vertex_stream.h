@@ -63,6 +63,19 @@ Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_coun
                           const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
                           const EdgeList& edges, int64_t min_cell, int64_t max_cell, std::vector<int32_t>& cells);
 
+// Attribute cells (format-spec 16.3): components (1..4) per vertex,
+// predicted like the positions over the same faces, always in vertex id
+// order, so the stream starts with the snapping decision. Uses
+// options.try_snapping, min_cell and max_cell only.
+void writePredictedComponents(const std::vector<int32_t>& cells, int components, const std::vector<Candidate>& candidates,
+                              const std::vector<uint32_t>& instances, const EdgeList& edges,
+                              const VertexStreamOptions& options, std::vector<uint8_t>& out);
+// what names the stream in messages ("attribute stream 'color'").
+Status readPredictedComponents(const uint8_t* data, size_t size, uint32_t vertex_count, int components,
+                               const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
+                               const EdgeList& edges, int64_t min_cell, int64_t max_cell, const char* what,
+                               std::vector<int32_t>& cells);
+
 // FLOAT_POSITIONS (9.2): 12 bytes per vertex, little-endian.
 void writeFloatVertices(const std::vector<float>& positions, std::vector<uint8_t>& out);
 // Rejects NaN and infinite values: no encoder writes them.
