@@ -98,8 +98,10 @@ class Front {
   bool create(uint32_t v, uint32_t* earlier_begin, uint32_t* earlier_end, uint32_t later_count) {
     if (later_count > edge_count_ - slots_used_) return false;
     // Insertion sort: a vertex has a few earlier neighbours, almost in order.
-    for (uint32_t* p = earlier_begin + 1; p < earlier_end; ++p)
-      for (uint32_t* q = p; q != earlier_begin && q[-1] > q[0]; --q) std::swap(q[-1], q[0]);
+    // (With none, earlier_begin may be null: no pointer arithmetic on it.)
+    if (earlier_end - earlier_begin > 1)
+      for (uint32_t* p = earlier_begin + 1; p < earlier_end; ++p)
+        for (uint32_t* q = p; q != earlier_begin && q[-1] > q[0]; --q) std::swap(q[-1], q[0]);
     for (uint32_t* p = earlier_begin; p != earlier_end; ++p) {
       VertexState& x = state_[*p];
       later_slots_[x.later_begin + x.later_size++] = v;
