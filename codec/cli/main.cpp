@@ -37,15 +37,15 @@ int exitCodeOf(Error e) { return 10 + int(e); }
 // (tests/cli_usage.sh compares the two, and each with its command's help).
 const char* kCommands =
     "commands:\n"
-    "  encode  -i IN -o OUT.wfc [-q BITS] [--level N] [--keep-order] [--lossless]\n"
-    "          [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper] [--format EXT] [--strict]\n"
-    "          [--quiet]\n"
+    "  encode  -i IN -o OUT.wfc [-q BITS] [-qn BITS] [-qt BITS] [-qc BITS] [-qg BITS] [--level N]\n"
+    "          [--keep-order] [--lossless] [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper]\n"
+    "          [--format EXT] [--strict] [--quiet]\n"
     "  decode  -i IN.wfc -o OUT [--format EXT] [--ascii] [--max-memory SIZE] [--quiet]\n"
     "  info    -i IN.wfc [--json]\n"
     "  check   -i IN [-q BITS | --lossless | --grid X,Y,Z,STEP] [--reconstruct=propagate|paper]\n"
     "          [--format EXT] [--strict] [--json]\n"
-    "  compare -i ORIGINAL -d DECODED [-q BITS | --lossless | --grid X,Y,Z,STEP] [--keep-order]\n"
-    "          [--format EXT]\n"
+    "  compare -i ORIGINAL -d DECODED [-q BITS | --lossless | --grid X,Y,Z,STEP] [-qn BITS]\n"
+    "          [-qt BITS] [-qc BITS] [-qg BITS] [--keep-order] [--format EXT]\n"
     "  demo    [-q BITS] [--level N]\n";
 
 // The exit codes, the library's from wfc::Error itself so that a new error
@@ -85,15 +85,22 @@ std::string topHelp() {
 // starting at two spaces (continuations deeper).
 const std::map<std::string, std::string> kCommandHelp = {
     {"encode",
-     "usage: wfc encode -i IN -o OUT.wfc [-q BITS] [--level N] [--keep-order] [--lossless]\n"
-     "                  [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper] [--format EXT] [--strict]\n"
-     "                  [--quiet]\n"
+     "usage: wfc encode -i IN -o OUT.wfc [-q BITS] [-qn BITS] [-qt BITS] [-qc BITS] [-qg BITS] [--level N]\n"
+     "                  [--keep-order] [--lossless] [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper]\n"
+     "                  [--format EXT] [--strict] [--quiet]\n"
      "Encode a mesh file (.ply .obj .off .stl) into a .wfc stream: vertices and edges,\n"
      "plus the corrections that make the decoded faces exactly the input's.\n"
      "  -i IN               mesh file, or - for stdin (then --format is required)\n"
      "  -o OUT              output stream, or - for stdout; written atomically\n"
      "  -q BITS             position quantization, 1..30 (default 14), Draco's grid\n"
-     "  --lossless          keep float32 positions bit for bit (no quantization)\n"
+     "  -qn BITS            normals: octahedral, 2..16 (default 8: within 1.1 degrees)\n"
+     "  -qt BITS            texture coordinates, 1..30 (default 10)\n"
+     "  -qc BITS            float colours, 1..30 (default 8); 8- and 16-bit colours\n"
+     "                      and every integer attribute are kept exactly\n"
+     "  -qg BITS            other float attributes, 1..30 (default 8)\n"
+     "                      (-qn/-qt/-qc/-qg 0: those values bit for bit)\n"
+     "  --lossless          keep float32 positions and attributes bit for bit (no\n"
+     "                      quantization; -qn/-qt/-qc/-qg still quantize theirs)\n"
      "  --grid X,Y,Z,STEP   quantize on this grid (origin and step) instead, e.g. so\n"
      "                      that chunks of one model share a grid\n"
      "  --level N           compression effort 0..10 (default 7), like Draco's cl;\n"
@@ -129,8 +136,8 @@ const std::map<std::string, std::string> kCommandHelp = {
     {"info",
      "usage: wfc info -i IN.wfc [--json]\n"
      "Print a stream's header: version, flags, counts, grid, bytes and bits per\n"
-     "vertex per stream, and the number of correction triangles. Reads the header\n"
-     "only.\n"
+     "vertex per stream, the attributes (name, kind, type, coding, bits, bytes) and\n"
+     "the number of correction triangles. Reads the header only.\n"
      "  -i IN.wfc           stream, or - for stdin\n"
      "  --json              one JSON object (correction triangles: key \"corrections\")\n"},
     {"check",
@@ -152,11 +159,12 @@ const std::map<std::string, std::string> kCommandHelp = {
      "  --strict            refuse an input a warning names (exit 26), as for encode\n"
      "  --json              one JSON object (corrections: key \"corrections\")\n"},
     {"compare",
-     "usage: wfc compare -i ORIGINAL -d DECODED [-q BITS | --lossless | --grid X,Y,Z,STEP] [--keep-order]\n"
-     "                   [--format EXT]\n"
+     "usage: wfc compare -i ORIGINAL -d DECODED [-q BITS | --lossless | --grid X,Y,Z,STEP] [-qn BITS]\n"
+     "                   [-qt BITS] [-qc BITS] [-qg BITS] [--keep-order] [--format EXT]\n"
      "Is DECODED (a mesh file written by wfc decode) exactly ORIGINAL as encoded with\n"
      "these options? Same vertex count, positions within half a grid step (bit for\n"
-     "bit with --lossless), the same faces with the same winding; with --keep-order\n"
+     "bit with --lossless), every attribute within its error, the same faces with\n"
+     "the same winding; with --keep-order\n"
      "also the same vertex order, face order and first corners. Exit code 0 when\n"
      "equal, 12 (invalid_mesh) with the first difference otherwise.\n"
      "  -i ORIGINAL         the mesh file that was encoded, or - for stdin\n"
@@ -164,6 +172,7 @@ const std::map<std::string, std::string> kCommandHelp = {
      "  -q BITS             the quantization it was encoded with (default 14)\n"
      "  --lossless          it was encoded with --lossless\n"
      "  --grid X,Y,Z,STEP   it was encoded on this grid\n"
+     "  -qn -qt -qc -qg     the attribute quantization it was encoded with\n"
      "  --keep-order        it was encoded with --keep-order\n"
      "  --format EXT        the format (ply, obj, off, stl) of the input read from\n"
      "                      stdin; required there\n"},
@@ -420,8 +429,32 @@ void printStreamTable(FILE* out, const StreamInfo& info) {
   for (int s = 0; s < StreamInfo::kStreamCount; ++s)
     std::fprintf(out, "  %-10s %10llu %10llu %8.3f\n", info.stream_names[s], (unsigned long long)info.stored_bytes[s],
                  (unsigned long long)info.raw_bytes[s], bitsPerVertex(info.stored_bytes[s], info.vertex_count));
+  for (const StreamInfo::Attribute& a : info.attributes)
+    std::fprintf(out, "  %-10s %10llu %10llu %8.3f  %s %s x%u, %s%s\n", a.name.substr(0, 10).c_str(),
+                 (unsigned long long)a.bytes, (unsigned long long)a.bytes, bitsPerVertex(a.bytes, info.vertex_count),
+                 attributeKindName(a.kind), attributeTypeName(a.type), a.components, a.coding,
+                 a.bits ? (" " + std::to_string(a.bits) + " bits").c_str() : "");
   std::fprintf(out, "  %-10s %10llu %10s %8.3f\n", "total", (unsigned long long)info.total_bytes, "",
                bitsPerVertex(info.total_bytes, info.vertex_count));
+}
+
+// A JSON string literal of arbitrary bytes: quotes, backslashes and control
+// characters escaped, other bytes as they are (names are meant as UTF-8).
+std::string jsonString(const std::string& text) {
+  std::string out = "\"";
+  char buf[8];
+  for (unsigned char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += char(c);
+    } else if (c < 0x20) {
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += char(c);
+    }
+  }
+  return out + "\"";
 }
 
 std::string infoJson(const StreamInfo& info) {
@@ -445,7 +478,18 @@ std::string infoJson(const StreamInfo& info) {
                   (unsigned long long)info.raw_bytes[s], bitsPerVertex(info.stored_bytes[s], info.vertex_count));
     j += buf;
   }
-  return j + "}}";
+  j += "}, \"attributes\": [";
+  for (size_t i = 0; i < info.attributes.size(); ++i) {
+    const StreamInfo::Attribute& a = info.attributes[i];
+    j += std::string(i ? ", " : "") + "{\"name\": " + jsonString(a.name);
+    std::snprintf(buf, sizeof buf,
+                  ", \"kind\": \"%s\", \"type\": \"%s\", \"components\": %u, \"coding\": \"%s\", "
+                  "\"bits\": %d, \"bytes\": %llu, \"bits_per_vertex\": %.4f}",
+                  attributeKindName(a.kind), attributeTypeName(a.type), a.components, a.coding, a.bits,
+                  (unsigned long long)a.bytes, bitsPerVertex(a.bytes, info.vertex_count));
+    j += buf;
+  }
+  return j + "]}";
 }
 
 bool parseEncodeOptions(const Args& args, EncodeOptions& options, std::string& why) {
@@ -463,6 +507,23 @@ bool parseEncodeOptions(const Args& args, EncodeOptions& options, std::string& w
   }
   options.keep_order = args.flag("--keep-order");
   options.lossless_positions = args.flag("--lossless");
+  // --lossless: attributes bit for bit too, unless their own flag says otherwise.
+  if (options.lossless_positions)
+    options.normal_bits = options.texcoord_bits = options.color_bits = options.generic_bits = 0;
+  struct AttributeFlag {
+    const char* flag;
+    int* bits;
+    int lo;
+  };
+  for (const AttributeFlag& a : {AttributeFlag{"-qn", &options.normal_bits, 2}, AttributeFlag{"-qt", &options.texcoord_bits, 1},
+                                 AttributeFlag{"-qc", &options.color_bits, 1}, AttributeFlag{"-qg", &options.generic_bits, 1}}) {
+    if (!args.has(a.flag)) continue;
+    const int hi = a.lo == 2 ? 16 : 30;
+    if (!parseInt(args.get(a.flag), 0, hi, *a.bits) || (*a.bits != 0 && *a.bits < a.lo)) {
+      why = std::string(a.flag) + " takes 0 or " + std::to_string(a.lo) + ".." + std::to_string(hi);
+      return false;
+    }
+  }
   if (options.lossless_positions && (args.has("-q") || args.has("--grid"))) {
     why = "--lossless does not take -q or --grid";
     return false;
@@ -482,7 +543,8 @@ bool parseEncodeOptions(const Args& args, EncodeOptions& options, std::string& w
 }
 
 int runEncode(int argc, char** argv) {
-  Args args = parseArgs(argc, argv, 2, {"-i", "-o", "-q", "--level", "--reconstruct", "--grid", "--format"},
+  Args args = parseArgs(argc, argv, 2,
+                        {"-i", "-o", "-q", "-qn", "-qt", "-qc", "-qg", "--level", "--reconstruct", "--grid", "--format"},
                         {"--keep-order", "--lossless", "--quiet", "--strict"});
   if (!args.error.empty()) return usageError("encode", args.error);
   if (!args.has("-i") || !args.has("-o")) return usageError("encode", "encode needs -i and -o");
@@ -670,7 +732,8 @@ int runCheck(int argc, char** argv) {
 }
 
 int runCompare(int argc, char** argv) {
-  Args args = parseArgs(argc, argv, 2, {"-i", "-d", "-q", "--grid", "--format"}, {"--keep-order", "--lossless"});
+  Args args = parseArgs(argc, argv, 2, {"-i", "-d", "-q", "-qn", "-qt", "-qc", "-qg", "--grid", "--format"},
+                        {"--keep-order", "--lossless"});
   if (!args.error.empty()) return usageError("compare", args.error);
   if (!args.has("-i") || !args.has("-d")) return usageError("compare", "compare needs -i and -d");
   EncodeOptions options;

@@ -566,7 +566,12 @@ int writeSpecVectors(const fs::path& dir) {
       {"grid-duplicate-face",
        "A 6 x 6 grid with one face listed twice and a vertex joined by faces with a repeated vertex only; "
        "in its q14-level9 files the duplicate face counts twice in the prediction order (format-spec 9.1.2).",
-       gridWithDuplicateFace(), false}};
+       gridWithDuplicateFace(), false},
+      {"attributes",
+       "The two tetrahedra of Fig. 9 with one attribute of each coding (format-spec 16): unit normals "
+       "(octahedral), texture coordinates (grid), RGBA colours and an int16 label (integer), a float weight "
+       "with a NaN (raw).",
+       attributed(), true}};
   std::string md =
       "# wfc test vectors, format version " + std::to_string(kCurrentVersion) + "\n\n"
       "Streams written by the reference encoder (`wfc::encode`) from the inputs below, by\n"
@@ -588,6 +593,7 @@ int writeSpecVectors(const fs::path& dir) {
       for (wfc::Reconstruction r : {wfc::Reconstruction::kPropagate, wfc::Reconstruction::kPaper}) {
         wfc::EncodeOptions o;
         o.lossless_positions = mode == 1;
+        if (mode == 1) o.normal_bits = o.texcoord_bits = o.color_bits = o.generic_bits = 0;  // as the CLI's --lossless
         o.keep_order = mode == 2;
         if (mode == 3) o.level = 9;
         o.reconstruction = r;
@@ -613,7 +619,7 @@ int writeSpecVectors(const fs::path& dir) {
         std::snprintf(flags, sizeof flags, "0x%02x", unsigned(s[5]));
         md += "\n### `" + name + ".wfc`\n\n";
         md += std::string("Encoded with `EncodeOptions{}` (level ") + (mode == 3 ? "9" : "7") +
-              (o.lossless_positions ? ") with `lossless_positions = true`" : ", 14 bits, default grid)") +
+              (o.lossless_positions ? ") with `lossless_positions = true` and every attribute's bits 0" : ", 14 bits, default grid)") +
               (o.keep_order ? " with `keep_order = true`" : "") +
               (r == wfc::Reconstruction::kPaper ? ", `reconstruction = kPaper`" : ", `reconstruction = kPropagate` (the default)") +
               ": " + std::to_string(s.size()) + " bytes, SHA-256 `" + sha256Hex(s) + "`.\n\n";
@@ -636,7 +642,17 @@ int writeSpecVectors(const fs::path& dir) {
           for (uint8_t x : c.raw[k]) std::snprintf(b, sizeof b, "%s%02x", hex.empty() ? "" : " ", x), hex += b;
           md += std::string("| ") + info.stream_names[k] + " | " + (hex.empty() ? "(empty)" : "`" + hex + "`") + " |\n";
         }
+        for (size_t a = 0; a < c.attribute_raw.size(); ++a) {
+          std::string hex;
+          char b[4];
+          for (uint8_t x : c.attribute_raw[a]) std::snprintf(b, sizeof b, "%s%02x", hex.empty() ? "" : " ", x), hex += b;
+          md += "| attribute " + std::to_string(a) + " `" + info.attributes[a].name + "` (" + info.attributes[a].coding +
+                ") | " + (hex.empty() ? "(empty)" : "`" + hex + "`") + " |\n";
+        }
         md += "\nDecoded mesh:\n\n" + meshTable(decoded);
+        if (!decoded.attributes.empty())
+          md += "\nDecoded attributes (per vertex, each component's bytes in hex, little-endian):\n\n```\n" +
+                wfc_test::attributesText(decoded) + "```\n";
       }
   }
   writeFile(dir / "README.md", md);

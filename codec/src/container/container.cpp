@@ -210,7 +210,6 @@ Status readHeader(const uint8_t* data, size_t size, Header& h) {
     if (r.ok() && count * 6 > r.remaining())
       return Status::failure(Error::kTruncated, "header: " + std::to_string(count) + " attribute descriptors announced, " +
                                                     std::to_string(r.remaining()) + " bytes left");
-    if (r.ok() && count == 0) return Status::failure(Error::kCorruptStream, "header: ATTRIBUTES set with no attribute");
     h.attributes.resize(r.ok() ? size_t(count) : 0);
     for (AttributeHeader& a : h.attributes) {
       if (!r.ok()) break;
@@ -256,6 +255,8 @@ Status readHeader(const uint8_t* data, size_t size, Header& h) {
     return Status::failure(Error::kCorruptStream, "header: order stream without KEEP_ORDER");
   if (h.reconstruction != uint8_t(Reconstruction::kPropagate) && h.stream_size[kHintStream] != 0)
     return Status::failure(Error::kCorruptStream, "header: hint stream for a reconstruction that takes none");
+  if ((h.flags & kFlagAttributes) && h.attributes.empty())
+    return Status::failure(Error::kCorruptStream, "header: ATTRIBUTES set with no attribute");
   for (size_t i = 0; i < h.attributes.size(); ++i) {
     Status st = checkAttribute(i, h.attributes[i]);
     if (!st.ok()) return st;
