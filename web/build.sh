@@ -61,8 +61,10 @@ libwfc=$build/codec/codec/libwfc.a
 # (2 GiB, wasm32's signed-pointer-safe maximum); wfc_api.js's default
 # DecodeLimits refuse a stream before it could ask for that much (web/README.md).
 exported='_malloc,_free,_wfc_decode,_wfc_result_code,_wfc_result_message,_wfc_result_positions,'
-exported+='_wfc_result_vertex_count,_wfc_result_indices,_wfc_result_triangle_count,_wfc_result_free,'
-exported+='_wfc_error_name,_wfc_info,_wfc_info_stream_count,_wfc_info_stream_name,_wfc_info_message,_wfc_heap_bytes'
+exported+='_wfc_result_vertex_count,_wfc_result_indices,_wfc_result_triangle_count,_wfc_result_attribute_count,'
+exported+='_wfc_result_attribute,_wfc_result_free,_wfc_error_name,_wfc_info,_wfc_info_code,_wfc_info_message,'
+exported+='_wfc_info_fields,_wfc_info_stream_count,_wfc_info_stream_name,_wfc_info_attribute_count,'
+exported+='_wfc_info_attribute,_wfc_info_free,_wfc_heap_bytes'
 log "linking dist/wfc.mjs + dist/wfc.wasm"
 em++ -std=c++17 -O3 -Wall -Wextra -I"$repo/codec/include" -I"$repo/codec/src" "$web/src/wfc_wasm.cpp" "$libwfc" \
   -o "$dist/wfc.mjs" \

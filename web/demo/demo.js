@@ -1,13 +1,14 @@
 // The demo page: decodes dist/demo.wfc (or a dropped file) with WFCLoader on
-// a worker, shows it with three.js and prints bytes, triangles and decode
-// time. window.wfcDemo reports the state to the screenshot test.
+// a worker, shows it with three.js (shaded with the stream's normals and
+// colours when it has them) and prints bytes, triangles, attributes and
+// decode time. window.wfcDemo reports the state to the screenshot test.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { WFCLoader } from '../src/WFCLoader.js';
 
 const stats = document.getElementById('stats');
 const errorLine = document.getElementById('error');
-const state = (window.wfcDemo = { ready: false, error: null, triangles: 0, frames: 0 });
+const state = (window.wfcDemo = { ready: false, error: null, triangles: 0, frames: 0, attributes: [] });
 
 const renderer = new THREE.WebGLRenderer({ antialias: true });
 renderer.setPixelRatio(window.devicePixelRatio);
@@ -21,7 +22,8 @@ scene.add(new THREE.HemisphereLight(0xffffff, 0x444455, 1.6));
 const sun = new THREE.DirectionalLight(0xffffff, 1.8);
 sun.position.set(1, 2, 3);
 scene.add(sun);
-const material = new THREE.MeshStandardMaterial({ color: 0xd9a441, roughness: 0.45, metalness: 0.1, side: THREE.DoubleSide });
+const kPlainColor = 0xd9a441;
+const material = new THREE.MeshStandardMaterial({ color: kPlainColor, roughness: 0.45, metalness: 0.1, side: THREE.DoubleSide });
 let shown = null;
 let first = true;
 
@@ -32,7 +34,13 @@ function show(geometry, bytes, name, ms) {
     scene.remove(shown);
     shown.geometry.dispose();
   }
-  geometry.computeVertexNormals();
+  if (!geometry.hasAttribute('normal')) geometry.computeVertexNormals();
+  const colored = geometry.hasAttribute('color');
+  if (material.vertexColors !== colored) {
+    material.vertexColors = colored;
+    material.needsUpdate = true;
+  }
+  material.color.set(colored ? 0xffffff : kPlainColor);
   geometry.computeBoundingSphere();
   const { center, radius } = geometry.boundingSphere;
   shown = new THREE.Mesh(geometry, material);
@@ -43,13 +51,15 @@ function show(geometry, bytes, name, ms) {
   camera.far = radius * 100;
   camera.updateProjectionMatrix();
   controls.update();
-  const { vertexCount, triangleCount, decodeMs } = geometry.userData.wfc;
+  const { vertexCount, triangleCount, decodeMs, attributes } = geometry.userData.wfc;
+  const listed = attributes.map((a) => `${a.attribute} (${a.kind}, ${a.components} x ${a.type})`).join(', ');
   stats.textContent = `${name}\n${bytes.toLocaleString('en')} bytes, ${vertexCount.toLocaleString('en')} vertices, ` +
     `${triangleCount.toLocaleString('en')} triangles\ndecode ${decodeMs.toFixed(1)} ms on a worker ` +
-    `(${ms.toFixed(0)} ms from the bytes to the geometry${first ? ', starting the worker' : ''})`;
+    `(${ms.toFixed(0)} ms from the bytes to the geometry${first ? ', starting the worker' : ''})` +
+    `\nattributes: ${listed || 'none (normals computed here)'}`;
   first = false;
   errorLine.textContent = '';
-  Object.assign(state, { ready: true, error: null, triangles: triangleCount, bytes });
+  Object.assign(state, { ready: true, error: null, triangles: triangleCount, bytes, attributes: attributes.map((a) => a.attribute) });
 }
 
 async function decode(buffer, name) {

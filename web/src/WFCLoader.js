@@ -6,14 +6,52 @@
 //
 // Decoding runs on the DecoderPool of dist/wfc.mjs (module workers); the
 // geometry has an index and a 'position' attribute (Float32, 3 per vertex),
-// in the native decoder's order.
+// in the native decoder's order, and the stream's vertex attributes under
+// three.js's names (geometryAttributes below; web/README.md).
 //
-// TODO(attributes issue): once the codec carries attributes, add them to the
-// geometry here (normals, uvs, colors under their three.js names), and add a
-// GLTFLoader plugin for the wfc glTF extension of that issue
-// (GLTFLoader.register((parser) => new GLTFWfcExtension(parser, this))),
-// as DRACOLoader serves KHR_draco_mesh_compression. Neither exists yet.
-import { BufferAttribute, BufferGeometry, FileLoader, Loader } from 'three';
+// TODO(glTF extension): a GLTFLoader plugin for the wfc glTF extension
+// (GLTFLoader.register((parser) => new GLTFWfcExtension(parser, this))), as
+// DRACOLoader serves KHR_draco_mesh_compression, once that extension is
+// specified.
+import { BufferAttribute, BufferGeometry, FileLoader, Loader, REVISION } from 'three';
+
+// three.js's texture coordinate sets: 'uv', then 'uv1' .. 'uv3' since r151
+// (three.js PR 25943; 'uv2' was the second set before).
+const kUvNames = Number.parseInt(REVISION, 10) >= 151 ? ['uv', 'uv1', 'uv2', 'uv3'] : ['uv', 'uv2'];
+// Names three.js gives a meaning to: an attribute of the stream is put under
+// one of these only by its kind, never by its name.
+const kReservedNames = new Set(['position', 'normal', 'color', 'tangent', 'skinIndex', 'skinWeight',
+  'uv', 'uv1', 'uv2', 'uv3']);
+
+// [geometry name, BufferAttribute] per decoded attribute, in stream order:
+// the first 3-component normal -> 'normal', 2-component texture coordinates
+// -> 'uv', 'uv1', ..., the first 3- or 4-component colour -> 'color'; any
+// other under its own name, or 'attribute<i>' (i: its stream index) when
+// that name is empty, one of three's or taken. Integer normals, texture
+// coordinates and colours are normalized (a uint8 colour's 255 is 1.0), as
+// in glTF; generic integers stay integers.
+function geometryAttributes(attributes) {
+  const taken = new Set(['position']);
+  let uvSets = 0;
+  const named = attributes.map((a) => {
+    let name = null;
+    if (a.kind === 'normal' && a.components === 3 && !taken.has('normal')) name = 'normal';
+    else if (a.kind === 'texcoord' && a.components === 2 && uvSets < kUvNames.length) name = kUvNames[uvSets++];
+    else if (a.kind === 'color' && (a.components === 3 || a.components === 4) && !taken.has('color')) name = 'color';
+    if (name) taken.add(name);
+    return name;
+  });
+  return attributes.map((a, i) => {
+    let name = named[i];
+    if (!name) {
+      name = a.name && !kReservedNames.has(a.name) && !taken.has(a.name) ? a.name : `attribute${i}`;
+      while (taken.has(name)) name += '_';
+      taken.add(name);
+    }
+    const normalized = a.type !== 'float32' && a.kind !== 'generic';
+    return [name, new BufferAttribute(a.values, a.components, normalized)];
+  });
+}
 
 export class WFCLoader extends Loader {
   constructor(manager) {
@@ -70,7 +108,14 @@ export class WFCLoader extends Loader {
     const geometry = new BufferGeometry();
     geometry.setIndex(new BufferAttribute(mesh.indices, 1));
     geometry.setAttribute('position', new BufferAttribute(mesh.positions, 3));
-    geometry.userData.wfc = { vertexCount: mesh.vertexCount, triangleCount: mesh.triangleCount, decodeMs: mesh.decodeMs };
+    const attributes = geometryAttributes(mesh.attributes);
+    for (const [name, attribute] of attributes) geometry.setAttribute(name, attribute);
+    geometry.userData.wfc = {
+      vertexCount: mesh.vertexCount, triangleCount: mesh.triangleCount, decodeMs: mesh.decodeMs,
+      // What the stream had and where it went: { name, kind, type, components, attribute }.
+      attributes: mesh.attributes.map((a, i) => ({ name: a.name, kind: a.kind, type: a.type, components: a.components,
+        attribute: attributes[i][0] })),
+    };
     return geometry;
   }
 

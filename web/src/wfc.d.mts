@@ -16,6 +16,37 @@ export interface DecodeLimits {
 /** The wasm decoder's defaults, sized for its 2 GiB heap (web/README.md, "Memory"). */
 export const defaultLimits: Readonly<DecodeLimits>;
 
+/** What a vertex attribute is (format-spec 16.1; wfc::attributeKindName). */
+export type AttributeKind = 'normal' | 'texcoord' | 'color' | 'generic';
+/** The type of each component (wfc::attributeTypeName); decode returns the same type. */
+export type AttributeType = 'float32' | 'int8' | 'uint8' | 'int16' | 'uint16' | 'int32' | 'uint32';
+/** The typed array of each AttributeType. */
+export type AttributeArray = Float32Array | Int8Array | Uint8Array | Int16Array | Uint16Array | Int32Array | Uint32Array;
+
+export interface AttributeDescriptor {
+  /** Free text of the stream ('normal', 'texcoord', 'texcoord1', 'color', a file's property name). */
+  name: string;
+  kind: AttributeKind;
+  type: AttributeType;
+  /** 1 to 4 per vertex. */
+  components: number;
+}
+
+/** A decoded vertex attribute. */
+export interface VertexAttribute extends AttributeDescriptor {
+  /** components values per vertex, vertex after vertex, in the positions' vertex order. */
+  values: AttributeArray;
+}
+
+/** An attribute as the header describes it. */
+export interface AttributeInfo extends AttributeDescriptor {
+  coding: 'raw' | 'grid' | 'integer' | 'octahedral';
+  /** grid and octahedral: quantization bits; otherwise 0. */
+  bits: number;
+  /** Its stream's bytes in the file. */
+  bytes: number;
+}
+
 /** A decoded mesh. The arrays are copies owned by JS, never views into the wasm heap. */
 export interface DecodedMesh {
   /** x y z per vertex. */
@@ -24,6 +55,8 @@ export interface DecodedMesh {
   indices: Uint32Array;
   vertexCount: number;
   triangleCount: number;
+  /** The vertex attributes, in stream order (empty when the stream has none). */
+  attributes: VertexAttribute[];
 }
 
 export interface StreamSize {
@@ -48,6 +81,8 @@ export interface StreamInfo {
   headerBytes: number;
   totalBytes: number;
   streams: StreamSize[];
+  /** The vertex attributes, in stream order; headerBytes + the streams' and these bytes = totalBytes. */
+  attributes: AttributeInfo[];
 }
 
 /** Stable error names: wfc::errorName's, plus 'runtime_error' when the wasm instance failed. */

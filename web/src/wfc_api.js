@@ -3,7 +3,7 @@
 // factory) is in scope and dist/wfc.mjs is one ES module:
 //
 //   const decoder = await createDecoder();
-//   const mesh = decoder.decode(bytes);   // { positions: Float32Array, indices: Uint32Array, ... }
+//   const mesh = decoder.decode(bytes);   // { positions: Float32Array, indices: Uint32Array, attributes, ... }
 //
 // The arrays are copies owned by JS, never views into the wasm heap. Errors
 // are WfcError, whose code is the codec's stable error name (wfc::errorName).
@@ -29,7 +29,13 @@ export const defaultLimits = Object.freeze({
 
 const kLimitKeys = ['maxVertices', 'maxTriangles', 'maxEdges', 'maxMemoryBytes', 'maxCandidates', 'maxWork'];
 
-// Field order of wfc_info's output (web/src/wfc_wasm.cpp).
+// The typed array of each attribute type, by wfc::attributeTypeName.
+const kAttributeArrays = {
+  float32: Float32Array, int8: Int8Array, uint8: Uint8Array, int16: Int16Array, uint16: Uint16Array,
+  int32: Int32Array, uint32: Uint32Array,
+};
+
+// Field order of wfc_info_fields's output (web/src/wfc_wasm.cpp).
 const kInfoScalars = ['formatVersion', 'keepOrder', 'losslessPositions', 'quantizationBits', 'reconstruction',
   'vertexCount', 'triangleCount', 'edgeCount', 'correctionCount'];
 
@@ -95,6 +101,34 @@ function cString(heap, ptr) {
   return new TextDecoder().decode(heap.subarray(ptr, end));
 }
 
+// An attribute's name: free text of the stream (format-spec 16.2), UTF-8 by
+// convention; bytes that are not UTF-8 become U+FFFD.
+function nameString(heap, ptr, length) {
+  return new TextDecoder().decode(heap.subarray(ptr, ptr + length));
+}
+
+// The head of an attribute descriptor written by wfc_result_attribute or
+// wfc_info_attribute: { name, kind, type, components }.
+function attributeHead(m, v) {
+  return {
+    name: nameString(m.HEAPU8, v[3], v[4]),
+    kind: cString(m.HEAPU8, v[0]),
+    type: cString(m.HEAPU8, v[1]),
+    components: v[2],
+  };
+}
+
+// Calls fn(ptr, view) with room for count doubles in the heap, then frees it.
+function withDoubles(m, count, fn) {
+  const ptr = m._malloc(8 * count);
+  if (!ptr) throw new WfcError('limit_exceeded', 'wfc: no room for result fields in the wasm heap');
+  try {
+    return fn(ptr, () => m.HEAPF64.subarray(ptr >>> 3, (ptr >>> 3) + count));
+  } finally {
+    m._free(ptr);
+  }
+}
+
 class Decoder {
   constructor(instance, wasmModule, limits) {
     this._m = instance;
@@ -132,9 +166,11 @@ class Decoder {
   }
 
   // Decodes a whole stream. options.limits overrides some of this decoder's
-  // limits for this call. Returns { positions, indices, vertexCount, triangleCount }:
-  // positions x y z per vertex, indices three per triangle, in the native
-  // decoder's order.
+  // limits for this call. Returns { positions, indices, vertexCount,
+  // triangleCount, attributes }: positions x y z per vertex, indices three per
+  // triangle, in the native decoder's order; attributes in stream order, each
+  // { name, kind, type, components, values } with values a typed array of the
+  // type, components per vertex.
   decode(bytes, options = {}) {
     const l = resolveLimits(this.limits, options.limits);
     return this._withInput(bytes, (m, ptr, size) => {
@@ -153,42 +189,73 @@ class Decoder {
         const t = m._wfc_result_indices(r) >>> 2;
         const positions = m.HEAPF32.slice(p, p + 3 * vertexCount);
         const indices = m.HEAPU32.slice(t, t + 3 * triangleCount);
-        return { positions, indices, vertexCount, triangleCount };
+        const attributes = [];
+        const count = m._wfc_result_attribute_count(r);
+        if (count > 0) {
+          withDoubles(m, 7, (out, view) => {
+            for (let i = 0; i < count; ++i) {
+              m._wfc_result_attribute(r, i, out);
+              const v = view();
+              const a = attributeHead(m, v);
+              const Values = kAttributeArrays[a.type];
+              if (!Values) throw new WfcError('runtime_error', `wfc: attribute type '${a.type}' is unknown to wfc_api.js`);
+              // A byte copy (slice) viewed as the type: no alignment asked of the heap.
+              a.values = new Values(m.HEAPU8.slice(v[5], v[5] + v[6]).buffer);
+              attributes.push(a);
+            }
+          });
+        }
+        return { positions, indices, vertexCount, triangleCount, attributes };
       } finally {
         m._wfc_result_free(r);
       }
     });
   }
 
-  // The header of a stream (wfc::readInfo), without decoding it.
+  // The header of a stream (wfc::readInfo), without decoding it; attributes
+  // as in decode, without values, with their coding, bits and stream bytes.
   info(bytes) {
     return this._withInput(bytes, (m, ptr, size) => {
-      const streams = m._wfc_info_stream_count();
-      const fields = kInfoScalars.length + 6 + 2 * streams;
-      const out = m._malloc(8 * fields);
-      if (!out) throw new WfcError('limit_exceeded', 'wfc: no room for the header fields in the wasm heap');
+      const r = m._wfc_info(ptr, size);
+      if (!r) throw new WfcError('limit_exceeded', 'wfc: no room for the header fields in the wasm heap');
       try {
-        const code = m._wfc_info(ptr, size, out);
-        if (code !== 0) throw new WfcError(cString(m.HEAPU8, m._wfc_error_name(code)), cString(m.HEAPU8, m._wfc_info_message()));
-        const v = m.HEAPF64.subarray(out >>> 3, (out >>> 3) + fields);
+        const code = m._wfc_info_code(r);
+        if (code !== 0) throw new WfcError(cString(m.HEAPU8, m._wfc_error_name(code)), cString(m.HEAPU8, m._wfc_info_message(r)));
+        const streams = m._wfc_info_stream_count();
+        const fields = kInfoScalars.length + 6 + 2 * streams;
         const info = {};
-        kInfoScalars.forEach((key, i) => { info[key] = v[i]; });
-        info.keepOrder = !!info.keepOrder;
-        info.losslessPositions = !!info.losslessPositions;
-        info.reconstruction = info.reconstruction === 1 ? 'propagate' : 'paper';
-        let k = kInfoScalars.length;
-        info.gridOrigin = [v[k], v[k + 1], v[k + 2]];
-        info.gridStep = v[k + 3];
-        info.headerBytes = v[k + 4];
-        info.totalBytes = v[k + 5];
-        k += 6;
-        info.streams = [];
-        for (let s = 0; s < streams; ++s) {
-          info.streams.push({ name: cString(m.HEAPU8, m._wfc_info_stream_name(s)), storedBytes: v[k + s], rawBytes: v[k + streams + s] });
+        withDoubles(m, fields, (out, view) => {
+          m._wfc_info_fields(r, out);
+          const v = view();
+          kInfoScalars.forEach((key, i) => { info[key] = v[i]; });
+          info.keepOrder = !!info.keepOrder;
+          info.losslessPositions = !!info.losslessPositions;
+          info.reconstruction = info.reconstruction === 1 ? 'propagate' : 'paper';
+          let k = kInfoScalars.length;
+          info.gridOrigin = [v[k], v[k + 1], v[k + 2]];
+          info.gridStep = v[k + 3];
+          info.headerBytes = v[k + 4];
+          info.totalBytes = v[k + 5];
+          k += 6;
+          info.streams = [];
+          for (let s = 0; s < streams; ++s) {
+            info.streams.push({ name: cString(m.HEAPU8, m._wfc_info_stream_name(s)), storedBytes: v[k + s], rawBytes: v[k + streams + s] });
+          }
+        });
+        info.attributes = [];
+        const count = m._wfc_info_attribute_count(r);
+        if (count > 0) {
+          withDoubles(m, 8, (out, view) => {
+            for (let i = 0; i < count; ++i) {
+              m._wfc_info_attribute(r, i, out);
+              const v = view();
+              info.attributes.push({ ...attributeHead(m, v), coding: cString(m.HEAPU8, v[5]), bits: v[6], bytes: v[7] });
+            }
+          });
         }
         return info;
       } finally {
-        m._free(out);
+        m._wfc_info_free(r);
       }
     });
   }

@@ -4,9 +4,10 @@
 // JS boundary.
 //
 // Memory: the caller mallocs the input, wfc_decode returns a heap-allocated
-// Decoded that owns the mesh, the caller copies the arrays out (JS owns the
-// copies) and frees both with free / wfc_result_free. wfc_heap_bytes() lets the
-// tests count what is left allocated between decodes.
+// Decoded that owns the mesh (its attributes too), the caller copies the
+// arrays out (JS owns the copies) and frees both with free / wfc_result_free;
+// wfc_info likewise returns an Info for wfc_info_free. wfc_heap_bytes() lets
+// the tests count what is left allocated between calls.
 #include <emscripten/emscripten.h>
 #include <malloc.h>
 
@@ -14,7 +15,6 @@
 #include <cmath>
 #include <cstdint>
 #include <new>
-#include <string>
 
 #include "common/default_limits.h"  // codec/src: defaultCandidateLimit
 #include "wfc/wfc.h"
@@ -26,6 +26,11 @@ struct Decoded {
   wfc::Status status;
 };
 
+struct Info {
+  wfc::StreamInfo info;
+  wfc::Status status;
+};
+
 // JS numbers are doubles: a limit arrives as one and is exact below 2^53.
 // wfc_api.js checks them (numbers >= 0); 0 passes through as the codec's
 // relative default for max_work and as "no cap" for max_candidates.
@@ -34,10 +39,6 @@ uint64_t toLimit(double v) {
   if (v >= 18446744073709551615.0) return UINT64_MAX;
   return uint64_t(v);
 }
-
-// The last readInfo error, for wfc_info_message (one decoder is
-// single-threaded: a worker has its own instance).
-std::string g_info_message;
 
 }  // namespace
 
@@ -80,17 +81,43 @@ EMSCRIPTEN_KEEPALIVE const float* wfc_result_positions(const Decoded* r) { retur
 EMSCRIPTEN_KEEPALIVE uint32_t wfc_result_vertex_count(const Decoded* r) { return uint32_t(r->mesh.vertexCount()); }
 EMSCRIPTEN_KEEPALIVE const uint32_t* wfc_result_indices(const Decoded* r) { return r->mesh.triangles.data(); }
 EMSCRIPTEN_KEEPALIVE uint32_t wfc_result_triangle_count(const Decoded* r) { return uint32_t(r->mesh.triangleCount()); }
+EMSCRIPTEN_KEEPALIVE uint32_t wfc_result_attribute_count(const Decoded* r) { return uint32_t(r->mesh.attributes.size()); }
+
+// Attribute i (stream order) into out[0..7): kind name, type name (C strings,
+// static), components, name and its length (not terminated: a name is free
+// text, format-spec 16.2), the values and their bytes. Pointers into r, valid
+// until wfc_result_free.
+EMSCRIPTEN_KEEPALIVE void wfc_result_attribute(const Decoded* r, uint32_t i, double* out) {
+  const wfc::VertexAttribute& a = r->mesh.attributes[i];
+  out[0] = double(uintptr_t(wfc::attributeKindName(a.kind)));
+  out[1] = double(uintptr_t(wfc::attributeTypeName(a.type)));
+  out[2] = a.components;
+  out[3] = double(uintptr_t(a.name.data()));
+  out[4] = double(a.name.size());
+  out[5] = double(uintptr_t(a.data.data()));
+  out[6] = double(a.data.size());
+}
+
 EMSCRIPTEN_KEEPALIVE void wfc_result_free(Decoded* r) { delete r; }
 
 EMSCRIPTEN_KEEPALIVE const char* wfc_error_name(int code) { return wfc::errorName(wfc::Error(code)); }
 
-// readInfo into out[0..kInfoFields): the order is wfc_api.js's infoFields
-// (scalars, then stored and raw bytes per stream); returns the error code.
-EMSCRIPTEN_KEEPALIVE int wfc_info(const uint8_t* data, uint32_t size, double* out) {
-  wfc::StreamInfo info;
-  wfc::Status st = wfc::readInfo(data, size, info);
-  g_info_message = st.message;
-  if (!st.ok()) return int(st.code);
+// readInfo of size bytes at data. Never returns null unless the allocation of
+// the result itself fails; an error is in the result.
+EMSCRIPTEN_KEEPALIVE Info* wfc_info(const uint8_t* data, uint32_t size) {
+  Info* r = new (std::nothrow) Info;
+  if (!r) return nullptr;
+  r->status = wfc::readInfo(data, size, r->info);
+  return r;
+}
+
+EMSCRIPTEN_KEEPALIVE int wfc_info_code(const Info* r) { return int(r->status.code); }
+EMSCRIPTEN_KEEPALIVE const char* wfc_info_message(const Info* r) { return r->status.message.c_str(); }
+
+// The header's fields into out: the order is wfc_api.js's (kInfoScalars, then
+// the grid, the sizes, stored and raw bytes per stream).
+EMSCRIPTEN_KEEPALIVE void wfc_info_fields(const Info* r, double* out) {
+  const wfc::StreamInfo& info = r->info;
   int k = 0;
   out[k++] = info.format_version;
   out[k++] = info.keep_order;
@@ -107,12 +134,28 @@ EMSCRIPTEN_KEEPALIVE int wfc_info(const uint8_t* data, uint32_t size, double* ou
   out[k++] = double(info.total_bytes);
   for (int s = 0; s < wfc::StreamInfo::kStreamCount; ++s) out[k++] = double(info.stored_bytes[s]);
   for (int s = 0; s < wfc::StreamInfo::kStreamCount; ++s) out[k++] = double(info.raw_bytes[s]);
-  return 0;
 }
 
 EMSCRIPTEN_KEEPALIVE int wfc_info_stream_count() { return wfc::StreamInfo::kStreamCount; }
 EMSCRIPTEN_KEEPALIVE const char* wfc_info_stream_name(int s) { return wfc::StreamInfo{}.stream_names[s]; }
-EMSCRIPTEN_KEEPALIVE const char* wfc_info_message() { return g_info_message.c_str(); }
+EMSCRIPTEN_KEEPALIVE uint32_t wfc_info_attribute_count(const Info* r) { return uint32_t(r->info.attributes.size()); }
+
+// Attribute i's descriptor into out[0..8): kind name, type name, components,
+// name and its length (as wfc_result_attribute), coding name, bits, its
+// stream's bytes. Pointers valid until wfc_info_free.
+EMSCRIPTEN_KEEPALIVE void wfc_info_attribute(const Info* r, uint32_t i, double* out) {
+  const wfc::StreamInfo::Attribute& a = r->info.attributes[i];
+  out[0] = double(uintptr_t(wfc::attributeKindName(a.kind)));
+  out[1] = double(uintptr_t(wfc::attributeTypeName(a.type)));
+  out[2] = a.components;
+  out[3] = double(uintptr_t(a.name.data()));
+  out[4] = double(a.name.size());
+  out[5] = double(uintptr_t(a.coding));
+  out[6] = a.bits;
+  out[7] = double(a.bytes);
+}
+
+EMSCRIPTEN_KEEPALIVE void wfc_info_free(Info* r) { delete r; }
 
 // Bytes malloc has handed out and not had back (dlmalloc's uordblks): the
 // leak check compares it before and after many decodes.

@@ -12,7 +12,8 @@ function run(msg) {
       const t0 = performance.now();
       const result = decoder.decode(msg.bytes, { limits: msg.limits });
       result.decodeMs = performance.now() - t0;  // in the worker: bytes in to arrays out
-      self.postMessage({ id: msg.id, result }, [result.positions.buffer, result.indices.buffer]);
+      const transfer = [result.positions.buffer, result.indices.buffer, ...result.attributes.map((a) => a.values.buffer)];
+      self.postMessage({ id: msg.id, result }, transfer);
     } else if (msg.type === 'info') {
       self.postMessage({ id: msg.id, result: decoder.info(msg.bytes) });
     }

@@ -4,7 +4,7 @@
 // unless WFC_WEB_REQUIRE_BROWSER=1 (web/ci.sh), which makes that a failure.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readdirSync, writeFileSync, mkdirSync } from 'node:fs';
+import { existsSync, readdirSync, writeFileSync, mkdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
 import { startServer } from '../../tools/serve.mjs';
@@ -14,9 +14,12 @@ const required = process.env.WFC_WEB_REQUIRE_BROWSER === '1';
 const skip = !haveChromium() && !required ? 'no Chromium at /usr/bin/chromium (apt-get install chromium)' : false;
 const golden = fileURLToPath(new URL('../../../tests/golden/', import.meta.url));
 const list = (dir) => readdirSync(golden + dir).filter((f) => f.endsWith('.wfc')).sort();
-// Every third must-decode stream and every fourth must-fail one, so that
-// each input mesh, each mode and each error name family shows up.
-const decodeSample = list('must-decode').filter((_, i) => i % 3 === 0);
+// Every third must-decode stream, every one with attributes, and every fourth
+// must-fail one, so that each input mesh, each mode, each attribute coding and
+// each error name family shows up.
+const hasAttributes = (name) => existsSync(golden + `must-decode/${name.replace(/\.wfc$/, '.attributes')}`);
+const decodeSample = list('must-decode').filter((name, i) => i % 3 === 0 || hasAttributes(name));
+const attributeSample = decodeSample.filter(hasAttributes);
 const failSample = list('must-fail').filter((_, i) => i % 4 === 0);
 
 let server;
@@ -33,11 +36,11 @@ after(async () => {
   if (server) server.server.close();
 });
 
-test('a sample of the goldens decodes in Chromium as in node, must-fail ones throw their names', { skip }, async () => {
+test('a sample of the goldens decodes in Chromium as in node (attributes too), must-fail ones throw their names', { skip }, async () => {
   const page = await openPage(browser, `${server.url}/test/browser/blank.html`, errors);
-  const result = await page.evaluate(async (decodeSample, failSample) => {
+  const result = await page.evaluate(async (decodeSample, failSample, attributeSample) => {
     const { createDecoder, WfcError } = await import('/dist/wfc.mjs');
-    const { parseOff, meshDifference, expectedError } = await import('/test/common/golden.mjs');
+    const { parseOff, meshDifference, attributesDifference, expectedError } = await import('/test/common/golden.mjs');
     const decoder = await createDecoder();
     const bytes = async (path) => new Uint8Array(await (await fetch(path)).arrayBuffer());
     const problems = [];
@@ -46,6 +49,10 @@ test('a sample of the goldens decodes in Chromium as in node, must-fail ones thr
       const off = await (await fetch(`/golden/must-decode/${name.replace(/\.wfc$/, '.off')}`)).text();
       const diff = meshDifference(mesh, parseOff(off));
       if (diff) problems.push(`${name}: ${diff}`);
+      const text = attributeSample.includes(name)
+        ? await (await fetch(`/golden/must-decode/${name.replace(/\.wfc$/, '.attributes')}`)).text() : '';
+      const attributeDiff = attributesDifference(mesh, text);
+      if (attributeDiff) problems.push(`${name}: ${attributeDiff}`);
     }
     for (const name of failSample) {
       try {
@@ -56,9 +63,10 @@ test('a sample of the goldens decodes in Chromium as in node, must-fail ones thr
       }
     }
     return { problems, decoded: decodeSample.length, failed: failSample.length, agent: navigator.userAgent };
-  }, decodeSample, failSample);
+  }, decodeSample, failSample, attributeSample);
   assert.deepEqual(result.problems, []);
   assert.ok(result.decoded >= 10 && result.failed >= 10);
+  assert.ok(attributeSample.length >= 3, `${attributeSample.length} goldens with attributes`);
   await page.close();
 });
 
@@ -109,12 +117,71 @@ test('WFCLoader decodes on workers to the main thread\'s mesh; errors arrive as 
   await page.close();
 });
 
+test('WFCLoader puts attributes-q14\'s attributes on the geometry; the pool returns them transferred', { skip }, async () => {
+  const page = await openPage(browser, `${server.url}/test/browser/blank.html`, errors);
+  const result = await page.evaluate(async () => {
+    const { createDecoder, DecoderPool } = await import('/dist/wfc.mjs');
+    const { WFCLoader } = await import('/src/WFCLoader.js');
+    const url = '/golden/must-decode/attributes-q14.wfc';
+    const bytes = new Uint8Array(await (await fetch(url)).arrayBuffer());
+    const direct = (await createDecoder()).decode(bytes);
+    const same = (a, b) => a.constructor === b.constructor && a.length === b.length && a.every((x, i) => Object.is(x, b[i]));
+    const loader = new WFCLoader().setWorkerLimit(1);
+    const geometry = await new Promise((ok, fail) => loader.load(url, ok, undefined, fail));
+    loader.dispose();
+    const byName = Object.fromEntries(direct.attributes.map((a) => [a.name, a.values]));
+    const attributes = {};
+    for (const [name, a] of Object.entries(geometry.attributes)) {
+      attributes[name] = { itemSize: a.itemSize, normalized: a.normalized, array: a.array.constructor.name, count: a.count };
+    }
+    const out = {
+      attributes,
+      normalSame: same(geometry.getAttribute('normal').array, byName.normal),
+      uvSame: same(geometry.getAttribute('uv').array, byName.texcoord),
+      colorSame: same(geometry.getAttribute('color').array, byName.color),
+      labelSame: same(geometry.getAttribute('label').array, byName.label),
+      weightSame: same(geometry.getAttribute('weight').array, byName.weight),
+      // A normalized uint8 colour reads back in 0..1 (vertex 1: 00 00 ff 80).
+      color1: [0, 1, 2, 3].map((c) => geometry.getAttribute('color').getComponent(1, c)),
+      mapping: geometry.userData.wfc.attributes.map((a) => `${a.name}->${a.attribute}`),
+    };
+    const pool = new DecoderPool({ workerLimit: 1 });
+    const pooled = await pool.decode(bytes);
+    const info = await pool.info(bytes);
+    pool.dispose();
+    out.pooled = pooled.attributes.map((a, i) => `${a.name} ${a.kind} ${a.type} ${a.components} ${same(a.values, direct.attributes[i].values)}`);
+    out.pooledOwnBuffers = pooled.attributes.every((a) => a.values.byteOffset === 0 && a.values.buffer.byteLength === a.values.byteLength);
+    out.info = info.attributes.map((a) => `${a.name} ${a.coding}`);
+    return out;
+  });
+  const count = 5;  // attributes-q14: Fig. 9's two tetrahedra, 5 vertices
+  assert.deepEqual(result, {
+    attributes: {
+      position: { itemSize: 3, normalized: false, array: 'Float32Array', count },
+      normal: { itemSize: 3, normalized: false, array: 'Float32Array', count },
+      uv: { itemSize: 2, normalized: false, array: 'Float32Array', count },
+      color: { itemSize: 4, normalized: true, array: 'Uint8Array', count },
+      label: { itemSize: 1, normalized: false, array: 'Int16Array', count },
+      weight: { itemSize: 1, normalized: false, array: 'Float32Array', count },
+    },
+    normalSame: true, uvSame: true, colorSame: true, labelSame: true, weightSame: true,
+    color1: [0, 0, 1, 128 / 255],
+    mapping: ['normal->normal', 'texcoord->uv', 'color->color', 'label->label', 'weight->weight'],
+    pooled: ['normal normal float32 3 true', 'texcoord texcoord float32 2 true', 'color color uint8 4 true',
+      'label generic int16 1 true', 'weight generic float32 1 true'],
+    pooledOwnBuffers: true,
+    info: ['normal octahedral', 'texcoord grid', 'color integer', 'label integer', 'weight raw'],
+  });
+  await page.close();
+});
+
 test('the demo page draws the mesh (the screenshot is not a blank canvas)', { skip }, async () => {
   const page = await openPage(browser, `${server.url}/demo/`, errors);
   await page.waitForFunction(() => window.wfcDemo && (window.wfcDemo.error || window.wfcDemo.frames > 5), { timeout: 60000 });
   const demo = await page.evaluate(() => ({ ...window.wfcDemo, stats: document.getElementById('stats').textContent }));
   assert.equal(demo.error, null);
   assert.ok(demo.triangles > 1000, `${demo.triangles} triangles`);
+  assert.deepEqual(demo.attributes, ['normal', 'color'], 'the demo stream\'s normals and colours shade it');
   assert.match(demo.stats, /bytes, .* triangles\ndecode [0-9.]+ ms/);
   const png = await page.screenshot({ type: 'png' });
   const out = fileURLToPath(new URL('../../build/', import.meta.url));

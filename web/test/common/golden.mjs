@@ -48,3 +48,53 @@ export function meshDifference(mesh, expected) {
   }
   return null;
 }
+
+// The typed array each attribute type decodes to.
+const kArrayOfType = {
+  float32: Float32Array, int8: Int8Array, uint8: Uint8Array, int16: Int16Array, uint16: Uint16Array,
+  int32: Int32Array, uint32: Uint32Array,
+};
+
+// The golden text of a decode's attributes (tests/golden/README.md,
+// NAME.attributes; tests/support/attribute_text.h writes the same): per
+// attribute "attribute NAME KIND TYPE COMPONENTS", then one line per vertex of
+// each component's bytes in hex, little-endian.
+export function attributesText(mesh) {
+  let s = '';
+  for (const a of mesh.attributes) {
+    s += `attribute ${a.name} ${a.kind} ${a.type} ${a.components}\n`;
+    const bytes = new Uint8Array(a.values.buffer, a.values.byteOffset, a.values.byteLength);
+    const size = a.values.BYTES_PER_ELEMENT;
+    for (let v = 0; v < mesh.vertexCount; ++v) {
+      const parts = [];
+      for (let c = 0; c < a.components; ++c) {
+        let hex = '';
+        for (let b = 0; b < size; ++b) hex += bytes[(v * a.components + c) * size + b].toString(16).padStart(2, '0');
+        parts.push(hex);
+      }
+      s += parts.join(' ') + '\n';
+    }
+  }
+  return s;
+}
+
+// null when mesh's attributes (a decode result) are exactly those of the
+// golden text expected ('' for a stream without attributes): typed arrays of
+// their type, components values per vertex, the same bytes; otherwise what
+// differs.
+export function attributesDifference(mesh, expected) {
+  if (!Array.isArray(mesh.attributes)) return 'no attributes array';
+  for (const a of mesh.attributes) {
+    const Values = kArrayOfType[a.type];
+    if (!Values || !(a.values instanceof Values)) return `attribute ${a.name}: ${a.values?.constructor?.name} for type ${a.type}`;
+    if (a.values.length !== mesh.vertexCount * a.components) {
+      return `attribute ${a.name}: ${a.values.length} values for ${mesh.vertexCount} vertices of ${a.components}`;
+    }
+  }
+  const got = attributesText(mesh).split('\n');
+  const want = expected.split('\n');
+  for (let i = 0; i < Math.max(got.length, want.length); ++i) {
+    if (got[i] !== want[i]) return `line ${i + 1}: '${got[i] ?? '(end)'}', expected '${want[i] ?? '(end)'}'`;
+  }
+  return null;
+}
