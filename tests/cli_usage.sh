@@ -210,11 +210,17 @@ want_err '^wfc: error: typo\.obj: .*--strict.*\(strict_violation\)$' "OBJ with a
 [ ! -e out.wfc ] || fail "encode --strict of a file with warnings wrote an output"
 run check -i typo.obj --strict
 want_rc 26 "check --strict of an OBJ with a typo"
+# vt and vn are kept when each vertex has one; with seams (a vertex with two)
+# they are dropped, and the warning says why.
 printf 'v 0 0 0\nvt 0 0\nvn 0 0 1\nv 1 0 0\nv 0 1 0\nf 1/1/1 2/1/1 3/1/1\n' >attributes.obj
-run encode -i attributes.obj -o out.wfc --quiet
-want_rc 0 "OBJ with vt and vn, --quiet"
-want_err '^wfc: warning: attributes\.obj: 1 texture coordinate.*line 2.*\(texture_coordinates_dropped\)$' "OBJ vt"
-want_err '^wfc: warning: attributes\.obj: 1 normal.*line 3.*\(normals_dropped\)$' "OBJ vn"
+run encode -i attributes.obj -o out.wfc --quiet --strict
+want_rc 0 "OBJ with one vt and vn per vertex, --strict"
+[ ! -s err.txt ] || fail "OBJ with one vt and vn per vertex printed: $(cat err.txt)"
+printf 'v 0 0 0\nvt 0 0\nvn 0 0 1\nv 1 0 0\nv 0 1 0\nvt 1 1\nvn 1 0 0\nf 1/1/1 2/1/1 3/1/1\nf 1/2/2 3/1/1 2/1/1\n' >seams.obj
+run encode -i seams.obj -o out.wfc --quiet
+want_rc 0 "OBJ with seams, --quiet"
+want_err '^wfc: warning: seams\.obj: 2 texture coordinates.*line 2.*seams.*line 9.*\(texture_coordinates_dropped\)$' "OBJ vt seams"
+want_err '^wfc: warning: seams\.obj: 2 normals.*line 3.*per-corner normals.*line 9.*\(normals_dropped\)$' "OBJ vn creases"
 printf 'v 123456.789012 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >precise.obj
 run encode -i precise.obj -o out.wfc --lossless
 want_rc 0 "--lossless of a coordinate float32 cannot hold"

@@ -791,18 +791,20 @@ TEST(MeshIo, objLoaderNamesEveryKindOfDataItDrops) {
   EXPECT_EQ(mesh.triangleCount(), 1u);
   expectNotice(notices, MeshNoticeKind::kMaterialsDropped, 2, 1);
   expectNotice(notices, MeshNoticeKind::kGroupsDropped, 3, 2);  // o, g, s 1 ("s off" drops nothing)
-  expectNotice(notices, MeshNoticeKind::kColorsDropped, 2, 3);
+  expectNotice(notices, MeshNoticeKind::kColorsDropped, 2, 3);  // not every v line has them
   expectNotice(notices, MeshNoticeKind::kPropertiesDropped, 1, 5);
-  expectNotice(notices, MeshNoticeKind::kTextureCoordinatesDropped, 2, 6);
-  expectNotice(notices, MeshNoticeKind::kNormalsDropped, 1, 8);
   expectNotice(notices, MeshNoticeKind::kFreeFormDropped, 4, 9);  // vp, cstype, curv, end
   expectNotice(notices, MeshNoticeKind::kLinesDropped, 2, 15);
   expectNotice(notices, MeshNoticeKind::kPointsDropped, 1, 17);
   EXPECT_EQ(findNotice(notices, MeshNoticeKind::kUnknownLines), nullptr) << kindsOf(notices);
-  EXPECT_EQ(notices.size(), 9u) << kindsOf(notices);
+  EXPECT_EQ(notices.size(), 7u) << kindsOf(notices);
+  // Each vertex has one vt and one vn: they are kept (mesh_io_attributes_test).
+  EXPECT_EQ(mesh.attributes.size(), 2u);
 }
 
 TEST(MeshIo, plyLoaderNamesEveryPropertyAndElementItDrops) {
+  // Vertex scalars become attributes (mesh_io_attributes_test); a vertex
+  // list, face values other than the indices and other elements are dropped.
   const std::string ply =
       "ply\nformat ascii 1.0\n"
       "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"  // lines 3-6
@@ -812,34 +814,35 @@ TEST(MeshIo, plyLoaderNamesEveryPropertyAndElementItDrops) {
       "element face 1\nproperty list uchar int vertex_indices\nproperty list uchar float texcoord\n"  // 16-18
       "property uchar red\n"                                                      // 19
       "element edge 1\nproperty int vertex1\nproperty int vertex2\n"              // 20-22
+      "property list uchar float nx\n"                                            // 23
       "end_header\n"
       "0 0 0 0 0 1 255 0 0 0 0 1\n1 0 0 0 0 1 255 0 0 1 0 1\n0 1 0 0 0 1 255 0 0 0 1 1\n"
-      "3 0 1 2 6 0 0 1 0 0 1 7\n0 1\n";
+      "3 0 1 2 6 0 0 1 0 0 1 7\n0 1 0\n";
   std::vector<MeshNotice> notices;
   Mesh mesh = loadNoticing(ply, MeshFileFormat::kPly, notices);
   EXPECT_EQ(mesh.triangleCount(), 1u);
-  expectNotice(notices, MeshNoticeKind::kNormalsDropped, 3, 7);             // per vertex
-  expectNotice(notices, MeshNoticeKind::kColorsDropped, 4, 10);             // 3 vertices, 1 face
-  expectNotice(notices, MeshNoticeKind::kTextureCoordinatesDropped, 4, 13); // 3 vertices, 1 face
-  expectNotice(notices, MeshNoticeKind::kPropertiesDropped, 4, 15);         // 3 confidences, 1 edge
-  const MeshNotice* normals = findNotice(notices, MeshNoticeKind::kNormalsDropped);
-  ASSERT_NE(normals, nullptr);
-  EXPECT_NE(normals->message.find("nx"), std::string::npos) << normals->message;
+  EXPECT_EQ(mesh.attributes.size(), 4u);  // normal, color, texcoord, confidence
+  expectNotice(notices, MeshNoticeKind::kColorsDropped, 1, 19);             // the face's
+  expectNotice(notices, MeshNoticeKind::kTextureCoordinatesDropped, 1, 18); // the face's
+  expectNotice(notices, MeshNoticeKind::kPropertiesDropped, 1, 20);         // the edge element
   const MeshNotice* other = findNotice(notices, MeshNoticeKind::kPropertiesDropped);
   ASSERT_NE(other, nullptr);
-  EXPECT_NE(other->message.find("confidence"), std::string::npos) << other->message;
   EXPECT_NE(other->message.find("edge"), std::string::npos) << other->message;
-  EXPECT_EQ(notices.size(), 4u) << kindsOf(notices);
+  EXPECT_EQ(notices.size(), 3u) << kindsOf(notices);
 }
 
 TEST(MeshIo, offLoaderNamesTheColoursAndNormalsItDrops) {
+  // Vertex colours and normals are kept (mesh_io_attributes_test); face
+  // colours, and values no keyword announces, are dropped.
   std::vector<MeshNotice> notices;
   loadNoticing("COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n3 0 1 2 1 1 1\n",
                MeshFileFormat::kOff, notices);
-  expectNotice(notices, MeshNoticeKind::kColorsDropped, 4, 3);  // 3 vertices and 1 face
+  expectNotice(notices, MeshNoticeKind::kColorsDropped, 1, 6);  // the face's
   EXPECT_EQ(notices.size(), 1u) << kindsOf(notices);
   loadNoticing("NOFF\n3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n", MeshFileFormat::kOff, notices);
-  expectNotice(notices, MeshNoticeKind::kNormalsDropped, 3, 3);
+  EXPECT_EQ(notices.size(), 0u) << kindsOf(notices);
+  loadNoticing("NOFF\n3 1 0\n0 0 0 0 0 1\n1 0 0\n0 1 0 0 0 1\n3 0 1 2\n", MeshFileFormat::kOff, notices);
+  expectNotice(notices, MeshNoticeKind::kNormalsDropped, 2, 3);  // not every vertex has one
   EXPECT_EQ(notices.size(), 1u) << kindsOf(notices);
   loadNoticing("OFF\n3 1 0\n0 0 0\n1 0 0 7\n0 1 0\n3 0 1 2\n", MeshFileFormat::kOff, notices);
   expectNotice(notices, MeshNoticeKind::kPropertiesDropped, 1, 4);
@@ -908,7 +911,8 @@ TEST(MeshIo, meshNoticeNamesAreStable) {
       {MeshNoticeKind::kLinesDropped, "lines_dropped"},
       {MeshNoticeKind::kPointsDropped, "points_dropped"},
       {MeshNoticeKind::kFreeFormDropped, "free_form_dropped"},
-      {MeshNoticeKind::kPrecisionNarrowed, "precision_narrowed"}};
+      {MeshNoticeKind::kPrecisionNarrowed, "precision_narrowed"},
+      {MeshNoticeKind::kAttributePrecisionNarrowed, "attribute_precision_narrowed"}};
   for (size_t i = 0; i < names.size(); ++i) {
     EXPECT_EQ(int(names[i].first), int(i));
     EXPECT_STREQ(wfc::meshNoticeName(names[i].first), names[i].second);

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "file_errors.h"
 #include "notices.h"
@@ -38,6 +39,10 @@ class MeshBuilder {
     mesh_.positions[3 * index + 1] = y;
     mesh_.positions[3 * index + 2] = z;
   }
+
+  // Attributes with one value per vertex (the reader has sized them), in the
+  // order the mesh lists them.
+  void addAttribute(VertexAttribute attribute) { mesh_.attributes.push_back(std::move(attribute)); }
 
   size_t vertexCount() const { return mesh_.vertexCount(); }
   uint64_t polygonCount() const { return polygon_count_; }

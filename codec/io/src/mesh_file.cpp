@@ -116,6 +116,7 @@ const char* meshNoticeName(MeshNoticeKind kind) {
     case MeshNoticeKind::kPointsDropped: return "points_dropped";
     case MeshNoticeKind::kFreeFormDropped: return "free_form_dropped";
     case MeshNoticeKind::kPrecisionNarrowed: return "precision_narrowed";
+    case MeshNoticeKind::kAttributePrecisionNarrowed: return "attribute_precision_narrowed";
   }
   return "unknown_notice";
 }

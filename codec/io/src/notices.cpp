@@ -1,6 +1,10 @@
 #include "notices.h"
 
+#include "text_cursor.h"
+
+#include <algorithm>
 #include <array>
+#include <cstddef>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -28,6 +32,8 @@ Wording wordingOf(MeshNoticeKind kind) {
     case MeshNoticeKind::kPointsDropped: return {"point statement", "point statements", "dropped"};
     case MeshNoticeKind::kFreeFormDropped: return {"free-form statement", "free-form statements", "dropped"};
     case MeshNoticeKind::kPrecisionNarrowed: return {"coordinate", "coordinates", "changed when rounded to float32"};
+    case MeshNoticeKind::kAttributePrecisionNarrowed:
+      return {"attribute value", "attribute values", "changed when rounded to float32"};
   }
   return {"item", "items", "dropped"};
 }
@@ -71,16 +77,12 @@ void NoticeSet::add(MeshNoticeKind kind, uint64_t n, uint64_t line, std::string_
     e.detail = std::string(detail);
   }
   e.count += n;
-  if (!tag.empty()) {
-    bool known = false;
-    for (const std::string& t : e.tags) known = known || t == tag;
-    if (!known) e.tags.emplace_back(tag);
-  }
+  addTag(e, tag);
 }
 
 void NoticeSet::addNarrowed(uint64_t line, std::string_view where, std::string_view written, float kept,
-                            double change) {
-  Entry& e = entry(MeshNoticeKind::kPrecisionNarrowed);
+                            double change, MeshNoticeKind kind, std::string_view tag) {
+  Entry& e = entry(kind);
   if (e.count == 0) {
     e.first_line = line;
     e.first_where = std::string(where);
@@ -88,6 +90,42 @@ void NoticeSet::addNarrowed(uint64_t line, std::string_view where, std::string_v
   }
   ++e.count;
   e.largest_change = std::max(e.largest_change, change);
+  addTag(e, tag);
+}
+
+void NoticeSet::setReason(MeshNoticeKind kind, std::string reason) {
+  Entry& e = entry(kind);
+  if (e.reason.empty()) e.reason = std::move(reason);
+}
+
+void NoticeSet::remove(MeshNoticeKind kind) {
+  for (size_t i = 0; i < entries_.size(); ++i)
+    if (entries_[i].kind == kind) {
+      entries_.erase(entries_.begin() + std::ptrdiff_t(i));
+      return;
+    }
+}
+
+void NoticeSet::absorb(const NoticeSet& other) {
+  for (const Entry& o : other.entries_) {
+    Entry& e = entry(o.kind);
+    if (e.count == 0) {
+      e.first_line = o.first_line;
+      e.first_where = o.first_where;
+      e.detail = o.detail;
+    }
+    e.count += o.count;
+    e.largest_change = std::max(e.largest_change, o.largest_change);
+    for (const std::string& tag : o.tags) addTag(e, tag);
+    if (e.reason.empty()) e.reason = o.reason;
+  }
+}
+
+void NoticeSet::addTag(Entry& e, std::string_view tag) {
+  if (tag.empty()) return;
+  for (const std::string& t : e.tags)
+    if (t == tag) return;
+  e.tags.emplace_back(tag);
 }
 
 std::vector<MeshNotice> NoticeSet::take() {
@@ -106,9 +144,11 @@ std::vector<MeshNotice> NoticeSet::take() {
                                      : e.first_where.empty() ? std::string() : "first: " + e.first_where;
     if (!e.detail.empty()) first += (first.empty() ? "" : ": ") + e.detail;
     if (!first.empty()) inside += (inside.empty() ? "" : "; ") + first;
-    if (e.kind == MeshNoticeKind::kPrecisionNarrowed && e.count > 1)
-      inside += "; the largest change " + roughly(e.largest_change);
+    const bool narrowed =
+        e.kind == MeshNoticeKind::kPrecisionNarrowed || e.kind == MeshNoticeKind::kAttributePrecisionNarrowed;
+    if (narrowed && e.count > 1) inside += "; the largest change " + roughly(e.largest_change);
     if (!inside.empty()) text += " (" + inside + ")";
+    if (!e.reason.empty()) text += ": " + e.reason;
     notice.message = std::move(text);
     notices.push_back(std::move(notice));
   }
@@ -205,6 +245,18 @@ bool decimalNarrows(std::string_view token, float kept, double& change) {
   // Up to 15 significant digits, the token is the double's shortest decimal.
   if (significant <= 15) return narrows(written, kept, significant, last_exponent, change);
   return doubleNarrows(written, kept, change);
+}
+
+bool parseAttributeValue(std::string_view token, float& value, bool& narrowed, double& change) {
+  const NumberParse parsed = parseFloat(token, value);
+  if (parsed == NumberParse::kNotANumber) return false;
+  if (parsed == NumberParse::kNonFinite) {
+    value = nonFiniteValue(token, narrowed);
+    change = HUGE_VAL;
+  } else {
+    narrowed = decimalNarrows(token, value, change);
+  }
+  return true;
 }
 
 }  // namespace wfc::detail

@@ -19,8 +19,18 @@ class NoticeSet {
   // ("'F 1 2 3'"). tag, when given, is listed once (a keyword, a property).
   void add(MeshNoticeKind kind, uint64_t n, uint64_t line, std::string_view where = {}, std::string_view detail = {},
            std::string_view tag = {});
-  // A coordinate that changed by change when rounded to float32.
-  void addNarrowed(uint64_t line, std::string_view where, std::string_view written, float kept, double change);
+  // A coordinate (kPrecisionNarrowed) or an attribute value
+  // (kAttributePrecisionNarrowed, tag: the property) that changed by change
+  // when rounded to float32.
+  void addNarrowed(uint64_t line, std::string_view where, std::string_view written, float kept, double change,
+                   MeshNoticeKind kind = MeshNoticeKind::kPrecisionNarrowed, std::string_view tag = {});
+  // Why a kind was dropped, said after the count ("...: per-corner normals
+  // are not carried yet"); the first reason given stays.
+  void setReason(MeshNoticeKind kind, std::string reason);
+  // Forgets a kind (what was counted as dropped turned out to be kept).
+  void remove(MeshNoticeKind kind);
+  // Adds other's entries to these, as if they had been added here.
+  void absorb(const NoticeSet& other);
   bool has(MeshNoticeKind kind) const { return find(kind) != nullptr; }
 
   std::vector<MeshNotice> take();
@@ -34,8 +44,10 @@ class NoticeSet {
     std::string detail;
     std::vector<std::string> tags;
     double largest_change = 0;
+    std::string reason;
   };
   Entry& entry(MeshNoticeKind kind);
+  static void addTag(Entry& e, std::string_view tag);
   const Entry* find(MeshNoticeKind kind) const;
 
   std::vector<Entry> entries_;
@@ -48,5 +60,11 @@ class NoticeSet {
 // double or an integer value, and for a decimal token (read as a double).
 bool doubleNarrows(double value, float kept, double& change);
 bool decimalNarrows(std::string_view token, float kept, double& change);
+
+// A text attribute value (OBJ vt, vn, colours; OFF normals, colours,
+// texture coordinates) as float32: false for text that is no number.
+// Non-finite values are kept, as the codec keeps them; narrowed says
+// whether the value changed (a number beyond float32 became infinite).
+bool parseAttributeValue(std::string_view token, float& value, bool& narrowed, double& change);
 
 }  // namespace wfc::detail

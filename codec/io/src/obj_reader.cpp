@@ -1,4 +1,7 @@
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -12,15 +15,13 @@ namespace wfc::detail {
 namespace {
 
 // OBJ statements a wfc::Mesh has no place for, by what they carry. Anything
-// else that is neither "v" nor "f" is a line not understood (a typo such as
-// "F 1 2 3" loses a face: the notice says where).
+// else that is not "v", "vt", "vn" or "f" is a line not understood (a typo
+// such as "F 1 2 3" loses a face: the notice says where).
 struct Dropped {
   const char* keyword;
   MeshNoticeKind kind;
 };
 constexpr Dropped kDropped[] = {
-    {"vt", MeshNoticeKind::kTextureCoordinatesDropped},
-    {"vn", MeshNoticeKind::kNormalsDropped},
     {"g", MeshNoticeKind::kGroupsDropped},
     {"o", MeshNoticeKind::kGroupsDropped},
     {"s", MeshNoticeKind::kGroupsDropped},
@@ -56,13 +57,114 @@ constexpr Dropped kDropped[] = {
     {"con", MeshNoticeKind::kFreeFormDropped},
 };
 
+// Which vt (or vn) the face corners of each vertex name. They become a
+// per-vertex attribute only when every corner of a vertex names the same
+// one; a vertex no corner pairs takes its own index's when the file pairs
+// every vertex i with its i-th (a file written vertex-aligned, as wfc
+// writes them), and 0s otherwise.
+class CornerPairing {
+ public:
+  // A corner of vertex (0-based; it may come later in the file) names
+  // index (0-based, relative indices resolved), on this line.
+  void add(int64_t vertex, int64_t index, uint64_t line, size_t vertices_so_far) {
+    any_ = true;
+    if (index > largest_) {
+      largest_ = index;
+      largest_line_ = line;
+    }
+    if (vertex >= int64_t(vertices_so_far)) {
+      pending_.push_back(Pending{vertex, index, line});
+      return;
+    }
+    pair(size_t(vertex), index, line, vertices_so_far);
+  }
+
+  // After the last line, every vertex index valid: the corners that named
+  // vertices not yet read.
+  void finish(size_t vertex_count) {
+    for (const Pending& p : pending_) pair(size_t(p.vertex), p.index, p.line, vertex_count);
+    pending_.clear();
+  }
+
+  bool any() const { return any_; }
+  bool agrees() const { return conflict_line_ == 0; }
+  // The first corner that disagrees: "line 9 (vertex 2: vt 2 and vt 4)".
+  std::string conflict(const char* keyword) const {
+    return "first at line " + std::to_string(conflict_line_) + " (vertex " + std::to_string(conflict_vertex_ + 1) +
+           ": " + keyword + " " + std::to_string(conflict_first_ + 1) + " and " + keyword + " " +
+           std::to_string(conflict_second_ + 1) + ")";
+  }
+  int64_t largest() const { return largest_; }
+  uint64_t largestLine() const { return largest_line_; }
+  // The index vertex i takes, or -1 for 0s.
+  int64_t indexOf(size_t vertex, size_t count) const {
+    if (vertex < of_.size() && of_[vertex] >= 0) return of_[vertex];
+    return identity_ && vertex < count ? int64_t(vertex) : -1;
+  }
+
+ private:
+  struct Pending {
+    int64_t vertex;
+    int64_t index;
+    uint64_t line;
+  };
+  void pair(size_t vertex, int64_t index, uint64_t line, size_t vertices) {
+    if (of_.size() < vertices) of_.resize(vertices, -1);
+    if (index != int64_t(vertex)) identity_ = false;
+    int64_t& known = of_[vertex];
+    if (known < 0) {
+      known = index;
+    } else if (known != index && (conflict_line_ == 0 || line < conflict_line_)) {
+      conflict_line_ = line;
+      conflict_vertex_ = int64_t(vertex);
+      conflict_first_ = known;
+      conflict_second_ = index;
+    }
+  }
+
+  std::vector<int64_t> of_;
+  std::vector<Pending> pending_;
+  bool any_ = false;
+  bool identity_ = true;
+  int64_t largest_ = -1;
+  uint64_t largest_line_ = 0;
+  uint64_t conflict_line_ = 0;
+  int64_t conflict_vertex_ = 0, conflict_first_ = 0, conflict_second_ = 0;
+};
+
+// A value of a vt, vn or vertex colour, its narrowing counted (tag: what).
+bool readValue(std::string_view token, uint64_t line, const char* tag, float& value, NoticeSet& narrowed) {
+  bool changed = false;
+  double change = 0;
+  if (!parseAttributeValue(token, value, changed, change)) return false;
+  if (changed)
+    narrowed.addNarrowed(line, {}, quoted(token), value, change, MeshNoticeKind::kAttributePrecisionNarrowed, tag);
+  return true;
+}
+
+// A vt or vn index of a face corner, resolved as OBJ counts (from 1, or
+// back from the last one read when negative) to 0-based.
+Status resolveIndex(std::string_view text, size_t so_far, const char* what, const std::string& where,
+                    const std::string& name, int64_t& index) {
+  int64_t value = 0;
+  if (!parseInteger(text, value)) return malformed(name, where + ": bad " + what + " index " + quoted(text));
+  if (value == 0) return invalidMesh(name, where + ": face " + what + " index 0 (OBJ indices start at 1)");
+  index = value < 0 ? int64_t(so_far) + value : value - 1;
+  if (index < 0)
+    return invalidMesh(name, where + ": relative " + what + " index " + std::string(text) + " before the first one");
+  return Status::success();
+}
+
 }  // namespace
 
 // OBJ: "v x y z [w | r g b [a]]" and "f a b c ..." where a corner is v, v/vt,
 // v//vn or v/vt/vn, 1-based, negative counting back from the last "v" so far.
-// Other statements carry nothing a wfc::Mesh keeps (kDropped: counted in
-// notices). A trailing backslash continues a line; '#' starts a comment; a
-// UTF-8 byte order mark before the first statement is skipped.
+// vt and vn become per-vertex attributes when the corners of each vertex
+// name one only (CornerPairing), and "v x y z r g b" colours when every v
+// line has them. Other statements carry nothing a wfc::Mesh keeps
+// (kDropped: counted in notices). A trailing backslash continues a line;
+// '#' starts a comment; a UTF-8 byte order mark before the first statement
+// is skipped.
 
 Status readObj(const std::string& bytes, const std::string& name, Mesh& out, std::vector<MeshNotice>& notices) {
   MeshBuilder builder(1);
@@ -75,6 +177,13 @@ Status readObj(const std::string& bytes, const std::string& name, Mesh& out, std
   std::string first_unknown_text;
   std::string logical;
   std::vector<int64_t> corners;
+  // vt (u v w), vn (x y z) and vertex colours (r g b) as read, and the
+  // narrowings of each, kept only when the attribute is.
+  std::vector<float> texcoords, normals, colors;
+  bool third_texcoord = false;
+  uint64_t colored_vertices = 0;
+  NoticeSet texcoords_narrowed, normals_narrowed, colors_narrowed;
+  CornerPairing texcoord_pairing, normal_pairing;
   while (p < end) {
     // One logical line: physical lines joined where they end in a backslash.
     logical.clear();
@@ -122,8 +231,20 @@ Status readObj(const std::string& bytes, const std::string& name, Mesh& out, std
       }
       builder.addVertex(xyz[0], xyz[1], xyz[2]);
       int extra = 0;
-      std::string_view token;
-      while (words.next(token, false)) ++extra;
+      std::string_view token, rgb[3];
+      while (words.next(token, false)) {
+        if (extra < 3) rgb[extra] = token;
+        ++extra;
+      }
+      if (extra == 3) {
+        for (const std::string_view& value : rgb) {
+          float c = 0;
+          if (!readValue(value, first_line, "vertex colours", c, colors_narrowed))
+            return malformed(name, where() + ": expected a colour value, found " + quoted(value));
+          colors.push_back(c);
+        }
+        ++colored_vertices;
+      }
       if (extra == 1) {
         noticed.add(MeshNoticeKind::kPropertiesDropped, 1, first_line, {}, {}, "vertex weights (v x y z w)");
       } else if (extra == 3 || extra == 4) {
@@ -136,7 +257,17 @@ Status readObj(const std::string& bytes, const std::string& name, Mesh& out, std
       corners.clear();
       std::string_view token;
       while (words.next(token, false)) {
-        std::string_view index = token.substr(0, token.find('/'));
+        // v, v/vt, v//vn or v/vt/vn.
+        std::string_view parts[3];
+        size_t count = 0;
+        for (size_t from = 0;; ++count) {
+          const size_t slash = token.find('/', from);
+          if (count == 3) return malformed(name, where() + ": bad face corner " + quoted(token));
+          parts[count] = token.substr(from, slash == std::string_view::npos ? slash : slash - from);
+          if (slash == std::string_view::npos) break;
+          from = slash + 1;
+        }
+        std::string_view index = parts[0];
         int64_t value = 0;
         if (!parseInteger(index, value)) return malformed(name, where() + ": bad face corner " + quoted(token));
         if (value == 0) return invalidMesh(name, where() + ": face vertex index 0 (OBJ indices start at 1)");
@@ -144,10 +275,53 @@ Status readObj(const std::string& bytes, const std::string& name, Mesh& out, std
         value = value < 0 ? int64_t(builder.vertexCount()) + value : value - 1;
         if (value < 0) return invalidMesh(name, where() + ": relative face index " + std::string(index) + " before the first vertex");
         corners.push_back(value);
+        const struct {
+          std::string_view text;
+          size_t so_far;
+          const char* what;
+          CornerPairing& pairing;
+        } named[] = {{count >= 1 ? parts[1] : std::string_view(), texcoords.size() / 3, "texture coordinate",
+                      texcoord_pairing},
+                     {count >= 2 ? parts[2] : std::string_view(), normals.size() / 3, "normal", normal_pairing}};
+        for (const auto& n : named) {
+          if (n.text.empty()) continue;
+          int64_t attribute_index = 0;
+          Status status = resolveIndex(n.text, n.so_far, n.what, where(), name, attribute_index);
+          if (!status.ok()) {
+            if (status.code == Error::kMalformedFile) status.message += " in face corner " + quoted(token);
+            return status;
+          }
+          n.pairing.add(value, attribute_index, first_line, builder.vertexCount());
+        }
       }
       if (!builder.addPolygon(corners.data(), corners.size(), "line", first_line)) {
         return invalidMesh(name, builder.problem());
       }
+    } else if (keyword == "vt" || keyword == "vn") {
+      ++statements;
+      const bool vt = keyword == "vt";
+      float values[3] = {0, 0, 0};
+      int n = 0;
+      std::string_view token;
+      while (words.next(token, false)) {
+        if (n == 3) {
+          noticed.add(MeshNoticeKind::kPropertiesDropped, 1, first_line, {}, {},
+                      vt ? "values after vt u v w" : "values after vn x y z");
+          break;
+        }
+        if (!readValue(token, first_line, vt ? "vt" : "vn", values[n], vt ? texcoords_narrowed : normals_narrowed))
+          return malformed(name, where() + ": expected " + (vt ? "a texture coordinate" : "a normal component") +
+                                     ", found " + quoted(token));
+        ++n;
+      }
+      if (vt ? n == 0 : n < 3)
+        return malformed(name,
+                         where() + (vt ? ": texture coordinate with no value" : ": normal with fewer than 3 components"));
+      third_texcoord = third_texcoord || (vt && values[2] != 0);
+      (vt ? texcoords : normals).insert((vt ? texcoords : normals).end(), values, values + 3);
+      // Counted as dropped until the faces say whether they can be kept.
+      noticed.add(vt ? MeshNoticeKind::kTextureCoordinatesDropped : MeshNoticeKind::kNormalsDropped, 1, first_line,
+                  {}, {}, keyword);
     } else {
       const Dropped* dropped = nullptr;
       for (const Dropped& d : kDropped)
@@ -175,7 +349,74 @@ Status readObj(const std::string& bytes, const std::string& name, Mesh& out, std
                                first_unknown_text + ")");
   }
   Status status = builder.finish(name, out);
-  if (status.ok()) notices = noticed.take();
+  if (!status.ok()) return status;
+  const size_t vertices = out.vertexCount();
+
+  // vn, vt: per vertex when the corners agree.
+  const struct {
+    std::vector<float>& values;
+    CornerPairing& pairing;
+    const NoticeSet& narrowed;
+    MeshNoticeKind dropped;
+    const char* keyword;
+    const char* what;
+    const char* per_corner;
+    VertexAttribute attribute;
+  } lists[] = {
+      {normals, normal_pairing, normals_narrowed, MeshNoticeKind::kNormalsDropped, "vn", "normal",
+       "per-corner normals (creases) are not carried yet",
+       VertexAttribute{"normal", AttributeKind::kNormal, AttributeType::kFloat32, 3, {}}},
+      {texcoords, texcoord_pairing, texcoords_narrowed, MeshNoticeKind::kTextureCoordinatesDropped, "vt",
+       "texture coordinate", "per-corner texture coordinates (seams) are not carried yet",
+       VertexAttribute{"texcoord", AttributeKind::kTexCoord, AttributeType::kFloat32, third_texcoord ? 3u : 2u, {}}},
+  };
+  for (const auto& list : lists) {
+    const size_t count = list.values.size() / 3;
+    if (list.pairing.any() && uint64_t(list.pairing.largest()) >= count)
+      return invalidMesh(name, "line " + std::to_string(list.pairing.largestLine()) + ": " + list.what + " index " +
+                                   std::to_string(list.pairing.largest() + 1) + " out of range (" +
+                                   std::to_string(count) + " " + list.keyword + ")");
+  }
+  for (const auto& list : lists) {
+    const size_t count = list.values.size() / 3;
+    if (count == 0) continue;
+    list.pairing.finish(vertices);
+    if (!list.pairing.agrees()) {
+      noticed.setReason(list.dropped, std::string(list.per_corner) + "; " + list.pairing.conflict(list.keyword));
+      continue;
+    }
+    if (!list.pairing.any() && count != vertices) {
+      noticed.setReason(list.dropped, "no face corner names one, and there are " + std::to_string(count) + " " +
+                                          list.keyword + " for " + std::to_string(vertices) + " v");
+      continue;
+    }
+    VertexAttribute attribute = list.attribute;
+    const uint32_t k = attribute.components;
+    std::vector<float> values(vertices * k, 0.0f);
+    for (size_t i = 0; i < vertices; ++i) {
+      const int64_t index = list.pairing.indexOf(i, count);
+      if (index >= 0) std::copy_n(&list.values[3 * size_t(index)], k, &values[k * i]);
+    }
+    attribute.data.resize(values.size() * 4);
+    if (!values.empty()) std::memcpy(attribute.data.data(), values.data(), attribute.data.size());
+    out.attributes.push_back(std::move(attribute));
+    noticed.remove(list.dropped);
+    noticed.absorb(list.narrowed);
+  }
+
+  // v x y z r g b: when every v line has them.
+  if (colored_vertices > 0 && colored_vertices == vertices) {
+    VertexAttribute color{"color", AttributeKind::kColor, AttributeType::kFloat32, 3, {}};
+    color.data.resize(colors.size() * 4);
+    std::memcpy(color.data.data(), colors.data(), color.data.size());
+    out.attributes.push_back(std::move(color));
+    noticed.remove(MeshNoticeKind::kColorsDropped);
+    noticed.absorb(colors_narrowed);
+  } else if (noticed.has(MeshNoticeKind::kColorsDropped)) {
+    noticed.setReason(MeshNoticeKind::kColorsDropped, "only " + std::to_string(colored_vertices) + " of " +
+                                                          std::to_string(vertices) + " v lines have r g b");
+  }
+  notices = noticed.take();
   return status;
 }
 

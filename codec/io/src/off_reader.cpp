@@ -1,5 +1,7 @@
 #include <cstdint>
+#include <cstring>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "file_errors.h"
@@ -14,18 +16,25 @@ namespace wfc::detail {
 // the line (Geomview's order: normal after N, colour after C, texture
 // coordinates after ST), then per face n i0 .. in-1 (which may run over
 // several lines) and optional colour values to the end of the line. '#'
-// starts a comment. The values after x y z and after the indices are
-// dropped, and counted in notices.
+// starts a comment. What the keyword announces becomes an attribute when
+// every vertex has it: "normal" (float32 x3), "color" (3 or 4 values on
+// every vertex: uint8 when every value is an integer 0..255, float32
+// otherwise), "texcoord" (float32 x2). Other values after x y z, and face
+// colours, are dropped and counted in notices.
 
 namespace {
 
-// The tokens left on the current line.
-int tokensToLineEnd(TextCursor& text) {
-  int n = 0;
-  std::string_view token;
-  while (text.tokenBeforeLineEnd(true) && text.next(token, true)) ++n;
-  return n;
-}
+// One kind of value after x y z: what the vertices had of it.
+struct VertexValues {
+  VertexValues(MeshNoticeKind dropped_as, const char* what) : kind(dropped_as), tag(what) {}
+  MeshNoticeKind kind;
+  const char* tag;
+  std::vector<float> values;  // vertex after vertex
+  uint64_t vertices = 0;      // that have them
+  uint64_t first_line = 0;
+  uint32_t components = 0;    // on every vertex that has them; 0 when they differ
+  NoticeSet narrowed;
+};
 
 }  // namespace
 
@@ -71,6 +80,11 @@ Status readOff(const std::string& bytes, const std::string& name, Mesh& out, std
   MeshBuilder builder;
   NoticeSet& noticed = builder.notices();
   builder.reserve(vertex_count, face_count);
+  std::vector<std::string_view> extras;
+  VertexValues normal{MeshNoticeKind::kNormalsDropped, "vertex normals (NOFF)"};
+  VertexValues color{MeshNoticeKind::kColorsDropped, "vertex colours (COFF)"};
+  VertexValues texcoord{MeshNoticeKind::kTextureCoordinatesDropped, "texture coordinates (STOFF)"};
+  bool byte_colors = true;  // every colour value an integer 0..255
   for (uint64_t v = 0; v < vertex_count; ++v) {
     float xyz[3];
     for (int axis = 0; axis < 3; ++axis) {
@@ -88,36 +102,89 @@ Status readOff(const std::string& bytes, const std::string& name, Mesh& out, std
       }
     }
     builder.addVertex(xyz[0], xyz[1], xyz[2]);
-    // Normals, colours, texture coordinates: counted, then skipped.
-    if (text.tokenBeforeLineEnd(true)) {
-      // The line of the first of each kind only (line() counts from the start).
-      uint64_t line = 0;
-      auto lineIfFirst = [&](MeshNoticeKind kind) {
-        if (!noticed.has(kind) && line == 0) line = text.line();
-        return noticed.has(kind) ? 0 : line;
-      };
-      int extra = tokensToLineEnd(text);
-      if (has_normal && extra >= 3) {
-        noticed.add(MeshNoticeKind::kNormalsDropped, 1, lineIfFirst(MeshNoticeKind::kNormalsDropped), {}, {},
-                    "vertex normals (NOFF)");
-        extra -= 3;
+    // Normals, colours, texture coordinates.
+    extras.clear();
+    while (text.tokenBeforeLineEnd(true) && text.next(token, true)) extras.push_back(token);
+    size_t at = 0;
+    uint64_t line = 0;  // of this vertex, once asked (line() counts from the start)
+    auto lineNow = [&]() { return line ? line : (line = text.line()); };
+    auto take = [&](VertexValues& kind, size_t n) -> Status {
+      if (kind.vertices++ == 0) {
+        kind.first_line = lineNow();
+        kind.components = uint32_t(n);
+      } else if (kind.components != n) {
+        kind.components = 0;
       }
-      if (has_color && extra >= 3) {
-        noticed.add(MeshNoticeKind::kColorsDropped, 1, lineIfFirst(MeshNoticeKind::kColorsDropped), {}, {},
-                    "vertex colours (COFF)");
-        extra -= extra >= 4 + (has_texture ? 2 : 0) ? 4 : 3;
+      for (size_t i = 0; i < n; ++i, ++at) {
+        float value = 0;
+        bool changed = false;
+        double change = 0;
+        if (!parseAttributeValue(extras[at], value, changed, change))
+          return malformed(name, text.where() + ": vertex " + std::to_string(v) + ": expected a number, found " +
+                                     quoted(extras[at]));
+        if (changed) {
+          const uint64_t first = kind.narrowed.has(MeshNoticeKind::kAttributePrecisionNarrowed) ? 0 : lineNow();
+          kind.narrowed.addNarrowed(first, {}, quoted(extras[at]), value, change,
+                                    MeshNoticeKind::kAttributePrecisionNarrowed, kind.tag);
+        }
+        kind.values.push_back(value);
+        if (&kind == &color) {
+          int64_t integer = 0;
+          byte_colors = byte_colors && parseInteger(extras[at], integer) && integer >= 0 && integer <= 255;
+        }
       }
-      if (has_texture && extra >= 2) {
-        noticed.add(MeshNoticeKind::kTextureCoordinatesDropped, 1,
-                    lineIfFirst(MeshNoticeKind::kTextureCoordinatesDropped), {}, {}, "texture coordinates (STOFF)");
-        extra -= 2;
-      }
-      if (extra > 0) {
-        noticed.add(MeshNoticeKind::kPropertiesDropped, 1, lineIfFirst(MeshNoticeKind::kPropertiesDropped), {}, {},
-                    "values after x y z");
-      }
+      return Status::success();
+    };
+    size_t extra = extras.size();
+    Status taken;
+    if (has_normal && extra >= 3) {
+      taken = take(normal, 3);
+      extra -= 3;
+    }
+    if (taken.ok() && has_color && extra >= 3) {
+      const size_t n = extra >= 4 + (has_texture ? 2 : 0) ? 4 : 3;
+      taken = take(color, n);
+      extra -= n;
+    }
+    if (taken.ok() && has_texture && extra >= 2) {
+      taken = take(texcoord, 2);
+      extra -= 2;
+    }
+    if (!taken.ok()) return taken;
+    if (extra > 0) {
+      const uint64_t first = noticed.has(MeshNoticeKind::kPropertiesDropped) ? 0 : lineNow();
+      noticed.add(MeshNoticeKind::kPropertiesDropped, 1, first, {}, {}, "values after x y z");
     }
     text.skipRestOfLine();
+  }
+  // Kept when every vertex has them, as many on each; else dropped.
+  std::vector<VertexAttribute> attributes;
+  for (VertexValues* kind : {&normal, &color, &texcoord}) {
+    if (kind->vertices == 0) continue;
+    if (kind->vertices != vertex_count || kind->components == 0) {
+      noticed.add(kind->kind, kind->vertices, kind->first_line, {}, {}, kind->tag);
+      noticed.setReason(kind->kind, kind->vertices != vertex_count
+                                        ? "only " + std::to_string(kind->vertices) + " of " +
+                                              std::to_string(vertex_count) + " vertices have them"
+                                        : std::string("the vertices have different numbers of them"));
+      continue;
+    }
+    VertexAttribute attribute;
+    attribute.kind = kind == &normal ? AttributeKind::kNormal
+                     : kind == &color ? AttributeKind::kColor
+                                      : AttributeKind::kTexCoord;
+    attribute.name = kind == &normal ? "normal" : kind == &color ? "color" : "texcoord";
+    attribute.components = kind->components;
+    if (kind == &color && byte_colors) {
+      attribute.type = AttributeType::kUint8;
+      for (float value : kind->values) attribute.data.push_back(uint8_t(value));
+    } else {
+      attribute.type = AttributeType::kFloat32;
+      attribute.data.resize(kind->values.size() * 4);
+      if (!kind->values.empty()) std::memcpy(attribute.data.data(), kind->values.data(), attribute.data.size());
+      noticed.absorb(kind->narrowed);
+    }
+    attributes.push_back(std::move(attribute));
   }
   std::vector<int64_t> corners;
   for (uint64_t f = 0; f < face_count; ++f) {
@@ -145,6 +212,7 @@ Status readOff(const std::string& bytes, const std::string& name, Mesh& out, std
     return malformed(name, text.where() + ": data after the " + std::to_string(face_count) +
                                " faces the OFF header declares (header lies)");
   }
+  for (VertexAttribute& attribute : attributes) builder.addAttribute(std::move(attribute));
   Status status = builder.finish(name, out);
   if (status.ok()) notices = noticed.take();
   return status;

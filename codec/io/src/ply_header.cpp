@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <initializer_list>
 #include <string_view>
+#include <utility>
 
 #include "file_errors.h"
 #include "text_cursor.h"
@@ -173,6 +174,113 @@ Status parsePlyHeader(const std::string& bytes, const std::string& name, PlyHead
   }
   if (!have_format) return malformed(name, "PLY header has no format line");
   return Status::success();
+}
+
+AttributeType attributeTypeOfPly(PlyType type) {
+  switch (type) {
+    case PlyType::kInt8: return AttributeType::kInt8;
+    case PlyType::kUint8: return AttributeType::kUint8;
+    case PlyType::kInt16: return AttributeType::kInt16;
+    case PlyType::kUint16: return AttributeType::kUint16;
+    case PlyType::kInt32: return AttributeType::kInt32;
+    case PlyType::kUint32: return AttributeType::kUint32;
+    case PlyType::kFloat32: case PlyType::kFloat64: return AttributeType::kFloat32;
+  }
+  return AttributeType::kFloat32;
+}
+
+std::vector<PlyAttributeSource> plyVertexAttributes(const PlyElement& vertex, const int xyz[3]) {
+  const std::vector<PlyProperty>& properties = vertex.properties;
+  std::vector<bool> used(properties.size(), false);
+  for (size_t p = 0; p < properties.size(); ++p) used[p] = properties[p].is_list;
+  for (int k = 0; k < 3; ++k)
+    if (xyz[k] >= 0) used[size_t(xyz[k])] = true;
+  auto unused = [&](const std::string& name) {
+    for (size_t p = 0; p < properties.size(); ++p)
+      if (!used[p] && properties[p].name == name) return int(p);
+    return -1;
+  };
+  // Whether property p fits a set of this kind whose first member has type first.
+  auto fits = [&](AttributeKind kind, int p, AttributeType first) {
+    const AttributeType type = attributeTypeOfPly(properties[size_t(p)].type);
+    if (kind != AttributeKind::kColor) return type == AttributeType::kFloat32;
+    return type == first && (type == AttributeType::kUint8 || type == AttributeType::kUint16 ||
+                             type == AttributeType::kFloat32);
+  };
+  std::vector<PlyAttributeSource> out;
+  // The set as one attribute, when every required member is there and fits,
+  // with the optional members that follow in order.
+  auto take = [&](AttributeKind kind, std::initializer_list<std::string> required,
+                  std::initializer_list<std::string> optional) {
+    PlyAttributeSource source;
+    source.kind = kind;
+    for (const std::string& name : required) {
+      const int p = unused(name);
+      if (p < 0) return false;
+      if (source.properties.empty()) source.type = attributeTypeOfPly(properties[size_t(p)].type);
+      if (!fits(kind, p, source.type)) return false;
+      source.properties.push_back(p);
+    }
+    for (const std::string& name : optional) {
+      const int p = unused(name);
+      if (p < 0 || !fits(kind, p, source.type)) break;
+      source.properties.push_back(p);
+    }
+    if (kind != AttributeKind::kColor) source.type = AttributeType::kFloat32;
+    for (int p : source.properties) used[size_t(p)] = true;
+    out.push_back(std::move(source));
+    return true;
+  };
+  if (!take(AttributeKind::kNormal, {"nx", "ny", "nz"}, {}))
+    take(AttributeKind::kNormal, {"normal_x", "normal_y", "normal_z"}, {});
+  if (!take(AttributeKind::kColor, {"red", "green", "blue"}, {"alpha"}) &&
+      !take(AttributeKind::kColor, {"r", "g", "b"}, {"a"}))
+    take(AttributeKind::kColor, {"diffuse_red", "diffuse_green", "diffuse_blue"}, {"diffuse_alpha"});
+  take(AttributeKind::kTexCoord, {"u", "v"}, {});
+  take(AttributeKind::kTexCoord, {"s", "t"}, {"p", "q"});
+  take(AttributeKind::kTexCoord, {"texture_u", "texture_v"}, {});
+  take(AttributeKind::kTexCoord, {"texture_s", "texture_t"}, {});
+  for (size_t p = 0; p < properties.size(); ++p) {
+    const std::string& name = properties[p].name;
+    if (used[p] || name.size() < 2 || name[0] != 's' || name[1] < '1' || name[1] > '9' ||
+        name.find_first_not_of("0123456789", 1) != std::string::npos)
+      continue;
+    const std::string n = name.substr(1);
+    take(AttributeKind::kTexCoord, {name, "t" + n}, {"p" + n, "q" + n});
+  }
+  for (size_t p = 0; p < properties.size(); ++p) {
+    if (used[p]) continue;
+    PlyAttributeSource source;
+    source.name = properties[p].name;
+    source.type = attributeTypeOfPly(properties[p].type);
+    source.properties.push_back(int(p));
+    const std::string& name = properties[p].name;
+    if (name.size() > 2 && name.compare(name.size() - 2, 2, "_0") == 0) {
+      const std::string base = name.substr(0, name.size() - 2);
+      for (size_t c = 1; c < 4 && p + c < properties.size(); ++c) {
+        const PlyProperty& next = properties[p + c];
+        if (used[p + c] || next.name != base + "_" + std::to_string(c) ||
+            attributeTypeOfPly(next.type) != source.type)
+          break;
+        source.properties.push_back(int(p + c));
+      }
+      if (source.properties.size() > 1) source.name = base;
+    }
+    for (int q : source.properties) used[size_t(q)] = true;
+    out.push_back(std::move(source));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const PlyAttributeSource& a, const PlyAttributeSource& b) {
+    return *std::min_element(a.properties.begin(), a.properties.end()) <
+           *std::min_element(b.properties.begin(), b.properties.end());
+  });
+  int texcoords = 0;
+  for (PlyAttributeSource& source : out) {
+    if (source.kind == AttributeKind::kNormal) source.name = "normal";
+    if (source.kind == AttributeKind::kColor) source.name = "color";
+    if (source.kind == AttributeKind::kTexCoord)
+      source.name = texcoords++ == 0 ? "texcoord" : "texcoord" + std::to_string(texcoords - 1);
+  }
+  return out;
 }
 
 Status plyLayout(const PlyHeader& header, const std::string& name, size_t body_bytes, PlyLayout& layout) {

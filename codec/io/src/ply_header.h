@@ -69,6 +69,32 @@ struct PlyLayout {
   int strip_indices = -1;
 };
 
+// A vertex attribute (wfc/mesh_io.h) made of vertex-element properties:
+// properties[c] fills component c.
+struct PlyAttributeSource {
+  std::string name;
+  AttributeKind kind = AttributeKind::kGeneric;
+  AttributeType type = AttributeType::kFloat32;
+  std::vector<int> properties;
+};
+
+// The attributes the vertex element's scalar properties other than x, y, z
+// make, in the order of their first property (lists are no attributes):
+//   normal    nx ny nz, else normal_x normal_y normal_z, float or double
+//   color     red green blue [alpha], else r g b [a], else diffuse_red
+//             diffuse_green diffuse_blue [diffuse_alpha], all uchar (uint8),
+//             all ushort (uint16) or all float or double (float32)
+//   texcoord  each of u v, s t [p [q]], texture_u texture_v, texture_s
+//             texture_t, sN tN [pN [qN]] (N = 1, 2, ...), float or double;
+//             named texcoord, texcoord1, ... in declaration order
+//   generic   every other property, named by it, in its type (double as
+//             float32); NAME_0 NAME_1 [NAME_2 [NAME_3]] of one type in a row
+//             make one attribute NAME of 2 to 4 components.
+// A set that does not fit (a missing member, another type) is generic, per
+// property; an alpha (p, q) that does not fit its set is generic alone.
+std::vector<PlyAttributeSource> plyVertexAttributes(const PlyElement& vertex, const int xyz[3]);
+AttributeType attributeTypeOfPly(PlyType type);
+
 // Finds the elements and properties a mesh needs, and checks that every
 // declared record fits in the body_bytes after the header before anything
 // is allocated.

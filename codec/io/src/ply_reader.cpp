@@ -1,5 +1,6 @@
 // PLY, ASCII and binary (both byte orders): every element in declaration
-// order, vertices from x/y/z (any numeric type), faces from vertex_indices
+// order, vertices from x/y/z (any numeric type) and their other scalar
+// properties as attributes (plyVertexAttributes), faces from vertex_indices
 // lists (fan-triangulated) and from tristrips.
 #include <charconv>
 #include <cctype>
@@ -75,9 +76,15 @@ class PlyValueReader {
       if (!text_.next(token, false)) return fail("the data ends early");
       NumberParse parsed = parseFloat(token, value);
       if (parsed == NumberParse::kNonFinite) {
-        // Kept for the builder's message: "nan..." or an infinity/overflow.
-        bool nan = token.find_first_of("nN") != std::string_view::npos && token.find_first_of("iI") == std::string_view::npos;
-        value = nan ? std::numeric_limits<float>::quiet_NaN() : std::numeric_limits<float>::infinity();
+        // "nan", "inf" or a number beyond float32 (which changed): the
+        // builder refuses it as a coordinate, an attribute keeps it.
+        bool overflow = false;
+        value = nonFiniteValue(token, overflow);
+        narrowed_ = overflow;
+        if (overflow) {
+          change_ = HUGE_VAL;
+          written_ = quoted(token);
+        }
         return true;
       }
       if (parsed != NumberParse::kOk) return fail("expected a number, found " + quoted(token));
@@ -101,7 +108,12 @@ class PlyValueReader {
       if (std::isnan(d)) value = std::numeric_limits<float>::quiet_NaN();
       else if (std::fabs(d) > double(std::numeric_limits<float>::max())) value = d > 0 ? std::numeric_limits<float>::infinity() : -std::numeric_limits<float>::infinity();
       else value = static_cast<float>(d);
-      narrowed_ = std::isfinite(value) && doubleNarrows(d, value, change_);
+      if (std::isfinite(d) && !std::isfinite(value)) {
+        narrowed_ = true;
+        change_ = HUGE_VAL;
+      } else {
+        narrowed_ = std::isfinite(value) && doubleNarrows(d, value, change_);
+      }
       if (narrowed_) wide_ = d;
       return true;
     }
@@ -219,13 +231,16 @@ MeshNoticeKind kindOfProperty(const std::string& property) {
 }
 
 // Every property and element the reader does not keep, by kind: the count
-// is the records that carry it, the line the first declaration's.
+// is the records that carry it, the line the first declaration's. Kept:
+// the vertex element's scalars (x, y, z and the attributes), the face
+// indices and the tristrips.
 void noticeDroppedProperties(const PlyHeader& header, const PlyLayout& layout, NoticeSet& noticed) {
   for (size_t e = 0; e < header.elements.size(); ++e) {
     const PlyElement& element = header.elements[e];
     if (element.count == 0) continue;
+    const bool is_vertex = int(e) == layout.vertex_element;
     int kept[3] = {-1, -1, -1};
-    if (int(e) == layout.vertex_element) std::copy(layout.xyz, layout.xyz + 3, kept);
+    if (is_vertex) std::copy(layout.xyz, layout.xyz + 3, kept);
     else if (int(e) == layout.face_element) kept[0] = layout.face_indices;
     else if (int(e) == layout.strip_element) kept[0] = layout.strip_indices;
     else {
@@ -241,6 +256,7 @@ void noticeDroppedProperties(const PlyHeader& header, const PlyLayout& layout, N
       for (size_t p = 0; p < element.properties.size(); ++p) {
         if (int(p) == kept[0] || int(p) == kept[1] || int(p) == kept[2]) continue;
         const PlyProperty& property = element.properties[p];
+        if (is_vertex && !property.is_list) continue;  // an attribute (plyVertexAttributes)
         if (kindOfProperty(property.name) != kind) continue;
         if (line == 0) line = property.line;
         names += " " + property.name;
@@ -263,6 +279,67 @@ Status readPlyBody(const std::string& bytes, const PlyHeader& header, const PlyL
   builder.reserve(vertices.count, faces);
   std::vector<int64_t> list;
   auto readFailed = [&]() { return malformed(name, reader.problem()); };
+
+  // The attributes, and per vertex property the one it fills (plyLayout
+  // has checked the records against the bytes: a value takes at most 4
+  // bytes, a binary property at least 1, an ASCII one at least 2).
+  const std::vector<PlyAttributeSource> sources = plyVertexAttributes(vertices, layout.xyz);
+  std::vector<VertexAttribute> attributes(sources.size());
+  struct Slot {
+    int attribute = -1;
+    uint32_t component = 0;
+  };
+  std::vector<Slot> slots(vertices.properties.size());
+  for (size_t a = 0; a < sources.size(); ++a) {
+    VertexAttribute& attribute = attributes[a];
+    attribute.name = sources[a].name;
+    attribute.kind = sources[a].kind;
+    attribute.type = sources[a].type;
+    attribute.components = uint32_t(sources[a].properties.size());
+    attribute.data.resize(size_t(vertices.count) * attribute.components * attributeTypeSize(attribute.type));
+    for (uint32_t c = 0; c < attribute.components; ++c) slots[size_t(sources[a].properties[c])] = Slot{int(a), c};
+  }
+  auto readAttributeValue = [&](const PlyProperty& property, const Slot& slot, uint64_t r) {
+    VertexAttribute& attribute = attributes[size_t(slot.attribute)];
+    const size_t size = attributeTypeSize(attribute.type);
+    uint8_t* at = attribute.data.data() + (size_t(r) * attribute.components + slot.component) * size;
+    if (attribute.type == AttributeType::kFloat32) {
+      float value = 0;
+      if (!reader.readCoordinate(property.type, value)) return false;
+      std::memcpy(at, &value, 4);
+      if (reader.narrowed()) {
+        uint64_t line = 0;
+        std::string where;
+        if (!noticed.has(MeshNoticeKind::kAttributePrecisionNarrowed)) {
+          if (header.format == PlyFormat::kAscii) line = header.body_line - 1 + reader.textLine();
+          else where = "vertex " + std::to_string(r);
+        }
+        noticed.addNarrowed(line, where, reader.written(), value, reader.change(),
+                            MeshNoticeKind::kAttributePrecisionNarrowed, property.name);
+      }
+      return true;
+    }
+    int64_t value = 0;
+    if (!reader.readInteger(property.type, value)) return false;
+    // readInteger has checked that the value fits the property's type,
+    // which is the attribute's.
+    const int8_t i8 = int8_t(value);
+    const uint8_t u8 = uint8_t(value);
+    const int16_t i16 = int16_t(value);
+    const uint16_t u16 = uint16_t(value);
+    const int32_t i32 = int32_t(value);
+    const uint32_t u32 = uint32_t(value);
+    switch (attribute.type) {
+      case AttributeType::kInt8: std::memcpy(at, &i8, 1); break;
+      case AttributeType::kUint8: std::memcpy(at, &u8, 1); break;
+      case AttributeType::kInt16: std::memcpy(at, &i16, 2); break;
+      case AttributeType::kUint16: std::memcpy(at, &u16, 2); break;
+      case AttributeType::kInt32: std::memcpy(at, &i32, 4); break;
+      case AttributeType::kUint32: std::memcpy(at, &u32, 4); break;
+      case AttributeType::kFloat32: break;
+    }
+    return true;
+  };
 
   for (size_t e = 0; e < header.elements.size(); ++e) {
     const PlyElement& element = header.elements[e];
@@ -315,6 +392,10 @@ Status readPlyBody(const std::string& bytes, const PlyHeader& header, const PlyL
             }
             noticed.addNarrowed(line, where, reader.written(), xyz[axis], reader.change());
           }
+        } else if (is_vertex && slots[p].attribute >= 0) {
+          if (!readAttributeValue(property, slots[p], r))
+            return malformed(name, reader.problem() + " (vertex " + std::to_string(r) + ", property " +
+                                       quoted(property.name) + ")");
         } else if (!reader.skip(property.type)) {
           return readFailed();
         }
@@ -325,6 +406,7 @@ Status readPlyBody(const std::string& bytes, const PlyHeader& header, const PlyL
   if (reader.hasTrailingData()) {
     return malformed(name, reader.where() + ": data after the last element the header declares");
   }
+  for (VertexAttribute& attribute : attributes) builder.addAttribute(std::move(attribute));
   Status status = builder.finish(name, out);
   if (status.ok()) notices = noticed.take();
   return status;

@@ -40,6 +40,16 @@ NumberParse parseFloat(std::string_view token, float& out) {
   return NumberParse::kOk;
 }
 
+float nonFiniteValue(std::string_view token, bool& overflow) {
+  const bool negative = !token.empty() && token[0] == '-';
+  overflow = !isNonFiniteWord(token);
+  std::string_view word = token;
+  if (!word.empty() && (word[0] == '+' || word[0] == '-')) word.remove_prefix(1);
+  const bool nan = !overflow && (word[0] == 'n' || word[0] == 'N');
+  const float value = nan ? std::numeric_limits<float>::quiet_NaN() : std::numeric_limits<float>::infinity();
+  return negative ? -value : value;
+}
+
 bool parseInteger(std::string_view token, int64_t& out) {
   if (!token.empty() && token[0] == '+') token.remove_prefix(1);
   if (token.empty() || token[0] == '+') return false;

@@ -14,6 +14,10 @@ enum class NumberParse { kOk, kNotANumber, kNonFinite };
 // Decimal float token to float32, rounded once as strtof does. "nan" and
 // "inf" words and values beyond the float range are kNonFinite.
 NumberParse parseFloat(std::string_view token, float& out);
+// The value of a token parseFloat finds kNonFinite: a NaN for a "nan"
+// word, an infinity of its sign otherwise; overflow says whether it was a
+// number beyond the float range rather than a word.
+float nonFiniteValue(std::string_view token, bool& overflow);
 // A decimal integer token, optionally signed.
 bool parseInteger(std::string_view token, int64_t& out);
 // The token in quotes, cut at 40 characters, for messages.

@@ -10,13 +10,37 @@
 // STL stores no indices: its corners are welded into one vertex exactly when
 // their float positions are bitwise equal.
 //
+// Per-vertex values become Mesh::attributes (wfc.h), named "normal",
+// "texcoord" (further sets "texcoord1", ...), "color", and generic values by
+// their file's name:
+//   PLY  the vertex element's scalar properties (the rules in full:
+//        codec/io/src/ply_header.h, plyVertexAttributes): nx ny nz (or
+//        normal_x ...) float32 x3; red green blue [alpha] (or r g b [a],
+//        diffuse_red ...) of one type, uchar -> uint8, ushort -> uint16,
+//        float/double -> float32; u v, s t [p [q]], texture_u texture_v,
+//        texture_s texture_t, sN tN float32; every other property generic
+//        in its type (double -> float32), NAME_0 NAME_1 ... of one type as
+//        one attribute. A set that does not fit (nx ny nz declared int, mixed
+//        colour types) is generic per property.
+//   OBJ  vn (float32 x3) and vt (float32 x2, x3 when a third value is not
+//        0) when every face corner of a vertex names the same one; a vertex
+//        no corner pairs takes vt/vn i when the file pairs every vertex i
+//        with its i-th (or no face names any and the counts are equal), 0s
+//        otherwise. "v x y z r g b" (float32 x3) when every v line has it.
+//   OFF  NOFF normals, COFF colours (3 or 4 values; uint8 when every value
+//        is an integer 0..255, else float32), STOFF texture coordinates,
+//        when every vertex has them.
+// Non-finite attribute values are kept (the codec stores them as they are).
+//
 // Nothing is dropped in silence: what a file holds that a wfc::Mesh has no
-// place for (normals, texture coordinates, colours, other properties, groups,
-// materials, lines, points), lines a reader skipped, and coordinates that
-// change when rounded to float32 come back as MeshNotices, one per kind,
-// with a count and the first line. Bytes that are not the format at all
-// (binary bytes in a text format, another format's signature, a text with
-// no statement of the format) are kMalformedFile, never an empty mesh.
+// place for (per-corner texture coordinates and normals (seams), per-face
+// values, vertex lists and other elements, values not every vertex has,
+// groups, materials, lines, points), lines a reader skipped, and
+// coordinates and attribute values that change when rounded to float32
+// come back as MeshNotices, one per kind, with a count, the first line and
+// why. Bytes that are not the format at all (binary bytes in a text format,
+// another format's signature, a text with no statement of the format) are
+// kMalformedFile, never an empty mesh.
 #pragma once
 
 #include <cstdint>
@@ -49,6 +73,8 @@ enum class MeshNoticeKind : int {
   kPointsDropped = 9,               // OBJ p
   kFreeFormDropped = 10,            // OBJ curves and surfaces (vp, cstype, curv, surf, ...)
   kPrecisionNarrowed = 11,          // coordinates that change when rounded to float32
+  kAttributePrecisionNarrowed = 12, // attribute values (normals, colours, ...) that change when
+                                    // rounded to float32: PLY doubles, text values
 };
 
 // Stable lower_snake_case name of a notice kind ("unknown_lines").
@@ -60,7 +86,7 @@ struct MeshNotice {
   MeshNoticeKind kind = MeshNoticeKind::kUnknownLines;
   uint64_t count = 0;         // how many (lines, statements, values or records: message says which)
   uint64_t first_line = 0;    // 1-based line of the first one; 0 where there are no lines (binary data)
-  double largest_change = 0;  // kPrecisionNarrowed: the largest absolute change of a coordinate
+  double largest_change = 0;  // k(Attribute)PrecisionNarrowed: the largest absolute change of a value
   // The sentence, without the file's name and starting with the count:
   // "1 line not understood and skipped (first at line 4: 'F 1 2 3')".
   std::string message;
