@@ -8,6 +8,12 @@
 // Decoded arrays are handed to numpy without a copy (the vectors' memory is
 // owned by a capsule).
 //
+// Vertex attributes cross as lists of (name, kind, values): the name as bytes
+// (free text in the stream, not always UTF-8: the Python side decodes it),
+// the kind as wfc::AttributeKind's value going in and its name coming out,
+// the values as an (n, k) array of one of the seven component types going in
+// and an (n, k) array, (n,) when k is 1, of the attribute's type coming out.
+//
 // A failed wfc::Status is thrown as CodecError and raised in Python as the
 // WfcError subclass of its stable name (wfc/_errors.py builds the instance).
 #include <nanobind/nanobind.h>
@@ -22,6 +28,7 @@
 #include <cstring>
 #include <exception>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -119,6 +126,68 @@ wfc::Status toMesh(const AnyArray& vertices, const AnyArray& faces, wfc::Mesh& m
   return wfc::Status::failure(wfc::Error::kInvalidArgument, "faces: int32, int64, uint32 or uint64 expected");
 }
 
+// The component type of a dtype, or false for the dtypes the format has no
+// type for (the Python side converts those first).
+bool attributeTypeOf(const nb::dlpack::dtype& dt, wfc::AttributeType& type) {
+  if (dt == nb::dtype<float>()) type = wfc::AttributeType::kFloat32;
+  else if (dt == nb::dtype<int8_t>()) type = wfc::AttributeType::kInt8;
+  else if (dt == nb::dtype<uint8_t>()) type = wfc::AttributeType::kUint8;
+  else if (dt == nb::dtype<int16_t>()) type = wfc::AttributeType::kInt16;
+  else if (dt == nb::dtype<uint16_t>()) type = wfc::AttributeType::kUint16;
+  else if (dt == nb::dtype<int32_t>()) type = wfc::AttributeType::kInt32;
+  else if (dt == nb::dtype<uint32_t>()) type = wfc::AttributeType::kUint32;
+  else return false;
+  return true;
+}
+
+template <typename T>
+void copyValues(const AnyArray& a, std::vector<uint8_t>& out) {
+  const size_t n = a.shape(0), k = a.shape(1);
+  out.resize(n * k * sizeof(T));
+  T* dst = reinterpret_cast<T*>(out.data());
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < k; ++j) dst[k * i + j] = *elementAt<T>(a, i, j);
+}
+
+// (name, kind, values): what the Python side passes per attribute.
+using AttributeIn = std::tuple<nb::bytes, int, AnyArray>;
+
+// The attributes without their values, with the GIL held (the names are
+// Python objects). Shapes and kinds were checked on the Python side; the
+// counts and the kind's rules are the codec's to check.
+std::vector<wfc::VertexAttribute> attributeHeaders(const std::vector<AttributeIn>& in) {
+  std::vector<wfc::VertexAttribute> out(in.size());
+  for (size_t i = 0; i < in.size(); ++i) {
+    const AnyArray& a = std::get<2>(in[i]);
+    wfc::VertexAttribute& attr = out[i];
+    attr.name.assign(std::get<0>(in[i]).c_str(), std::get<0>(in[i]).size());
+    attr.kind = wfc::AttributeKind(std::get<1>(in[i]));
+    if (a.ndim() != 2 || !attributeTypeOf(a.dtype(), attr.type))
+      throw CodecError(wfc::Status::failure(
+          wfc::Error::kInvalidArgument, "attribute '" + attr.name + "': an (n, k) array of a component type expected"));
+    attr.components = uint32_t(a.shape(1));
+  }
+  return out;
+}
+
+// The values, without the GIL (the arrays stay alive as the call's arguments
+// and are only read).
+void copyAttributeValues(const std::vector<AttributeIn>& in, std::vector<wfc::VertexAttribute>& attributes) {
+  for (size_t i = 0; i < in.size(); ++i) {
+    const AnyArray& a = std::get<2>(in[i]);
+    wfc::VertexAttribute& attr = attributes[i];
+    switch (attr.type) {
+      case wfc::AttributeType::kFloat32: copyValues<float>(a, attr.data); break;
+      case wfc::AttributeType::kInt8: copyValues<int8_t>(a, attr.data); break;
+      case wfc::AttributeType::kUint8: copyValues<uint8_t>(a, attr.data); break;
+      case wfc::AttributeType::kInt16: copyValues<int16_t>(a, attr.data); break;
+      case wfc::AttributeType::kUint16: copyValues<uint16_t>(a, attr.data); break;
+      case wfc::AttributeType::kInt32: copyValues<int32_t>(a, attr.data); break;
+      case wfc::AttributeType::kUint32: copyValues<uint32_t>(a, attr.data); break;
+    }
+  }
+}
+
 void checkShape(const AnyArray& a, const char* name) {
   if (a.ndim() != 2 || a.shape(1) != 3) throw nb::value_error((std::string(name) + ": shape (n, 3) expected").c_str());
 }
@@ -133,8 +202,39 @@ nb::ndarray<nb::numpy, T, nb::shape<-1, 3>> toNumpy(std::vector<T>&& values) {
   return nb::ndarray<nb::numpy, T, nb::shape<-1, 3>>(owned->data(), 2, shape, owner);
 }
 
+// An attribute's bytes handed to numpy as an (n, k) array of T, (n,) when k is
+// 1, without a copy.
+template <typename T>
+nb::object attributeToNumpy(std::vector<uint8_t>&& bytes, size_t n, size_t k) {
+  auto* owned = new std::vector<uint8_t>(std::move(bytes));
+  if (owned->empty()) owned->reserve(16);  // a non-null data pointer for (0, k)
+  nb::capsule owner(owned, [](void* p) noexcept { delete static_cast<std::vector<uint8_t>*>(p); });
+  size_t shape[2] = {n, k};
+  return nb::cast(nb::ndarray<nb::numpy, T>(owned->data(), k == 1 ? 1 : 2, shape, owner));
+}
+
+nb::object attributeValues(wfc::VertexAttribute&& a, size_t n) {
+  const size_t k = a.components;
+  switch (a.type) {
+    case wfc::AttributeType::kFloat32: return attributeToNumpy<float>(std::move(a.data), n, k);
+    case wfc::AttributeType::kInt8: return attributeToNumpy<int8_t>(std::move(a.data), n, k);
+    case wfc::AttributeType::kUint8: return attributeToNumpy<uint8_t>(std::move(a.data), n, k);
+    case wfc::AttributeType::kInt16: return attributeToNumpy<int16_t>(std::move(a.data), n, k);
+    case wfc::AttributeType::kUint16: return attributeToNumpy<uint16_t>(std::move(a.data), n, k);
+    case wfc::AttributeType::kInt32: return attributeToNumpy<int32_t>(std::move(a.data), n, k);
+    case wfc::AttributeType::kUint32: return attributeToNumpy<uint32_t>(std::move(a.data), n, k);
+  }
+  throw CodecError(wfc::Status::failure(wfc::Error::kCorruptStream, "attribute '" + a.name + "': unknown type"));
+}
+
+// (vertices, faces, [(name bytes, kind name, values), ...]).
 nb::tuple meshToPython(wfc::Mesh&& mesh) {
-  return nb::make_tuple(toNumpy(std::move(mesh.positions)), toNumpy(std::move(mesh.triangles)));
+  const size_t n = mesh.vertexCount();
+  nb::list attributes;
+  for (wfc::VertexAttribute& a : mesh.attributes)
+    attributes.append(nb::make_tuple(nb::bytes(a.name.data(), a.name.size()), wfc::attributeKindName(a.kind),
+                                     attributeValues(std::move(a), n)));
+  return nb::make_tuple(toNumpy(std::move(mesh.positions)), toNumpy(std::move(mesh.triangles)), attributes);
 }
 
 wfc::Reconstruction reconstructionOf(const std::string& name) {
@@ -148,12 +248,19 @@ const char* reconstructionName(wfc::Reconstruction r) {
   return r == wfc::Reconstruction::kPaper ? "paper" : "propagate";
 }
 
+// normal_bits, texcoord_bits, color_bits, generic_bits as the Python side
+// resolved them (lossless sets the defaults to 0 there, as --lossless does).
+using AttributeBits = std::tuple<int, int, int, int>;
+
 // The EncodeOptions the CLI builds from the same settings (codec/cli/main.cpp,
 // parseEncodeOptions): --grid X,Y,Z,STEP stores float(X), float(Y), float(Z)
 // and the double STEP.
+
 wfc::EncodeOptions encodeOptions(int quantization_bits, int level, bool keep_order, bool lossless, bool has_grid,
-                                 double gx, double gy, double gz, double gstep, const std::string& reconstruction) {
+                                 double gx, double gy, double gz, double gstep, const std::string& reconstruction,
+                                 const AttributeBits& bits) {
   wfc::EncodeOptions o;
+  std::tie(o.normal_bits, o.texcoord_bits, o.color_bits, o.generic_bits) = bits;
   o.quantization_bits = quantization_bits;
   o.level = level;
   o.keep_order = keep_order;
@@ -169,18 +276,20 @@ wfc::EncodeOptions encodeOptions(int quantization_bits, int level, bool keep_ord
   return o;
 }
 
-nb::bytes encode(const AnyArray& vertices, const AnyArray& faces, int quantization_bits, int level, bool keep_order,
-                 bool lossless, bool has_grid, double gx, double gy, double gz, double gstep,
-                 const std::string& reconstruction) {
+nb::bytes encode(const AnyArray& vertices, const AnyArray& faces, const std::vector<AttributeIn>& attributes,
+                 int quantization_bits, int level, bool keep_order, bool lossless, bool has_grid, double gx, double gy,
+                 double gz, double gstep, const std::string& reconstruction, const AttributeBits& bits) {
   checkShape(vertices, "vertices");
   checkShape(faces, "faces");
-  const wfc::EncodeOptions options =
-      encodeOptions(quantization_bits, level, keep_order, lossless, has_grid, gx, gy, gz, gstep, reconstruction);
+  const wfc::EncodeOptions options = encodeOptions(quantization_bits, level, keep_order, lossless, has_grid, gx, gy,
+                                                   gz, gstep, reconstruction, bits);
   std::vector<uint8_t> out;
   wfc::Status st;
+  wfc::Mesh mesh;
+  mesh.attributes = attributeHeaders(attributes);
   {
     nb::gil_scoped_release release;
-    wfc::Mesh mesh;
+    copyAttributeValues(attributes, mesh.attributes);
     st = toMesh(vertices, faces, mesh);
     if (st.ok()) st = wfc::encode(mesh, options, out);
   }
@@ -234,6 +343,11 @@ nb::dict readInfo(const Bytes& data) {
   for (int s = 0; s < wfc::StreamInfo::kStreamCount; ++s)
     streams.append(nb::make_tuple(info.stream_names[s], info.stored_bytes[s], info.raw_bytes[s]));
   d["streams"] = streams;
+  nb::list attributes;
+  for (const wfc::StreamInfo::Attribute& a : info.attributes)
+    attributes.append(nb::make_tuple(nb::bytes(a.name.data(), a.name.size()), wfc::attributeKindName(a.kind),
+                                     wfc::attributeTypeName(a.type), a.components, a.coding, a.bits, a.bytes));
+  d["attributes"] = attributes;
   return d;
 }
 
@@ -242,7 +356,7 @@ nb::dict analyze(const AnyArray& vertices, const AnyArray& faces, int quantizati
   checkShape(vertices, "vertices");
   checkShape(faces, "faces");
   const wfc::EncodeOptions options =
-      encodeOptions(quantization_bits, 7, false, lossless, has_grid, gx, gy, gz, gstep, reconstruction);
+      encodeOptions(quantization_bits, 7, false, lossless, has_grid, gx, gy, gz, gstep, reconstruction, {8, 10, 8, 8});
   wfc::EncodeReport r;
   wfc::Status st;
   uint64_t nv = 0, nt = 0;
@@ -285,17 +399,23 @@ nb::dict analyze(const AnyArray& vertices, const AnyArray& faces, int quantizati
 
 // Raises InvalidMesh with the first difference; returns the largest position
 // error and the grid step (0 when lossless).
-std::pair<double, double> verify(const AnyArray& vertices, const AnyArray& faces, const AnyArray& decoded_vertices,
-                                 const AnyArray& decoded_faces, int quantization_bits, bool keep_order, bool lossless,
-                                 bool has_grid, double gx, double gy, double gz, double gstep) {
+std::pair<double, double> verify(const AnyArray& vertices, const AnyArray& faces,
+                                 const std::vector<AttributeIn>& attributes, const AnyArray& decoded_vertices,
+                                 const AnyArray& decoded_faces, const std::vector<AttributeIn>& decoded_attributes,
+                                 int quantization_bits, bool keep_order, bool lossless, bool has_grid, double gx,
+                                 double gy, double gz, double gstep, const AttributeBits& bits) {
   for (const auto* a : {&vertices, &faces, &decoded_vertices, &decoded_faces}) checkShape(*a, "mesh arrays");
   const wfc::EncodeOptions options =
-      encodeOptions(quantization_bits, 7, keep_order, lossless, has_grid, gx, gy, gz, gstep, "propagate");
+      encodeOptions(quantization_bits, 7, keep_order, lossless, has_grid, gx, gy, gz, gstep, "propagate", bits);
   wfc::Status st;
   double max_error = 0, step = 0;
+  wfc::Mesh input, decoded;
+  input.attributes = attributeHeaders(attributes);
+  decoded.attributes = attributeHeaders(decoded_attributes);
   {
     nb::gil_scoped_release release;
-    wfc::Mesh input, decoded;
+    copyAttributeValues(attributes, input.attributes);
+    copyAttributeValues(decoded_attributes, decoded.attributes);
     st = toMesh(vertices, faces, input);
     if (st.ok()) st = toMesh(decoded_vertices, decoded_faces, decoded);
     if (st.ok()) st = wfc::verifyDecoded(input, options, decoded);
@@ -326,15 +446,18 @@ nb::tuple readMeshFile(const std::string& path) {
   return meshToPython(std::move(mesh));
 }
 
-nb::bytes writeMesh(const AnyArray& vertices, const AnyArray& faces, const std::string& format) {
+nb::bytes writeMesh(const AnyArray& vertices, const AnyArray& faces, const std::vector<AttributeIn>& attributes,
+                    const std::string& format) {
   checkShape(vertices, "vertices");
   checkShape(faces, "faces");
   const wfc::MeshFileFormat f = formatOf(format);
   std::string bytes;
   wfc::Status st;
+  wfc::Mesh mesh;
+  mesh.attributes = attributeHeaders(attributes);
   {
     nb::gil_scoped_release release;
-    wfc::Mesh mesh;
+    copyAttributeValues(attributes, mesh.attributes);
     st = toMesh(vertices, faces, mesh);
     if (st.ok()) st = wfc::writeMesh(mesh, f, bytes);
   }

@@ -90,6 +90,27 @@ def one_triangle() -> Tuple[np.ndarray, np.ndarray]:
     return np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], dtype=np.float32), np.array([[0, 1, 2]], dtype=np.uint32)
 
 
+def attributed_ply(path, v, f):
+    """An ASCII PLY with normals, RGBA colours, texture coordinates and a generic property, the
+    properties the mesh-file library names normal, color, texcoord and by their own name."""
+    rng = np.random.default_rng(11)
+    n = v / np.linalg.norm(v, axis=1, keepdims=True)
+    rgba = rng.integers(0, 256, (len(v), 4))
+    uv = rng.random((len(v), 2))
+    quality = rng.random(len(v))
+    lines = ["ply", "format ascii 1.0", f"element vertex {len(v)}"]
+    lines += [f"property float {p}" for p in ("x", "y", "z", "nx", "ny", "nz")]
+    lines += [f"property uchar {p}" for p in ("red", "green", "blue", "alpha")]
+    lines += [f"property float {p}" for p in ("u", "v", "quality")]
+    lines += [f"element face {len(f)}", "property list uchar int vertex_indices", "end_header"]
+    for i in range(len(v)):
+        values = [*(repr(float(x)) for x in v[i]), *(repr(float(np.float32(x))) for x in n[i]),
+                  *(str(int(c)) for c in rgba[i]), *(repr(float(np.float32(x))) for x in (*uv[i], quality[i]))]
+        lines.append(" ".join(values))
+    lines += ["3 " + " ".join(str(int(x)) for x in face) for face in f]
+    path.write_text("\n".join(lines) + "\n")
+
+
 ALL = {
     "torus": torus,
     "grid_with_hole": grid,

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import wfc
-from meshes import ALL
+from meshes import ALL, attributed_ply
 
 # (keyword arguments of wfc.encode, the CLI's flags)
 OPTIONS = [
@@ -94,3 +94,60 @@ def test_check_matches_the_cli_json(wfc_cli, mesh_files, name, options, flags):
         cli.pop(key)
     report.pop("seconds")
     assert report == cli
+
+
+# ---------------------------------------------------------------- attributes
+
+
+ATTRIBUTE_OPTIONS = [
+    ({}, []),
+    ({"lossless": True}, ["--lossless"]),
+    ({"lossless": True, "normal_bits": 10}, ["--lossless", "-qn", "10"]),
+    ({"normal_bits": 12, "texcoord_bits": 8, "color_bits": 5, "generic_bits": 0, "keep_order": True},
+     ["-qn", "12", "-qt", "8", "-qc", "5", "-qg", "0", "--keep-order"]),
+]
+
+
+@pytest.mark.parametrize("options, flags", ATTRIBUTE_OPTIONS, ids=lambda x: " ".join(x) if isinstance(x, list) else None)
+def test_encode_of_a_ply_with_attributes_gives_the_cli_bytes(wfc_cli, tmp_path, options, flags):
+    v, f = ALL["icosphere"](2)
+    attributed_ply(tmp_path / "m.ply", v, f)
+    m = wfc.load(tmp_path / "m.ply")
+    if not m.attributes:
+        pytest.skip("the mesh-file library (wfc::io) reads no vertex attributes yet: nothing to compare")
+    subprocess.run([wfc_cli, "encode", "-i", str(tmp_path / "m.ply"), "-o", str(tmp_path / "cli.wfc"), "--quiet",
+                    *flags], check=True, stderr=subprocess.DEVNULL)
+    wfc.save(tmp_path / "py.wfc", m, **options)  # the attributes with the kinds the loader gave
+    assert (tmp_path / "py.wfc").read_bytes() == (tmp_path / "cli.wfc").read_bytes()
+    assert len(wfc.info(tmp_path / "py.wfc").attributes) == len(m.attributes)
+
+
+def test_info_attributes_match_the_cli_json(wfc_cli, tmp_path):
+    v, f = ALL["torus"]()
+    rng = np.random.default_rng(0)
+    attributes = {"normal": v / np.linalg.norm(v, axis=1, keepdims=True), "uv": rng.random((len(v), 2)),
+                  "color": rng.integers(0, 256, (len(v), 4), dtype=np.uint8), "w": rng.random(len(v)),
+                  "id": np.arange(len(v), dtype=np.uint32), "vertex_normal": wfc.Attribute(v, "normal")}
+    wfc.save(tmp_path / "m.wfc", wfc.Mesh(v, f), attributes=attributes, texcoord_bits=12, generic_bits=0)
+    cli = json.loads(subprocess.run([wfc_cli, "info", "-i", str(tmp_path / "m.wfc"), "--json"], check=True,
+                                    capture_output=True, text=True).stdout)
+    got = [a._asdict() for a in wfc.info(tmp_path / "m.wfc").attributes]
+    for a in cli["attributes"]:
+        a.pop("bits_per_vertex")
+    assert got == cli["attributes"]
+    assert [a["coding"] for a in got] == ["octahedral", "grid", "integer", "raw", "integer", "grid"]
+
+
+def test_cli_decodes_the_attributes_python_encodes(wfc_cli, tmp_path):
+    v, f = ALL["icosphere"](2)
+    attributes = {"normal": v / np.linalg.norm(v, axis=1, keepdims=True),
+                  "color": np.full((len(v), 4), 9, np.uint8)}
+    wfc.save(tmp_path / "m.wfc", wfc.Mesh(v, f), attributes=attributes, keep_order=True, lossless=True)
+    subprocess.run([wfc_cli, "decode", "-i", str(tmp_path / "m.wfc"), "-o", str(tmp_path / "m.ply")], check=True)
+    back = wfc.load(tmp_path / "m.ply")
+    assert np.array_equal(back.vertices, v) and np.array_equal(back.faces, f)
+    if not back.attributes:
+        pytest.skip("the mesh-file library (wfc::io) writes or reads no vertex attributes yet")
+    assert back.attribute_kinds == {"normal": "normal", "color": "color"}
+    for name, x in attributes.items():
+        assert np.array_equal(back.attributes[name], x), name

@@ -111,12 +111,6 @@ def test_unknown_keyword_arguments_raise_type_error():
         wfc.encode(v, f, 14)  # options are keyword-only
 
 
-def test_attributes_wait_for_their_format():
-    v, f = ALL["one_triangle"]()
-    with pytest.raises(NotImplementedError):
-        wfc.encode(v, f, attributes={"normal": v})
-
-
 def test_errors_pickle_with_name_and_code():
     e = pickle.loads(pickle.dumps(wfc.ChecksumMismatch("edge stream: CRC differs", name="checksum_mismatch",
                                                        code=8)))

@@ -15,6 +15,11 @@ float32 or float64 (others are converted to float64 first), faces int32, int64, 
 done once, in C++, without the GIL. A wrong shape or dtype raises :class:`InvalidArgument` (a
 ``ValueError``); a NaN or infinite position, or an index out of range, :class:`InvalidMesh`.
 
+Vertex attributes (normals, texture coordinates, colours, any other per-vertex value) travel
+with their vertex: ``encode(..., attributes={"normal": normals, "color": rgba})``, and the
+decoded :class:`Mesh` has them in ``mesh.attributes`` (name -> array) and
+``mesh.attribute_kinds`` (name -> "normal", "texcoord", "color" or "generic").
+
 Every codec error is a :class:`WfcError` subclass carrying the stable ``name`` and ``code``.
 ``encode``, ``decode``, ``load`` and ``save`` release the GIL while the codec runs.
 """
@@ -24,7 +29,7 @@ from __future__ import annotations
 import os
 import tempfile
 from dataclasses import dataclass, field, fields
-from typing import Any, Dict, Mapping, NamedTuple, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, List, Mapping, NamedTuple, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -58,9 +63,9 @@ except Exception:  # running from a source tree without metadata
     __version__ = "0.1.0"
 
 __all__ = [
-    "Mesh", "DecodeLimits", "StreamInfo", "StreamSize", "CheckReport",
+    "Mesh", "Attribute", "DecodeLimits", "StreamInfo", "StreamSize", "AttributeInfo", "CheckReport",
     "encode", "decode", "info", "check", "verify", "load", "save", "from_trimesh", "to_trimesh",
-    "MESH_FORMATS", "ERROR_CLASSES", "WfcError", "InvalidArgument", "InvalidMesh", "Unrepresentable",
+    "MESH_FORMATS", "ATTRIBUTE_KINDS", "ERROR_CLASSES", "WfcError", "InvalidArgument", "InvalidMesh", "Unrepresentable",
     "Truncated", "BadMagic", "UnsupportedVersion", "ReservedBitsSet", "ChecksumMismatch", "CorruptStream",
     "TrailingBytes", "LimitExceeded", "DecompressionFailed", "IoError", "UnsupportedFileFormat",
     "MalformedFile", "StrictViolation",
@@ -74,6 +79,10 @@ Grid = Tuple[float, float, float, float]
 #: Mesh file extensions that load() and save() read and write besides ".wfc".
 MESH_FORMATS = ("ply", "obj", "off", "stl")
 
+#: What an attribute is (wfc::AttributeKind, in its order): the kind chooses the coding and the
+#: bits (normals on an octahedral grid, the others on a grid of their own).
+ATTRIBUTE_KINDS = ("normal", "texcoord", "color", "generic")
+
 _VERTEX_DTYPES = (np.dtype(np.float32), np.dtype(np.float64))
 _FACE_DTYPES = (np.dtype(np.uint32), np.dtype(np.int32), np.dtype(np.int64), np.dtype(np.uint64))
 
@@ -81,11 +90,17 @@ _FACE_DTYPES = (np.dtype(np.uint32), np.dtype(np.int32), np.dtype(np.int64), np.
 @dataclass(eq=False)
 class Mesh:
     """A triangle mesh as numpy arrays: ``vertices`` float32 (n, 3) and ``faces`` uint32 (m, 3),
-    each face's corners in its winding order. What :func:`decode` and :func:`load` return;
-    :func:`save` and :func:`to_trimesh` take it (or anything with ``vertices`` and ``faces``)."""
+    each face's corners in its winding order; ``attributes``, name -> one value per vertex, an
+    (n, k) array (n,) when k is 1, of the type the stream carries (float32, int8, uint8, int16,
+    uint16, int32 or uint32), in stream order; ``attribute_kinds``, name -> its kind (one of
+    :data:`ATTRIBUTE_KINDS`). What :func:`decode` and :func:`load` return; :func:`encode` (its
+    ``attributes``), :func:`save` and :func:`to_trimesh` take it (or anything with ``vertices``
+    and ``faces``)."""
 
     vertices: np.ndarray
     faces: np.ndarray
+    attributes: Dict[str, np.ndarray] = field(default_factory=dict)
+    attribute_kinds: Dict[str, str] = field(default_factory=dict)
 
     @property
     def vertex_count(self) -> int:
@@ -96,7 +111,16 @@ class Mesh:
         return int(len(self.faces))
 
     def __repr__(self) -> str:
-        return f"wfc.Mesh({self.vertex_count} vertices, {self.face_count} faces)"
+        extra = f", attributes {', '.join(map(repr, self.attributes))}" if self.attributes else ""
+        return f"wfc.Mesh({self.vertex_count} vertices, {self.face_count} faces{extra})"
+
+
+class Attribute(NamedTuple):
+    """An attribute's values with its kind, for a name whose kind is not the one the name gives
+    (:func:`encode`): ``attributes={"vertex_normal": wfc.Attribute(n, "normal")}``."""
+
+    values: ArrayLike
+    kind: str  # one of ATTRIBUTE_KINDS
 
 
 _DEFAULT_LIMITS = _wfc.default_limits()
@@ -122,6 +146,18 @@ class StreamSize(NamedTuple):
     raw_bytes: int  # the same: streams are stored as coded (since format 5)
 
 
+class AttributeInfo(NamedTuple):
+    """One vertex attribute of a stream (wfc::StreamInfo::Attribute; `wfc info --json`)."""
+
+    name: str
+    kind: str  # "normal", "texcoord", "color", "generic"
+    type: str  # "float32", "int8", "uint8", "int16", "uint16", "int32", "uint32"
+    components: int  # 1..4
+    coding: str  # "raw", "grid", "integer", "octahedral"
+    bits: int  # grid and octahedral: the quantization bits; else 0
+    bytes: int  # its stream's bytes
+
+
 @dataclass(frozen=True)
 class StreamInfo:
     """What a stream's header says (wfc::StreamInfo; `wfc info`)."""
@@ -140,6 +176,7 @@ class StreamInfo:
     header_bytes: int
     total_bytes: int
     streams: Dict[str, StreamSize] = field(default_factory=dict)  # by name: vertex, edge, correction, ...
+    attributes: Tuple[AttributeInfo, ...] = ()  # in stream order
 
     @property
     def bits_per_vertex(self) -> float:
@@ -198,6 +235,120 @@ def _faces(x: ArrayLike) -> np.ndarray:
     return _array(x, "faces", "iu", _FACE_DTYPES, np.int64)
 
 
+_ATTRIBUTE_DTYPES = tuple(np.dtype(t) for t in (np.float32, np.int8, np.uint8, np.int16, np.uint16, np.int32,
+                                                np.uint32))
+_INT32, _UINT32 = np.iinfo(np.int32), np.iinfo(np.uint32)
+
+
+def _kind_of_name(name: str) -> str:
+    """The kind a name gives (case-insensitive): "normal" or "normals"; "texcoord..." or
+    "uv..."; "color", "colour", "colors" or "colours"; else generic."""
+    low = name.lower()
+    if low in ("normal", "normals"):
+        return "normal"
+    if low.startswith(("texcoord", "uv")):
+        return "texcoord"
+    if low in ("color", "colour", "colors", "colours"):
+        return "color"
+    return "generic"
+
+
+def _attribute_values(x: ArrayLike, what: str, kind: str, vertex_count: int) -> np.ndarray:
+    """An (n, k) array of one of the format's seven component types, in the machine's byte
+    order. float16 and float64 become float32 (a finite float64 beyond float32 raises); bool
+    becomes uint8; int64 becomes int32, else uint32, when every value fits, uint64 uint32."""
+    a = np.asarray(x)
+    if a.dtype.kind not in "fiub":
+        raise InvalidArgument(f"{what}: numbers expected, got dtype {a.dtype}")
+    if a.ndim == 1:
+        a = a.reshape(-1, 1)
+    if a.ndim != 2 or not 1 <= a.shape[1] <= 4:
+        raise InvalidArgument(f"{what}: shape (n,) or (n, k) with k 1..4 expected, got {np.shape(x)}")
+    if len(a) != vertex_count:
+        raise InvalidMesh(f"{what}: {len(a)} values for {vertex_count} vertices")
+    if a.dtype.kind == "f" and a.dtype != np.float32:
+        if a.dtype.itemsize > 4:  # float64, longdouble: a finite value must stay finite
+            with np.errstate(over="ignore"):
+                narrowed = a.astype(np.float32)
+            overflow = np.isinf(narrowed) & np.isfinite(a)
+            if overflow.any():
+                i, j = (int(k) for k in np.argwhere(overflow)[0])
+                raise InvalidMesh(f"{what}[{i}, {j}] = {float(a[i, j])!r} does not fit a float32")
+            a = narrowed
+        else:
+            a = a.astype(np.float32)
+    elif a.dtype.kind == "b":
+        a = a.astype(np.uint8)
+    elif a.dtype.kind in "iu" and a.dtype.itemsize > 4:  # int64, uint64: numpy's default integers
+        lo, hi = (int(a.min()), int(a.max())) if a.size else (0, 0)
+        if a.dtype.kind == "i" and _INT32.min <= lo and hi <= _INT32.max:
+            a = a.astype(np.int32)
+        elif 0 <= lo and hi <= _UINT32.max:
+            a = a.astype(np.uint32)
+        else:
+            raise InvalidArgument(f"{what}: {a.dtype} values from {lo} to {hi} fit neither int32 nor uint32 "
+                                  "(the widest integer types of the format)")
+    elif not a.dtype.isnative:
+        a = a.astype(a.dtype.newbyteorder("="))
+    if kind == "normal" and (a.dtype != np.float32 or a.shape[1] != 3):
+        raise InvalidArgument(f"{what}: a normal is 3 floats, got {a.shape[1]} of {a.dtype} (store other values "
+                              "as wfc.Attribute(values, 'generic'))")
+    return a
+
+
+_AttributesIn = Union[None, Mapping[str, Union[ArrayLike, Attribute]]]
+
+
+def _attributes(attributes: _AttributesIn, vertex_count: int) -> List[Tuple[bytes, int, np.ndarray]]:
+    """(name as bytes, kind's number, values) per attribute, in the mapping's order."""
+    if attributes is None:
+        return []
+    if not isinstance(attributes, Mapping):
+        raise InvalidArgument(f"attributes: a mapping of name to values expected, got {type(attributes).__name__}")
+    out = []
+    for name, value in attributes.items():
+        if not isinstance(name, str):
+            raise InvalidArgument(f"attributes: names are str, got {name!r}")
+        what = f"attributes[{name!r}]"
+        encoded = name.encode("utf-8", "surrogateescape")  # a decoded name comes back as it was
+        if len(encoded) > 255:
+            raise InvalidArgument(f"{what}: a name is at most 255 bytes (UTF-8), this one {len(encoded)}")
+        if isinstance(value, Attribute):
+            kind = value.kind
+            if kind not in ATTRIBUTE_KINDS:
+                raise InvalidArgument(f"{what}: kind must be one of {', '.join(ATTRIBUTE_KINDS)}, got {kind!r}")
+            value = value.values
+        else:
+            kind = _kind_of_name(name)
+        out.append((encoded, ATTRIBUTE_KINDS.index(kind), _attribute_values(value, what, kind, vertex_count)))
+    return out
+
+
+def _mesh_attributes(mesh: Any) -> Dict[str, Attribute]:
+    """A Mesh's attributes with their kinds (for encode, save), or none for other objects."""
+    values = getattr(mesh, "attributes", None)
+    if not isinstance(values, Mapping):
+        return {}
+    kinds = getattr(mesh, "attribute_kinds", None) or {}
+    return {name: Attribute(a, kinds.get(name, _kind_of_name(name))) for name, a in values.items()}
+
+
+def _attributes_out(items: Sequence[Tuple[bytes, str, np.ndarray]]) -> Tuple[Dict[str, np.ndarray], Dict[str, str]]:
+    """The dicts of a Mesh from the extension's list. A stream's names are free text: one that is
+    not UTF-8 keeps its bytes as surrogate escapes, and a repeated one (no encoder of this
+    package writes it) gets a suffix ".1", ".2", ... so that no attribute is lost."""
+    values: Dict[str, np.ndarray] = {}
+    kinds: Dict[str, str] = {}
+    for raw, kind, a in items:
+        name = base = raw.decode("utf-8", "surrogateescape")
+        k = 0
+        while name in values:
+            k += 1
+            name = f"{base}.{k}"
+        values[name], kinds[name] = a, kind
+    return values, kinds
+
+
 def _bytes(data: BytesLike) -> np.ndarray:
     if isinstance(data, np.ndarray):
         if data.dtype != np.uint8:
@@ -227,6 +378,27 @@ def _options(quantization_bits: int, lossless: bool, grid: Optional[Grid]) -> Tu
     return q, bool(lossless), _grid_args(grid)
 
 
+# (name, default, smallest bits but 0, largest) as the CLI's -qn, -qt, -qc, -qg.
+_ATTRIBUTE_BITS = (("normal_bits", 8, 2, 16), ("texcoord_bits", 10, 1, 30), ("color_bits", 8, 1, 30),
+                   ("generic_bits", 8, 1, 30))
+
+
+def _attribute_bits(lossless: bool, *given: Optional[int]) -> Tuple[int, int, int, int]:
+    """The bits per kind: as given, else the default, or 0 (bit for bit) with lossless, as the
+    CLI's --lossless and -qn, -qt, -qc, -qg. Checked here even without an attribute of the kind,
+    as the CLI checks its flags."""
+    out = []
+    for (name, default, lo, hi), bits in zip(_ATTRIBUTE_BITS, given):
+        if bits is None:
+            out.append(0 if lossless else default)
+            continue
+        b = int(bits)
+        if b != bits or not (b == 0 or lo <= b <= hi):
+            raise InvalidArgument(f"{name}: 0 or {lo}..{hi} expected, got {bits!r}")
+        out.append(b)
+    return tuple(out)  # type: ignore[return-value]
+
+
 # ---------------------------------------------------------------- the codec
 
 
@@ -240,28 +412,45 @@ def encode(
     lossless: bool = False,
     grid: Optional[Grid] = None,
     reconstruction: str = "propagate",
-    attributes: Optional[Mapping[str, ArrayLike]] = None,
+    attributes: _AttributesIn = None,
+    normal_bits: Optional[int] = None,
+    texcoord_bits: Optional[int] = None,
+    color_bits: Optional[int] = None,
+    generic_bits: Optional[int] = None,
 ) -> bytes:
     """Encode a mesh into a wfc stream: the same bytes as ``wfc encode`` for the same mesh and
     options (``-q``, ``--level``, ``--keep-order``, ``--lossless``, ``--grid X,Y,Z,STEP``,
-    ``--reconstruct``).
+    ``--reconstruct``, ``-qn``, ``-qt``, ``-qc``, ``-qg``).
 
     quantization_bits: 1..30 on Draco's grid (a cube whose side is the largest bounding-box
         extent, step = extent / (2**bits - 1)); ignored when ``lossless``.
     level: compression effort 0..10, like Draco's compression level.
     keep_order: keep vertex order, face order and each face's first corner (otherwise the
         order is canonical: the decoded faces are the same multiset, with their winding).
-    lossless: keep float32 positions bit for bit.
+    lossless: keep float32 positions bit for bit, and float attributes too unless their bits
+        are given (as the CLI's --lossless).
     grid: (x, y, z, step): quantize on this grid instead, so that chunks of one model share it
         (x, y, z are rounded to float32, as the CLI does).
     reconstruction: "propagate" (default) or "paper" (Skala's stages 1-4).
-    attributes: not supported yet (per-vertex attributes need a format change).
+    attributes: name -> values, one per vertex, stored in this order: an array (n,) or (n, k),
+        k 1..4, of float32, int8, uint8, int16, uint16, int32 or uint32. float16 and float64
+        become float32 and bool uint8; int64 becomes int32, else uint32, and uint64 uint32,
+        when every value fits. The kind comes from the name ("normal"/"normals";
+        "texcoord..."/"uv..."; "color", "colour", "colors", "colours"; else generic), or from
+        ``wfc.Attribute(values, kind)``. A normal is (n, 3) floats. A decoded
+        ``Mesh.attributes`` can be passed back as it is.
+    normal_bits: 0 or 2..16 (default 8): unit normals on an octahedral grid, within
+        5 / 2**bits radians; 0 keeps them bit for bit.
+    texcoord_bits, color_bits, generic_bits: 0 or 1..30 (default 10, 8, 8): float values on a
+        grid of 2**bits - 1 steps over their largest extent, within half a step; 0 keeps them
+        bit for bit. Integer values are always kept exactly.
+    All four default to 0 with ``lossless``.
     """
-    if attributes is not None:
-        raise NotImplementedError("wfc.encode: attributes are not supported by this format version yet")
     q, lossless, grid_args = _options(quantization_bits, lossless, grid)
-    return _wfc.encode(_vertices(vertices), _faces(faces), q, int(level), bool(keep_order), lossless, *grid_args,
-                       str(reconstruction))
+    bits = _attribute_bits(lossless, normal_bits, texcoord_bits, color_bits, generic_bits)
+    v = _vertices(vertices)
+    return _wfc.encode(v, _faces(faces), _attributes(attributes, len(v)), q, int(level), bool(keep_order), lossless,
+                       *grid_args, str(reconstruction), bits)
 
 
 def _limits(limits: Union[None, DecodeLimits, Mapping[str, int]]) -> Tuple[int, ...]:
@@ -281,9 +470,10 @@ def decode(data: BytesLike, *, limits: Union[None, DecodeLimits, Mapping[str, in
     """Decode a wfc stream (bytes, bytearray, memoryview, mmap or a uint8 array) into a
     :class:`Mesh`. ``limits``: a :class:`DecodeLimits` or a dict of its fields; a stream that
     asks for more raises :class:`LimitExceeded`. Broken input raises the WfcError subclass of
-    its error (Truncated, ChecksumMismatch, CorruptStream, ...), never a partial mesh."""
-    vertices, faces = _wfc.decode(_bytes(data), *_limits(limits))
-    return Mesh(vertices, faces)
+    its error (Truncated, ChecksumMismatch, CorruptStream, ...), never a partial mesh. The
+    stream's vertex attributes are in ``mesh.attributes`` and ``mesh.attribute_kinds``."""
+    vertices, faces, attributes = _wfc.decode(_bytes(data), *_limits(limits))
+    return Mesh(vertices, faces, *_attributes_out(attributes))
 
 
 def _read_bytes(path: PathLike) -> bytes:
@@ -301,6 +491,8 @@ def info(data: Union[BytesLike, PathLike]) -> StreamInfo:
         data = _read_bytes(data)
     d = _wfc.read_info(_bytes(data))
     d["streams"] = {name: StreamSize(stored, raw) for name, stored, raw in d["streams"]}
+    d["attributes"] = tuple(AttributeInfo(raw.decode("utf-8", "surrogateescape"), *rest)
+                            for raw, *rest in d["attributes"])
     return StreamInfo(**d)
 
 
@@ -330,14 +522,23 @@ def verify(
     keep_order: bool = False,
     lossless: bool = False,
     grid: Optional[Grid] = None,
+    attributes: _AttributesIn = None,
+    normal_bits: Optional[int] = None,
+    texcoord_bits: Optional[int] = None,
+    color_bits: Optional[int] = None,
+    generic_bits: Optional[int] = None,
 ) -> Tuple[float, float]:
-    """Is ``decoded`` (a Mesh) exactly the mesh (vertices, faces) encoded with these options? The
-    same faces with their winding under the canonical vertex order (the same arrays with
-    keep_order), positions within half a step (bit for bit when lossless). Raises
+    """Is ``decoded`` (a Mesh) exactly the mesh (vertices, faces, attributes) encoded with these
+    options? The same faces with their winding under the canonical vertex order (the same
+    arrays with keep_order), positions within half a step (bit for bit when lossless), each
+    attribute within the error of its coding (format-spec 16.6), in the same order. Raises
     :class:`InvalidMesh` with the first difference; returns (largest position error, step)."""
     q, lossless, grid_args = _options(quantization_bits, lossless, grid)
-    return _wfc.verify(_vertices(vertices), _faces(faces), _vertices(decoded.vertices), _faces(decoded.faces), q,
-                       bool(keep_order), lossless, *grid_args)
+    bits = _attribute_bits(lossless, normal_bits, texcoord_bits, color_bits, generic_bits)
+    v, dv = _vertices(vertices), _vertices(decoded.vertices)
+    return _wfc.verify(v, _faces(faces), _attributes(attributes, len(v)), dv, _faces(decoded.faces),
+                       _attributes(_mesh_attributes(decoded), len(dv)), q, bool(keep_order), lossless, *grid_args,
+                       bits)
 
 
 # ---------------------------------------------------------------- files
@@ -349,14 +550,15 @@ def _extension(path: PathLike) -> str:
 
 def load(path: PathLike, *, limits: Union[None, DecodeLimits, Mapping[str, int]] = None) -> Mesh:
     """Read a mesh file (.ply .obj .off .stl, with wfc's own strict readers: polygons
-    fan-triangulated, every face and vertex kept, STL corners welded when bitwise equal) or
-    decode a .wfc stream (``limits`` as for :func:`decode`)."""
+    fan-triangulated, every face and vertex kept, STL corners welded when bitwise equal, the
+    vertex attributes the reader gives in ``mesh.attributes``) or decode a .wfc stream
+    (``limits`` as for :func:`decode`)."""
     if _extension(path) == "wfc":
         return decode(_read_bytes(path), limits=limits)
     if limits is not None:
         raise TypeError("load: limits apply to .wfc streams only")
-    vertices, faces = _wfc.read_mesh_file(os.fspath(path))
-    return Mesh(vertices, faces)
+    vertices, faces, attributes = _wfc.read_mesh_file(os.fspath(path))
+    return Mesh(vertices, faces, *_attributes_out(attributes))
 
 
 def _write_atomically(path: PathLike, data: bytes) -> None:
@@ -385,18 +587,28 @@ def _write_atomically(path: PathLike, data: bytes) -> None:
         raise IoError(f"{path}: write failed: {e.strerror or e}") from e
 
 
+def _is_trimesh(mesh: Any) -> bool:
+    return type(mesh).__module__.split(".")[0] == "trimesh"
+
+
 def save(path: PathLike, mesh: Any, **encode_options: Any) -> None:
     """Write ``mesh`` (a Mesh, a trimesh.Trimesh, anything with ``vertices`` and ``faces``) to a
     mesh file (binary PLY and STL, ASCII OBJ and OFF, exact for float32), or encode it into a
-    .wfc stream with ``encode_options`` (the keyword arguments of :func:`encode`). Written
+    .wfc stream with ``encode_options`` (the keyword arguments of :func:`encode`). The
+    attributes of a Mesh go with it, with their kinds (those of a trimesh as
+    :func:`from_trimesh` takes them); ``attributes=`` among the options replaces them. Written
     atomically."""
+    if _is_trimesh(mesh):
+        mesh = from_trimesh(mesh)
     ext = _extension(path)
     if ext == "wfc":
+        encode_options.setdefault("attributes", _mesh_attributes(mesh))
         data = encode(mesh.vertices, mesh.faces, **encode_options)
     elif ext in MESH_FORMATS:
         if encode_options:
             raise TypeError(f"save: encode options apply to .wfc files only, got {sorted(encode_options)}")
-        data = _wfc.write_mesh(_vertices(mesh.vertices), _faces(mesh.faces), ext)
+        v = _vertices(mesh.vertices)
+        data = _wfc.write_mesh(v, _faces(mesh.faces), _attributes(_mesh_attributes(mesh), len(v)), ext)
     else:
         raise UnsupportedFileFormat(f"{os.fspath(path)}: unknown mesh file extension")
     _write_atomically(path, data)
@@ -406,17 +618,73 @@ def save(path: PathLike, mesh: Any, **encode_options: Any) -> None:
 
 
 def from_trimesh(mesh: Any) -> Mesh:
-    """A wfc.Mesh with a trimesh.Trimesh's vertices (as float32) and faces, in their order."""
-    return Mesh(np.ascontiguousarray(mesh.vertices, dtype=np.float32),
-                np.ascontiguousarray(mesh.faces, dtype=np.uint32))
+    """A wfc.Mesh with a trimesh.Trimesh's vertices (as float32) and faces, in their order, and
+    the per-vertex values trimesh holds: "normal" from ``vertex_normals`` only when trimesh has
+    them (loaded, assigned, or computed by an earlier access; never computed here), "color"
+    from ``visual.vertex_colors`` (RGBA uint8) when the visual is per-vertex colour, "texcoord"
+    from ``visual.uv`` when it is a texture, and each entry of ``vertex_attributes`` (kind from
+    its name; one the format cannot carry is left out with a warning)."""
+    vertices = np.ascontiguousarray(mesh.vertices, dtype=np.float32)
+    n = len(vertices)
+    found: List[Tuple[str, str, Any]] = []
+    cache = getattr(mesh, "_cache", None)
+    if cache is not None and "vertex_normals" in cache:  # trimesh computes them lazily otherwise
+        found.append(("normal", "normal", mesh.vertex_normals))
+    visual = getattr(mesh, "visual", None)
+    kind = getattr(visual, "kind", None)
+    if kind == "vertex":
+        found.append(("color", "color", visual.vertex_colors))
+    elif kind == "texture" and getattr(visual, "uv", None) is not None:
+        found.append(("texcoord", "texcoord", visual.uv))
+    for name, values in dict(getattr(mesh, "vertex_attributes", None) or {}).items():
+        found.append((str(name), _kind_of_name(str(name)), values))
+    attributes: Dict[str, np.ndarray] = {}
+    kinds: Dict[str, str] = {}
+    for name, kind, values in found:
+        if name in attributes:
+            continue
+        try:
+            a = _attribute_values(values, f"trimesh vertex attribute {name!r}", kind, n)
+        except WfcError as e:
+            import warnings
+
+            warnings.warn(f"wfc.from_trimesh: left out: {e.message}", RuntimeWarning, stacklevel=2)
+            continue
+        attributes[name] = a[:, 0] if a.shape[1] == 1 else a
+        kinds[name] = kind
+    return Mesh(vertices, np.ascontiguousarray(mesh.faces, dtype=np.uint32), attributes, kinds)
 
 
 def to_trimesh(mesh: Mesh) -> Any:
     """A trimesh.Trimesh with process=False: no vertex merging, no reordering, no face removal,
-    so its arrays are the mesh's (vertices as float64, trimesh's type)."""
+    so its arrays are the mesh's (vertices as float64, trimesh's type). The first normal
+    attribute becomes ``vertex_normals``; the first texcoord of 2 components a
+    ``TextureVisuals(uv=...)``; else the first uint8 colour of 3 or 4 components
+    ``vertex_colors``; every other attribute an entry of ``vertex_attributes`` under its name."""
     import trimesh
 
-    return trimesh.Trimesh(vertices=mesh.vertices, faces=mesh.faces, process=False, validate=False)
+    kinds = getattr(mesh, "attribute_kinds", None) or {}
+    normals = colors = uv = None
+    extra: Dict[str, np.ndarray] = {}
+    for name, a in (getattr(mesh, "attributes", None) or {}).items():
+        kind = kinds.get(name, _kind_of_name(name))
+        if kind == "normal" and normals is None:
+            normals = a
+        elif kind == "texcoord" and uv is None and a.ndim == 2 and a.shape[1] == 2:
+            uv = a
+        elif kind == "color" and colors is None and a.dtype == np.uint8 and a.ndim == 2 and a.shape[1] in (3, 4):
+            colors = (name, a)
+        else:
+            extra[name] = a
+    visual = None
+    if uv is not None:
+        visual = trimesh.visual.TextureVisuals(uv=uv)
+        if colors is not None:  # a trimesh visual is colours or a texture, not both
+            extra[colors[0]] = colors[1]
+            colors = None
+    return trimesh.Trimesh(vertices=mesh.vertices, faces=mesh.faces, vertex_normals=normals,
+                           vertex_colors=None if colors is None else colors[1], visual=visual,
+                           vertex_attributes=extra or None, process=False, validate=False)
 
 
 def _check_error_classes() -> None:
