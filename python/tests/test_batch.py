@@ -14,7 +14,7 @@ pytest.importorskip("distributed")
 
 import wfc  # noqa: E402
 from wfc import batch  # noqa: E402
-from meshes import ALL, assert_same_mesh  # noqa: E402
+from meshes import ALL, assert_same_mesh, attributed_ply  # noqa: E402
 
 
 def rows(path):
@@ -162,3 +162,23 @@ def test_bench_compares_with_dracopy(tmp_path):
         assert int(row["wfc_bytes"]) > 0 and int(row["draco_bytes"]) > 0
         assert float(row["size_ratio"]) == pytest.approx(int(row["wfc_bytes"]) / int(row["draco_bytes"]), rel=1e-3)
     assert "size wfc / Draco" in r.stdout
+
+
+def test_encode_task_carries_and_verifies_the_attributes_the_loader_reads(tmp_path):
+    v, f = ALL["icosphere"](2)
+    attributed_ply(tmp_path / "m.ply", v, f)
+    mesh = wfc.load(tmp_path / "m.ply")
+    if not mesh.attributes:
+        pytest.skip("the mesh-file library (wfc::io) reads no vertex attributes yet")
+    out = tmp_path / "out" / "m.ply.wfc"
+    options = {"quantization_bits": 14, "level": 7, "keep_order": False, "lossless": True}
+    row = batch.encode_file(str(tmp_path / "m.ply"), str(out), "m.ply", options)
+    assert row["status"] == "encoded", row
+    decoded = wfc.load(out)
+    assert list(decoded.attributes) == list(mesh.attributes) and decoded.attribute_kinds == mesh.attribute_kinds
+    wfc.verify(mesh.vertices, mesh.faces, decoded, attributes=wfc._mesh_attributes(mesh), lossless=True)
+    # An output without the attributes is not up to date: encoded again, not skipped.
+    wfc.save(out, wfc.Mesh(mesh.vertices, mesh.faces), lossless=True)
+    os.utime(out, (os.stat(tmp_path / "m.ply").st_mtime + 10,) * 2)
+    assert batch.encode_file(str(tmp_path / "m.ply"), str(out), "m.ply", options)["status"] == "encoded"
+    assert batch.encode_file(str(tmp_path / "m.ply"), str(out), "m.ply", options)["status"] == "skipped"

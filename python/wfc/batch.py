@@ -134,22 +134,24 @@ def encode_file(in_path: str, out_path: str, rel: str, options: Dict[str, Any]) 
         _maybe_crash(rel)
         mesh = wfc.load(in_path)
         row["vertices"], row["faces"] = mesh.vertex_count, mesh.face_count
+        attributes = wfc._mesh_attributes(mesh)  # what the loader read, with its kinds
         data = None
         if _up_to_date(out_path, in_path):
             try:
                 existing = wfc._read_bytes(out_path)
                 info = wfc.info(existing)
                 if _header_matches(info, options):
-                    wfc.verify(mesh.vertices, mesh.faces, wfc.decode(existing), **_verify_options(options))
+                    wfc.verify(mesh.vertices, mesh.faces, wfc.decode(existing), attributes=attributes,
+                               **_verify_options(options))
                     data, row["status"] = existing, "skipped"
             except wfc.WfcError:
                 data = None  # not valid: encoded again
         if data is None:
-            data = wfc.encode(mesh.vertices, mesh.faces, **options)
+            data = wfc.encode(mesh.vertices, mesh.faces, attributes=attributes, **options)
 
             def check(temp: str) -> None:
                 decoded = wfc.decode(wfc._read_bytes(temp))
-                wfc.verify(mesh.vertices, mesh.faces, decoded, **_verify_options(options))
+                wfc.verify(mesh.vertices, mesh.faces, decoded, attributes=attributes, **_verify_options(options))
 
             _write_checked(out_path, data, check)
             row["status"] = "encoded"
@@ -167,7 +169,10 @@ def _same_mesh_file(mesh: wfc.Mesh, path: str, ext: str) -> bool:
     back = wfc.load(path)
     if ext == "stl":  # no indices: vertex identity and unreferenced vertices are not kept
         return back.face_count == mesh.face_count
-    return np.array_equal(back.vertices, mesh.vertices) and np.array_equal(back.faces, mesh.faces)
+    return (np.array_equal(back.vertices, mesh.vertices) and np.array_equal(back.faces, mesh.faces)
+            and list(back.attributes) == list(mesh.attributes)
+            and all(np.array_equal(back.attributes[k], a, equal_nan=a.dtype.kind == "f")
+                    for k, a in mesh.attributes.items()))
 
 
 def decode_file(in_path: str, out_path: str, rel: str, options: Dict[str, Any]) -> Dict[str, Any]:
@@ -189,7 +194,8 @@ def decode_file(in_path: str, out_path: str, rel: str, options: Dict[str, Any]) 
         if skipped:
             row["status"] = "skipped"
         else:
-            data = wfc._wfc.write_mesh(mesh.vertices, mesh.faces, ext)
+            data = wfc._wfc.write_mesh(mesh.vertices, mesh.faces,
+                                       wfc._attributes(wfc._mesh_attributes(mesh), mesh.vertex_count), ext)
 
             def check(temp: str) -> None:
                 # The temporary name has no mesh extension: read it as the target's format.
