@@ -611,4 +611,267 @@ TEST(MeshIoAttributes, offAttributesSomeVerticesLackStayDropped) {
             Error::kMalformedFile);
 }
 
+// ---------------------------------------------------------------------------
+// Writers
+
+// Attributes equal in name, kind, type, components and bytes, in order.
+void expectSameAttributes(const Mesh& expected, const Mesh& actual) {
+  ASSERT_EQ(expected.attributes.size(), actual.attributes.size()) << namesOf(expected) << "vs " << namesOf(actual);
+  for (size_t i = 0; i < expected.attributes.size(); ++i) {
+    const VertexAttribute& a = expected.attributes[i];
+    const VertexAttribute& b = actual.attributes[i];
+    EXPECT_EQ(a.name, b.name) << i;
+    EXPECT_EQ(a.kind, b.kind) << a.name;
+    EXPECT_EQ(a.type, b.type) << a.name;
+    EXPECT_EQ(a.components, b.components) << a.name;
+    EXPECT_TRUE(a.data == b.data) << a.name << ": values differ";
+  }
+}
+
+// A mesh with every kind of attribute the PLY writer holds.
+Mesh attributedMesh() {
+  Mesh mesh;
+  mesh.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 1};
+  mesh.triangles = {0, 1, 2, 2, 1, 3};
+  auto add = [&](const char* name, AttributeKind kind, AttributeType type, uint32_t components, const void* values) {
+    VertexAttribute a;
+    a.name = name;
+    a.kind = kind;
+    a.type = type;
+    a.components = components;
+    a.data.resize(4 * components * wfc::attributeTypeSize(type));
+    std::memcpy(a.data.data(), values, a.data.size());
+    mesh.attributes.push_back(std::move(a));
+  };
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float normals[] = {0, 0, 1, kSqrtHalf, -kSqrtHalf, 0, -0.0f, 1, 0, 0.1f, 0.2f, nan};
+  const uint8_t rgba[] = {255, 0, 0, 255, 0, 255, 0, 128, 1, 2, 3, 4, 0, 0, 0, 0};
+  const float uv[] = {0, 0, 1, 0, 0, 1, 1e-30f, 123456.79f};
+  const float uv1[] = {0.5f, 0.5f, 0.25f, 0.75f, 1, 1, 0, 0};
+  const int16_t temperature[] = {-32768, 0, 1, 32767};
+  const uint32_t ids[] = {0, 1, 4000000000u, 7, 8, 9, 10, 11};
+  add("normal", AttributeKind::kNormal, AttributeType::kFloat32, 3, normals);
+  add("color", AttributeKind::kColor, AttributeType::kUint8, 4, rgba);
+  add("texcoord", AttributeKind::kTexCoord, AttributeType::kFloat32, 2, uv);
+  add("texcoord1", AttributeKind::kTexCoord, AttributeType::kFloat32, 2, uv1);
+  add("temperature", AttributeKind::kGeneric, AttributeType::kInt16, 1, temperature);
+  add("ids", AttributeKind::kGeneric, AttributeType::kUint32, 2, ids);
+  return mesh;
+}
+
+TEST(MeshIoAttributes, plyWriterWritesEachAttributeAsTheReaderNamesIt) {
+  const Mesh mesh = attributedMesh();
+  wfc::MeshWriteOptions options;
+  options.ascii = true;
+  std::string bytes;
+  ASSERT_TRUE(wfc::writeMesh(mesh, MeshFileFormat::kPly, options, bytes).ok());
+  const std::string header = bytes.substr(0, bytes.find("end_header"));
+  EXPECT_NE(header.find("property float x\nproperty float y\nproperty float z\n"
+                        "property float nx\nproperty float ny\nproperty float nz\n"
+                        "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty uchar alpha\n"
+                        "property float s\nproperty float t\nproperty float s1\nproperty float t1\n"
+                        "property short temperature\nproperty uint ids_0\nproperty uint ids_1\n"
+                        "element face"),
+            std::string::npos)
+      << header;
+}
+
+TEST(MeshIoAttributes, plyWriteThenReadGivesTheSameAttributesBitForBit) {
+  const Mesh mesh = attributedMesh();
+  for (bool ascii : {false, true}) {
+    SCOPED_TRACE(ascii ? "ascii" : "binary");
+    wfc::MeshWriteOptions options;
+    options.ascii = ascii;
+    std::string bytes;
+    const wfc::Status status = wfc::writeMesh(mesh, MeshFileFormat::kPly, options, bytes);
+    ASSERT_TRUE(status.ok()) << status.message;
+    std::vector<MeshNotice> notices;
+    const Mesh back = load(bytes, MeshFileFormat::kPly, notices);
+    EXPECT_TRUE(notices.empty()) << kindsOf(notices);
+    EXPECT_EQ(back.positions, mesh.positions);
+    EXPECT_EQ(back.triangles, mesh.triangles);
+    expectSameAttributes(mesh, back);
+    // And what it read writes the same bytes again.
+    std::string again;
+    ASSERT_TRUE(wfc::writeMesh(back, MeshFileFormat::kPly, options, again).ok());
+    EXPECT_TRUE(again == bytes);
+  }
+  // A file's own attributes, read, written and read again.
+  const std::string ply = asciiPly(
+      "property double nx\nproperty double ny\nproperty double nz\nproperty float u\nproperty float v\n"
+      "property ushort red\nproperty ushort green\nproperty ushort blue\nproperty char level\n"
+      "property int nope_0\nproperty int nope_1\n",
+      "0 0 0 0 0 1 0.5 0.5 1 2 3 -4 5 6\n1 0 0 1 0 0 0.25 1 0 0 65535 127 -1 -2\n0 1 0 0 1 0 0 0 9 9 9 0 7 8\n");
+  const Mesh read = load(ply, MeshFileFormat::kPly);
+  EXPECT_EQ(read.attributes.size(), 5u) << namesOf(read);
+  EXPECT_NE(expectAttribute(read, "nope", AttributeKind::kGeneric, AttributeType::kInt32, 2), nullptr);
+  for (bool ascii : {false, true}) {
+    wfc::MeshWriteOptions options;
+    options.ascii = ascii;
+    std::string bytes;
+    ASSERT_TRUE(wfc::writeMesh(read, MeshFileFormat::kPly, options, bytes).ok());
+    expectSameAttributes(read, load(bytes, MeshFileFormat::kPly));
+  }
+}
+
+TEST(MeshIoAttributes, plyWriterRefusesAttributesItCouldNotReadBack) {
+  auto refusal = [](const Mesh& mesh, MeshFileFormat format) {
+    std::string bytes;
+    const wfc::Status status = wfc::writeMesh(mesh, format, bytes);
+    EXPECT_EQ(status.code, Error::kUnrepresentable) << status.message;
+    EXPECT_TRUE(bytes.empty());
+    return status.message;
+  };
+  Mesh base;
+  base.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  base.triangles = {0, 1, 2};
+  auto with = [&](std::vector<VertexAttribute> attributes) {
+    Mesh mesh = base;
+    for (VertexAttribute& a : attributes) a.data.assign(3 * a.components * wfc::attributeTypeSize(a.type), 0);
+    mesh.attributes = std::move(attributes);
+    return mesh;
+  };
+  // An int16 colour would come back as three generic values.
+  std::string message = refusal(with({{"color", AttributeKind::kColor, AttributeType::kInt16, 3, {}}}), MeshFileFormat::kPly);
+  EXPECT_NE(message.find("'color'"), std::string::npos) << message;
+  // Generic values named as a colour would come back as a colour.
+  message = refusal(with({{"red", AttributeKind::kGeneric, AttributeType::kUint8, 1, {}},
+                          {"green", AttributeKind::kGeneric, AttributeType::kUint8, 1, {}},
+                          {"blue", AttributeKind::kGeneric, AttributeType::kUint8, 1, {}}}),
+                    MeshFileFormat::kPly);
+  EXPECT_NE(message.find("'red'"), std::string::npos) << message;
+  // Two attributes written as the same property, a name that is no PLY word.
+  refusal(with({{"normal", AttributeKind::kNormal, AttributeType::kFloat32, 3, {}},
+                {"nx", AttributeKind::kGeneric, AttributeType::kFloat32, 1, {}}}),
+          MeshFileFormat::kPly);
+  refusal(with({{"x", AttributeKind::kGeneric, AttributeType::kFloat32, 1, {}}}), MeshFileFormat::kPly);
+  refusal(with({{"two words", AttributeKind::kGeneric, AttributeType::kFloat32, 1, {}}}), MeshFileFormat::kPly);
+  refusal(with({{"", AttributeKind::kGeneric, AttributeType::kFloat32, 1, {}}}), MeshFileFormat::kPly);
+  // A second normal has no place.
+  refusal(with({{"normal", AttributeKind::kNormal, AttributeType::kFloat32, 3, {}},
+                {"normal2", AttributeKind::kNormal, AttributeType::kFloat32, 3, {}}}),
+          MeshFileFormat::kPly);
+  // Attributes that break the rules are invalid, in any format.
+  Mesh broken = with({{"normal", AttributeKind::kNormal, AttributeType::kFloat32, 3, {}}});
+  broken.attributes[0].data.pop_back();
+  std::string bytes;
+  EXPECT_EQ(wfc::writeMesh(broken, MeshFileFormat::kPly, bytes).code, Error::kInvalidMesh);
+  Mesh two_component_normal = with({{"normal", AttributeKind::kNormal, AttributeType::kFloat32, 2, {}}});
+  EXPECT_EQ(wfc::writeMesh(two_component_normal, MeshFileFormat::kPly, bytes).code, Error::kInvalidMesh);
+}
+
+TEST(MeshIoAttributes, objWriteThenReadGivesTheSameAttributesBitForBit) {
+  const std::string obj =
+      "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0.25 0.5 0.75\nv 1 1 1 0 0 0\n"
+      "vt 0.1 0.2 0.3\nvt 0.4 0.5 0\nvt 0.6 0.7 0\nvt 1e-7 1\n"
+      "vn 0 0 1\nvn 0.70710677 0.70710677 0\nvn -0 1 0\n"
+      "f 1/2/1 2/1/2 3/3/3\nf 3/3/3 2/1/2 4/4/1\n";
+  const Mesh read = load(obj, MeshFileFormat::kObj);
+  ASSERT_EQ(read.attributes.size(), 3u) << namesOf(read);
+  std::string bytes;
+  ASSERT_TRUE(wfc::writeMesh(read, MeshFileFormat::kObj, bytes).ok());
+  EXPECT_NE(bytes.find("\nf 1/1/1 2/2/2 3/3/3\n"), std::string::npos) << bytes;
+  EXPECT_NE(bytes.find("v 0 0 0 1 0 0\n"), std::string::npos) << bytes;
+  std::vector<MeshNotice> notices;
+  const Mesh back = load(bytes, MeshFileFormat::kObj, notices);
+  EXPECT_TRUE(notices.empty()) << kindsOf(notices);
+  EXPECT_EQ(back.positions, read.positions);
+  EXPECT_EQ(back.triangles, read.triangles);
+  expectSameAttributes(read, back);
+
+  // Only normals (a//a), only texture coordinates (a/a).
+  Mesh normals_only = read;
+  normals_only.attributes = {*findAttribute(read, "normal")};
+  ASSERT_TRUE(wfc::writeMesh(normals_only, MeshFileFormat::kObj, bytes).ok());
+  EXPECT_NE(bytes.find("\nf 1//1 2//2 3//3\n"), std::string::npos) << bytes;
+  expectSameAttributes(normals_only, load(bytes, MeshFileFormat::kObj));
+  Mesh texture_only = read;
+  texture_only.attributes = {*findAttribute(read, "texcoord")};
+  ASSERT_TRUE(wfc::writeMesh(texture_only, MeshFileFormat::kObj, bytes).ok());
+  EXPECT_NE(bytes.find("\nf 1/1 2/2 3/3\n"), std::string::npos) << bytes;
+  expectSameAttributes(texture_only, load(bytes, MeshFileFormat::kObj));
+}
+
+TEST(MeshIoAttributes, objWriterScalesIntegerColoursToOne) {
+  Mesh mesh = load(asciiPly("property uchar red\nproperty uchar green\nproperty uchar blue\n",
+                            "0 0 0 255 0 51\n1 0 0 0 128 0\n0 1 0 1 2 3\n"),
+                   MeshFileFormat::kPly);
+  std::string bytes;
+  ASSERT_TRUE(wfc::writeMesh(mesh, MeshFileFormat::kObj, bytes).ok());
+  EXPECT_NE(bytes.find("v 0 0 0 1 0 0.2\n"), std::string::npos) << bytes;
+  const Mesh back = load(bytes, MeshFileFormat::kObj);
+  const VertexAttribute* color = expectAttribute(back, "color", AttributeKind::kColor, AttributeType::kFloat32, 3);
+  ASSERT_NE(color, nullptr);
+  const std::vector<float> values = valuesOf<float>(*color);
+  const uint8_t original[] = {255, 0, 51, 0, 128, 0, 1, 2, 3};
+  for (size_t i = 0; i < 9; ++i) EXPECT_EQ(std::lround(values[i] * 255), original[i]) << i;
+}
+
+TEST(MeshIoAttributes, writersRefuseWhatTheirFormatCannotHoldUnlessAskedToDropIt) {
+  const Mesh mesh = attributedMesh();  // normal, rgba colour, two texcoords, generics
+  struct Case {
+    MeshFileFormat format;
+    std::vector<const char*> refused;
+  };
+  const Case cases[] = {
+      {MeshFileFormat::kObj, {"color", "texcoord1", "temperature", "ids"}},
+      {MeshFileFormat::kOff, {"texcoord1", "temperature", "ids"}},
+      {MeshFileFormat::kStl, {"normal", "color", "texcoord", "texcoord1", "temperature", "ids"}},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(int(c.format));
+    std::string bytes;
+    wfc::Status status = wfc::writeMesh(mesh, c.format, bytes);
+    EXPECT_EQ(status.code, Error::kUnrepresentable) << status.message;
+    EXPECT_NE(status.message.find(std::string("'") + c.refused[0] + "'"), std::string::npos) << status.message;
+    EXPECT_NE(status.message.find("PLY"), std::string::npos) << status.message;
+    EXPECT_TRUE(bytes.empty());
+
+    wfc::MeshWriteOptions options;
+    options.drop_unrepresentable_attributes = true;
+    std::vector<MeshNotice> dropped;
+    status = wfc::writeMesh(mesh, c.format, options, bytes, dropped);
+    ASSERT_TRUE(status.ok()) << status.message;
+    std::string all = kindsOf(dropped);
+    for (const char* name : c.refused) EXPECT_NE(all.find(std::string("'") + name + "'"), std::string::npos) << all;
+    EXPECT_EQ(dropped.size(), c.refused.size()) << all;
+    for (const MeshNotice& notice : dropped) EXPECT_EQ(notice.count, mesh.vertexCount()) << notice.message;
+    const Mesh back = load(bytes, c.format);
+    EXPECT_EQ(back.triangleCount(), mesh.triangleCount());
+    if (c.format != MeshFileFormat::kStl) {
+      EXPECT_EQ(back.attributes.size(), mesh.attributes.size() - c.refused.size()) << namesOf(back);
+    }
+  }
+  // A mesh without attributes gives no notices.
+  Mesh plain = mesh;
+  plain.attributes.clear();
+  wfc::MeshWriteOptions options;
+  options.drop_unrepresentable_attributes = true;
+  std::vector<MeshNotice> dropped(1);
+  std::string bytes;
+  ASSERT_TRUE(wfc::writeMesh(plain, MeshFileFormat::kStl, options, bytes, dropped).ok());
+  EXPECT_TRUE(dropped.empty());
+}
+
+TEST(MeshIoAttributes, offWriteThenReadGivesTheSameAttributesBitForBit) {
+  for (const char* off : {"COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 128\n0 1 0 0 0 255 0\n3 0 1 2\n",
+                          "COFF\n3 1 0\n0 0 0 1 0 0\n1 0 0 0 1 0\n0 1 0 0 0 1\n3 0 1 2\n",  // floats all integral
+                          "COFF\n3 1 0\n0 0 0 1.0 0 0\n1 0 0 0 1 0\n0 1 0 0 0 1\n3 0 1 2\n",
+                          "STCNOFF\n3 1 0\n0 0 0 0 0 1 9 8 7 0.5 0.25\n1 0 0 0 1 0 1 2 3 1 1\n"
+                          "0 1 0 1 0 0 4 5 6 0 0\n3 0 1 2\n"}) {
+    SCOPED_TRACE(off);
+    const Mesh read = load(off, MeshFileFormat::kOff);
+    EXPECT_FALSE(read.attributes.empty());
+    std::string bytes;
+    ASSERT_TRUE(wfc::writeMesh(read, MeshFileFormat::kOff, bytes).ok());
+    std::vector<MeshNotice> notices;
+    const Mesh back = load(bytes, MeshFileFormat::kOff, notices);
+    EXPECT_TRUE(notices.empty()) << kindsOf(notices);
+    expectSameAttributes(read, back);
+  }
+  // A float32 colour whose values are all integers stays float32.
+  Mesh mesh = load("COFF\n3 1 0\n0 0 0 1.0 0 0\n1 0 0 0 1 0\n0 1 0 0 0 1\n3 0 1 2\n", MeshFileFormat::kOff);
+  EXPECT_NE(expectAttribute(mesh, "color", AttributeKind::kColor, AttributeType::kFloat32, 3), nullptr);
+}
+
 }  // namespace

@@ -34,6 +34,21 @@ Status checkWritable(const Mesh& mesh, MeshFileFormat format) {
     if (mesh.triangles[i] >= mesh.vertexCount())
       return Status::failure(Error::kInvalidMesh, "triangle " + std::to_string(i / 3) + ": vertex index " +
                                                       std::to_string(mesh.triangles[i]) + " out of range");
+  // The rules of wfc.h's VertexAttribute, as encode() checks them.
+  for (size_t i = 0; i < mesh.attributes.size(); ++i) {
+    const VertexAttribute& a = mesh.attributes[i];
+    const std::string which = "attribute " + std::to_string(i) + " ('" + a.name + "')";
+    if (uint8_t(a.kind) > uint8_t(AttributeKind::kGeneric) || uint8_t(a.type) > uint8_t(AttributeType::kUint32))
+      return Status::failure(Error::kInvalidMesh, which + ": unknown kind or type");
+    if (a.components < 1 || a.components > 4)
+      return Status::failure(Error::kInvalidMesh,
+                             which + ": components must be 1..4, got " + std::to_string(a.components));
+    if (a.kind == AttributeKind::kNormal && (a.components != 3 || a.type != AttributeType::kFloat32))
+      return Status::failure(Error::kInvalidMesh, which + ": normals are 3 float32 components");
+    if (a.data.size() != mesh.vertexCount() * a.components * attributeTypeSize(a.type))
+      return Status::failure(Error::kInvalidMesh, which + ": " + std::to_string(a.data.size()) + " bytes for " +
+                                                      std::to_string(mesh.vertexCount()) + " vertices");
+  }
   return Status::success();
 }
 
@@ -174,17 +189,45 @@ Status readMeshFile(const std::string& path, Mesh& out, std::vector<MeshNotice>&
   return readMesh(bytes, format, path, out, notices);
 }
 
-Status writeMesh(const Mesh& mesh, MeshFileFormat format, const MeshWriteOptions& options, std::string& bytes) {
+Status writeMesh(const Mesh& mesh, MeshFileFormat format, const MeshWriteOptions& options, std::string& bytes,
+                 std::vector<MeshNotice>& dropped) {
   bytes.clear();
+  dropped.clear();
   Status status = checkWritable(mesh, format);
   if (!status.ok()) return status;
+  detail::AttributePlan plan;
+  status = detail::planAttributes(mesh, format, options.drop_unrepresentable_attributes, plan);
+  if (!status.ok()) return status;
   switch (format) {
-    case MeshFileFormat::kPly: options.ascii ? detail::writePlyAscii(mesh, bytes) : detail::writePly(mesh, bytes); break;
-    case MeshFileFormat::kObj: detail::writeObj(mesh, bytes); break;
-    case MeshFileFormat::kOff: detail::writeOff(mesh, bytes); break;
+    case MeshFileFormat::kPly:
+      options.ascii ? detail::writePlyAscii(mesh, plan, bytes) : detail::writePly(mesh, plan, bytes);
+      break;
+    case MeshFileFormat::kObj: detail::writeObj(mesh, plan, bytes); break;
+    case MeshFileFormat::kOff: detail::writeOff(mesh, plan, bytes); break;
     case MeshFileFormat::kStl: options.ascii ? detail::writeStlAscii(mesh, bytes) : detail::writeStl(mesh, bytes); break;
   }
+  // One notice per attribute left out, of the kind a reader would drop it as.
+  for (size_t k = 0; k < plan.dropped.size(); ++k) {
+    const VertexAttribute& a = mesh.attributes[plan.dropped[k]];
+    MeshNotice notice;
+    switch (a.kind) {
+      case AttributeKind::kNormal: notice.kind = MeshNoticeKind::kNormalsDropped; break;
+      case AttributeKind::kTexCoord: notice.kind = MeshNoticeKind::kTextureCoordinatesDropped; break;
+      case AttributeKind::kColor: notice.kind = MeshNoticeKind::kColorsDropped; break;
+      case AttributeKind::kGeneric: notice.kind = MeshNoticeKind::kPropertiesDropped; break;
+    }
+    notice.count = mesh.vertexCount();
+    notice.message = std::to_string(notice.count) + " values of attribute '" + a.name + "' (" +
+                     attributeKindName(a.kind) + " " + attributeTypeName(a.type) + " x" +
+                     std::to_string(a.components) + ") not written: " + plan.dropped_why[k];
+    dropped.push_back(std::move(notice));
+  }
   return Status::success();
+}
+
+Status writeMesh(const Mesh& mesh, MeshFileFormat format, const MeshWriteOptions& options, std::string& bytes) {
+  std::vector<MeshNotice> dropped;
+  return writeMesh(mesh, format, options, bytes, dropped);
 }
 
 Status writeMesh(const Mesh& mesh, MeshFileFormat format, std::string& bytes) {

@@ -21,12 +21,31 @@ Status readObj(const std::string& bytes, const std::string& name, Mesh& out, std
 Status readOff(const std::string& bytes, const std::string& name, Mesh& out, std::vector<MeshNotice>& notices);
 Status readStl(const std::string& bytes, const std::string& name, Mesh& out, std::vector<MeshNotice>& notices);
 
-// The mesh is valid (mesh_file.cpp checks it first).
-void writePly(const Mesh& mesh, std::string& bytes);
-void writePlyAscii(const Mesh& mesh, std::string& bytes);
+// Where a writer puts each attribute of a mesh (wfc/mesh_io.h, writeMesh).
+struct AttributePlan {
+  std::vector<size_t> written;  // attribute indices, in the mesh's order
+  // PLY: each written attribute's property names, one per component.
+  std::vector<std::vector<std::string>> ply_names;
+  // OBJ and OFF: the attribute of each place the format has, or -1.
+  int normal = -1;
+  int texcoord = -1;
+  int color = -1;
+  // Left out (drop_unrepresentable_attributes), and why.
+  std::vector<size_t> dropped;
+  std::vector<std::string> dropped_why;
+};
+
+// Plans the attributes of a valid mesh: kUnrepresentable for the first one
+// format cannot hold (or, for PLY, would read back as another attribute),
+// unless drop, which leaves it out.
+Status planAttributes(const Mesh& mesh, MeshFileFormat format, bool drop, AttributePlan& plan);
+
+// The mesh is valid (mesh_file.cpp checks it first) and the plan its own.
+void writePly(const Mesh& mesh, const AttributePlan& plan, std::string& bytes);
+void writePlyAscii(const Mesh& mesh, const AttributePlan& plan, std::string& bytes);
 void writeStlAscii(const Mesh& mesh, std::string& bytes);
-void writeObj(const Mesh& mesh, std::string& bytes);
-void writeOff(const Mesh& mesh, std::string& bytes);
+void writeObj(const Mesh& mesh, const AttributePlan& plan, std::string& bytes);
+void writeOff(const Mesh& mesh, const AttributePlan& plan, std::string& bytes);
 void writeStl(const Mesh& mesh, std::string& bytes);
 
 }  // namespace wfc::detail

@@ -120,12 +120,44 @@ struct MeshWriteOptions {
   // PLY and STL in their ASCII forms (shortest decimals that read back
   // exactly, as OBJ and OFF always are) instead of binary.
   bool ascii = false;
+  // Write the mesh without the attributes the format cannot hold, instead
+  // of refusing it (kUnrepresentable); the overload with notices lists them.
+  bool drop_unrepresentable_attributes = false;
 };
 
 // Serialize a mesh (binary PLY and STL, ASCII OBJ and OFF; ASCII PLY and STL
-// with options.ascii) into bytes. Text coordinates are the shortest decimals
-// that read back to the same float32.
+// with options.ascii) into bytes. Text values are the shortest decimals that
+// read back to the same float32 (NaN as "nan", without its payload).
+//
+// Attributes are written where the format has a place its reader reads
+// back as the same attribute, bit for bit:
+//   PLY  one normal -> nx ny nz float; one colour (3 or 4 of uint8,
+//        uint16, float32) -> red green blue [alpha] uchar/ushort/float;
+//        texture coordinate set k (2 to 4 float32) -> s t [p [q]], then
+//        s1 t1 ... (as Blender writes them; most PLY readers take s t);
+//        generic -> its name, NAME_0 .. NAME_3 for several components, in
+//        its type. The names of normal, colour and texture attributes are
+//        not stored: they read back as "normal", "color", "texcoord",
+//        "texcoord1".
+//   OBJ  a normal -> vn, a texture set of 2 or 3 float32 -> vt (one line
+//        per vertex, in vertex order, faces "f a/a/a"); a colour of 3
+//        components -> "v x y z r g b" (uint8 and uint16 scaled to 0..1, the
+//        OBJ convention, so they read back as float32). A texture set of 3
+//        whose third values are all 0 reads back with 2.
+//   OFF  [ST][C][N]OFF: normal, a colour of 3 or 4 uint8 or float32, one
+//        texture set of 2 float32.
+//   STL  none.
+// Any other attribute (generic values in OBJ or OFF, an alpha in OBJ, a
+// second normal, colour or (OBJ, OFF) texture set, a PLY name that another
+// attribute or reading rule takes) is kUnrepresentable, naming it (and
+// saying when PLY holds it): nothing is lost in silence. With
+// options.drop_unrepresentable_attributes it is left out instead, and the
+// overload with notices lists each one left out.
 WFC_API Status writeMesh(const Mesh& mesh, MeshFileFormat format, const MeshWriteOptions& options, std::string& bytes);
 WFC_API Status writeMesh(const Mesh& mesh, MeshFileFormat format, std::string& bytes);
+// As above; dropped (replaced) gets one notice per attribute that
+// options.drop_unrepresentable_attributes left out.
+WFC_API Status writeMesh(const Mesh& mesh, MeshFileFormat format, const MeshWriteOptions& options, std::string& bytes,
+                         std::vector<MeshNotice>& dropped);
 
 }  // namespace wfc
