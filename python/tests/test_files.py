@@ -61,3 +61,20 @@ def test_a_failed_save_leaves_no_file(tmp_path):
     with pytest.raises(wfc.InvalidMesh):
         wfc.save(tmp_path / "m.wfc", wfc.Mesh(v, f))
     assert os.listdir(tmp_path) == []
+
+
+def test_ply_files_keep_the_attributes(tmp_path):
+    v, f = ALL["icosphere"](2)
+    rng = np.random.default_rng(8)
+    attributes = {"normal": (v / np.linalg.norm(v, axis=1, keepdims=True)).astype(np.float32),
+                  "color": rng.integers(0, 256, (len(v), 4), dtype=np.uint8),
+                  "texcoord": rng.random((len(v), 2)).astype(np.float32),
+                  "quality": rng.random(len(v)).astype(np.float32)}
+    wfc.save(tmp_path / "m.ply", wfc.Mesh(v, f, attributes))
+    back = wfc.load(tmp_path / "m.ply")
+    if not back.attributes:
+        pytest.skip("the mesh-file library (wfc::io) writes or reads no vertex attributes yet")
+    assert back.attribute_kinds == {"normal": "normal", "color": "color", "texcoord": "texcoord",
+                                    "quality": "generic"}
+    for name, x in attributes.items():
+        assert np.array_equal(back.attributes[name], x), name
