@@ -29,6 +29,11 @@ void loadCorpus(const std::string& dir, const std::vector<std::string>& only, st
       failures.push_back({name, std::string(wfc::errorName(st.code)) + ": " + st.message});
       continue;
     }
+    // Positions and faces only: every peer here is given the same bare
+    // geometry (Draco, meshoptimizer and the naive peer take no attributes
+    // in this benchmark), so sizes compare like with like. Attributes are
+    // measured separately (bench/attributes.cpp).
+    m.mesh.attributes.clear();
     meshes.push_back(std::move(m));
   }
 }

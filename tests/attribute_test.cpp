@@ -158,12 +158,27 @@ TEST(Attributes, smoothNormalsArePredictedFromTheFaces) {
   EXPECT_LE(back.info.attributes[0].bytes, r.info.attributes[0].bytes + 8);
 }
 
-TEST(Attributes, normalsThatAreNotUnitVectorsKeepTheirLengthOnAGrid) {
+// Normals are directions: area-weighted sums (VCG writes them so) and zero
+// normals are coded on the octahedral grid too and decode at length 1.
+TEST(Attributes, normalsThatAreNotUnitVectorsAreStoredAsDirections) {
   wfc::Mesh in = sphere();
   in.attributes = {outwardNormals(in, 2.5f)};
-  RoundTrip r = roundTrip(in);
+  float* n = in.attributes[0].values<float>();
+  n[0] = n[1] = n[2] = 0;  // vertex 0: no direction
+  for (int d = 3; d < 6; ++d) n[d] *= 0.01f;  // vertex 1: short
+  wfc::EncodeOptions options;
+  options.keep_order = true;
+  RoundTrip r = roundTrip(in, options);
   EXPECT_ROUND_TRIP(r);
-  EXPECT_STREQ(r.info.attributes[0].coding, "grid");
+  EXPECT_STREQ(r.info.attributes[0].coding, "octahedral");
+  const float* g = r.mesh.attributes[0].values<float>();
+  for (size_t v = 0; v < in.vertexCount(); ++v)
+    EXPECT_NEAR(std::sqrt(g[3 * v] * g[3 * v] + g[3 * v + 1] * g[3 * v + 1] + g[3 * v + 2] * g[3 * v + 2]), 1.0, 1e-6);
+  VertexAttribute unit = outwardNormals(in);
+  std::vector<float> want(unit.values<float>(), unit.values<float>() + 3 * in.vertexCount());
+  for (int d = 0; d < 3; ++d) want[d] = g[d];  // vertex 0 may point anywhere
+  EXPECT_LE(worstAngle(attribute("normal", AttributeKind::kNormal, AttributeType::kFloat32, 3, want), r.mesh.attributes[0]),
+            5.0 / 256);
 }
 
 TEST(Attributes, texcoordsStayWithinHalfAStep) {
@@ -245,7 +260,7 @@ TEST(Attributes, attributesOnMeshesWithoutFacesOrVertices) {
     SCOPED_TRACE(name);
     wfc::Mesh in = testMesh(name).mesh;
     in.attributes = {outwardNormals(in), rgbaFromPosition(in)};
-    if (in.vertexCount() > 0) in.attributes[0].values<float>()[0] = 0.6f;  // not unit: a grid
+    if (in.vertexCount() > 0) in.attributes[0].values<float>()[0] = 0.6f;  // not unit: still a direction
     wfc::EncodeOptions options;
     RoundTrip r = roundTrip(in, options);
     EXPECT_ROUND_TRIP(r);

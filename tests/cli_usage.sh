@@ -276,6 +276,72 @@ for bad in 0 -5 12Q 1.5G '' M 99999999999999999999; do
 done
 
 # ---------------------------------------------------------------------------
+# Vertex attributes (issue 13): the bits flags, info, what decode cannot
+# write, --no-attributes, normals that are not unit vectors.
+cat >attr.ply <<'PLY'
+ply
+format ascii 1.0
+element vertex 4
+property float x
+property float y
+property float z
+property float nx
+property float ny
+property float nz
+property uchar red
+property uchar green
+property uchar blue
+property float quality
+element face 4
+property list uchar int vertex_indices
+end_header
+0 0 0 -0.57735 -0.57735 -0.57735 255 0 0 0.5
+1 0 0 1 0 0 0 255 0 1.5
+0 1 0 0 2 0 0 0 255 2.5
+0 0 1 0 0 1 9 9 9 3.5
+3 0 2 1
+3 0 1 3
+3 0 3 2
+3 1 2 3
+PLY
+run encode -i attr.ply -o attr.wfc -qn 10 -qg 12
+want_rc 0 "encode attr.ply"
+want_err 'warning: attr\.ply: 1 normal of attribute .normal. is not a unit vector .*\(normals_rescaled\)$' "a normal of length 2"
+run info -i attr.wfc
+for row in 'normal .* octahedral 10 bits' 'color .* integer' 'quality .* grid 12 bits'; do
+  grep -qE "$row" out.txt || fail "info lists no attribute row matching '$row': $(cat out.txt)"
+done
+run info -i attr.wfc --json
+grep -q '"attributes": \[{"name": "normal", "kind": "normal", "type": "float32", "components": 3, "coding": "octahedral", "bits": 10' out.txt ||
+  fail "info --json lists no normal attribute: $(cat out.txt)"
+run decode -i attr.wfc -o attr-back.ply
+want_rc 0 "decode attr.wfc to PLY"
+[ ! -s err.txt ] || fail "decode to PLY warned: $(cat err.txt)"
+run compare -i attr.ply -d attr-back.ply -qn 10 -qg 12
+want_rc 0 "compare the PLY with attributes"
+"$wfc" encode -i attr.ply -o coarse.wfc -qn 3 --quiet 2>/dev/null && "$wfc" decode -i coarse.wfc -o coarse.ply ||
+  fail "encode and decode at -qn 3"
+run compare -i attr.ply -d coarse.ply
+want_rc 12 "compare normals of -qn 3 against the default -qn 8 bound"
+want_err "attribute 0 \('normal'\)" "compare names the attribute that differs"
+run decode -i attr.wfc -o attr-back.obj
+want_rc 0 "decode attr.wfc to OBJ"
+want_err "warning: attr-back\.obj: .*attribute 'quality' .*not written.*\(properties_dropped\)$" "OBJ has no place for 'quality'"
+run encode -i attr.ply -o attr.wfc --strict
+want_rc 26 "encode --strict with a normal of length 2"
+run encode -i attr.ply -o attr.wfc --strict -qn 0
+want_rc 0 "encode --strict -qn 0 (normals bit for bit)"
+run encode -i attr.ply -o bare.wfc --no-attributes --strict
+want_rc 0 "encode --no-attributes"
+run info -i bare.wfc --json
+grep -q '"attributes": \[\]' out.txt || fail "--no-attributes left attributes: $(cat out.txt)"
+for bad in '-qn 1' '-qn 17' '-qt 31' '-qc -1' '-qg x'; do
+  run encode -i attr.ply -o attr.wfc $bad
+  want_rc 2 "encode $bad"
+  want_err "${bad%% *} takes" "encode $bad"
+done
+
+# ---------------------------------------------------------------------------
 # Progress on a terminal for meshes over a million faces, never in a pipe,
 # with --quiet or on small meshes (issue 16.11). script(1) gives wfc a
 # terminal; its typescript goes to /dev/null and the terminal's text to

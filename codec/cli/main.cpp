@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -39,7 +40,7 @@ const char* kCommands =
     "commands:\n"
     "  encode  -i IN -o OUT.wfc [-q BITS] [-qn BITS] [-qt BITS] [-qc BITS] [-qg BITS] [--level N]\n"
     "          [--keep-order] [--lossless] [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper]\n"
-    "          [--format EXT] [--strict] [--quiet]\n"
+    "          [--no-attributes] [--format EXT] [--strict] [--quiet]\n"
     "  decode  -i IN.wfc -o OUT [--format EXT] [--ascii] [--max-memory SIZE] [--quiet]\n"
     "  info    -i IN.wfc [--json]\n"
     "  check   -i IN [-q BITS | --lossless | --grid X,Y,Z,STEP] [--reconstruct=propagate|paper]\n"
@@ -87,7 +88,7 @@ const std::map<std::string, std::string> kCommandHelp = {
     {"encode",
      "usage: wfc encode -i IN -o OUT.wfc [-q BITS] [-qn BITS] [-qt BITS] [-qc BITS] [-qg BITS] [--level N]\n"
      "                  [--keep-order] [--lossless] [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper]\n"
-     "                  [--format EXT] [--strict] [--quiet]\n"
+     "                  [--no-attributes] [--format EXT] [--strict] [--quiet]\n"
      "Encode a mesh file (.ply .obj .off .stl) into a .wfc stream: vertices and edges,\n"
      "plus the corrections that make the decoded faces exactly the input's.\n"
      "  -i IN               mesh file, or - for stdin (then --format is required)\n"
@@ -101,6 +102,9 @@ const std::map<std::string, std::string> kCommandHelp = {
      "                      (-qn/-qt/-qc/-qg 0: those values bit for bit)\n"
      "  --lossless          keep float32 positions and attributes bit for bit (no\n"
      "                      quantization; -qn/-qt/-qc/-qg still quantize theirs)\n"
+     "  --no-attributes     encode positions and faces only: drop the normals,\n"
+     "                      texture coordinates, colours and other values the\n"
+     "                      file has\n"
      "  --grid X,Y,Z,STEP   quantize on this grid (origin and step) instead, e.g. so\n"
      "                      that chunks of one model share a grid\n"
      "  --level N           compression effort 0..10 (default 7), like Draco's cl;\n"
@@ -132,7 +136,9 @@ const std::map<std::string, std::string> kCommandHelp = {
      "                      K, M, G or T suffix (powers of 1024); default 2G, about\n"
      "                      9 million triangles; a stream that needs more fails\n"
      "                      with limit_exceeded before it is decoded\n"
-     "  --quiet             no progress (shown on a terminal for a million faces)\n"},
+     "  --quiet             no progress (shown on a terminal for a million faces)\n"
+     "An attribute the output format cannot hold (generic values in OBJ or OFF,\n"
+     "anything in STL) is left out with a warning naming it; PLY holds all.\n"},
     {"info",
      "usage: wfc info -i IN.wfc [--json]\n"
      "Print a stream's header: version, flags, counts, grid, bytes and bits per\n"
@@ -405,6 +411,11 @@ Status reportNotices(const std::string& path, const Mesh& mesh, const EncodeOpti
     if (notice.kind == MeshNoticeKind::kPrecisionNarrowed && options && !options->lossless_positions &&
         notice.largest_change < 0.5 * gridStep(mesh, *options))
       continue;
+    // Attribute values rounded to float32 matter only where an attribute is
+    // kept bit for bit (bits 0); quantization moves them far more.
+    if (notice.kind == MeshNoticeKind::kAttributePrecisionNarrowed && options && options->normal_bits != 0 &&
+        options->texcoord_bits != 0 && options->color_bits != 0 && options->generic_bits != 0)
+      continue;
     progress.clear();
     std::fprintf(stderr, "wfc: warning: %s: %s (%s)\n", name.c_str(), notice.message.c_str(),
                  meshNoticeName(notice.kind));
@@ -414,6 +425,38 @@ Status reportNotices(const std::string& path, const Mesh& mesh, const EncodeOpti
   return Status::failure(Error::kStrictViolation, name + ": --strict: the input would lose or change data (" +
                                                       std::to_string(shown) + (shown == 1 ? " warning: " : " warnings: ") +
                                                       kinds + ")");
+}
+
+// Normals are stored as directions (format-spec 16.2): a normal whose
+// length is not 1 (within 1%) decodes at length 1. Said in a warning
+// (normals_rescaled), an error with --strict; -qn 0 keeps them bit for bit.
+Status reportRescaledNormals(const std::string& path, const Mesh& mesh, const EncodeOptions& options, bool strict) {
+  if (options.normal_bits == 0) return Status::success();
+  for (const VertexAttribute& a : mesh.attributes) {
+    if (a.kind != AttributeKind::kNormal || a.type != AttributeType::kFloat32 || a.components != 3) continue;
+    const float* n = a.values<float>();
+    uint64_t count = 0, first = 0;
+    double first_length = 0;
+    for (size_t v = 0; v < a.valueCount(); ++v) {
+      const double length = std::sqrt(double(n[3 * v]) * n[3 * v] + double(n[3 * v + 1]) * n[3 * v + 1] +
+                                      double(n[3 * v + 2]) * n[3 * v + 2]);
+      if (std::fabs(length - 1) <= 0.01) continue;
+      if (count++ == 0) first = v, first_length = length;
+    }
+    if (count == 0) continue;
+    const std::string name = path == "-" ? "stdin" : path;
+    char detail[160];
+    std::snprintf(detail, sizeof detail, "first: vertex %llu, length %.6g", (unsigned long long)first, first_length);
+    const std::string message = std::to_string(count) + " normal" + (count == 1 ? "" : "s") + " of attribute '" +
+                                a.name + (count == 1 ? "' is not a unit vector (" : "' are not unit vectors (") + detail +
+                                "): stored as directions, decoded at length 1; -qn 0 keeps them bit for bit";
+    progress.clear();
+    std::fprintf(stderr, "wfc: warning: %s: %s (normals_rescaled)\n", name.c_str(), message.c_str());
+    if (strict)
+      return Status::failure(Error::kStrictViolation,
+                             name + ": --strict: the input would lose or change data (1 warning: normals_rescaled)");
+  }
+  return Status::success();
 }
 
 double secondsSince(std::chrono::steady_clock::time_point t) {
@@ -545,7 +588,7 @@ bool parseEncodeOptions(const Args& args, EncodeOptions& options, std::string& w
 int runEncode(int argc, char** argv) {
   Args args = parseArgs(argc, argv, 2,
                         {"-i", "-o", "-q", "-qn", "-qt", "-qc", "-qg", "--level", "--reconstruct", "--grid", "--format"},
-                        {"--keep-order", "--lossless", "--quiet", "--strict"});
+                        {"--keep-order", "--lossless", "--no-attributes", "--quiet", "--strict"});
   if (!args.error.empty()) return usageError("encode", args.error);
   if (!args.has("-i") || !args.has("-o")) return usageError("encode", "encode needs -i and -o");
   EncodeOptions options;
@@ -564,6 +607,9 @@ int runEncode(int argc, char** argv) {
   std::vector<MeshNotice> notices;
   st = loadMesh(args.get("-i"), format, mesh, notices);
   if (st.ok()) st = reportNotices(args.get("-i"), mesh, &options, args.flag("--strict"), notices);
+  if (!st.ok()) return fail(st);
+  if (args.flag("--no-attributes")) mesh.attributes.clear();  // asked for: no warning
+  st = reportRescaledNormals(args.get("-i"), mesh, options, args.flag("--strict"));
   if (!st.ok()) return fail(st);
   progress.start(mesh.triangleCount() >= kProgressTriangles);
   progress.phase(20, "encoding " + std::to_string(mesh.triangleCount()) + " triangles");
@@ -624,7 +670,20 @@ int runDecode(int argc, char** argv) {
   std::string file;
   MeshWriteOptions write_options;
   write_options.ascii = args.flag("--ascii");
-  st = writeMesh(mesh, format, write_options, file);
+  // An attribute the output format cannot hold (a generic value in OBJ,
+  // normals in STL) is left out with a warning naming it, so that scripts
+  // decoding to OBJ or STL keep working; PLY holds every attribute.
+  write_options.drop_unrepresentable_attributes = true;
+  std::vector<MeshNotice> dropped;
+  st = writeMesh(mesh, format, write_options, file, dropped);
+  if (st.ok()) {
+    const std::string shown = out_path == "-" ? "stdout" : out_path;
+    for (const MeshNotice& notice : dropped) {
+      progress.clear();
+      std::fprintf(stderr, "wfc: warning: %s: %s (%s)\n", shown.c_str(), notice.message.c_str(),
+                   meshNoticeName(notice.kind));
+    }
+  }
   if (!st.ok()) return fail(about(out_path, st));
   st = writeAtomically(out_path, file);
   if (!st.ok()) return fail(st);

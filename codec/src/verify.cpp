@@ -82,7 +82,9 @@ Status verifyAttribute(const VertexAttribute& want, const VertexAttribute& got, 
     const double dot = double(wf[0]) * gf[0] + double(wf[1]) * gf[1] + double(wf[2]) * gf[2];
     const double angle = std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), dot);
     const double length = std::sqrt(double(gf[0]) * gf[0] + double(gf[1]) * gf[1] + double(gf[2]) * gf[2]);
-    if (!(angle <= attributeErrorBound(coding)) || !(std::fabs(length - 1) <= 1e-6))
+    // A zero input normal has no direction: any unit vector is right.
+    const bool zero = wf[0] == 0 && wf[1] == 0 && wf[2] == 0;
+    if (!(zero || angle <= attributeErrorBound(coding)) || !(std::fabs(length - 1) <= 1e-6))
       return differ("vertex " + std::to_string(i) + " normal is " + std::to_string(angle) + " rad from the input's");
   }
   return Status::success();

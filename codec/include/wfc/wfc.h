@@ -142,9 +142,10 @@ struct EncodeOptions {
   // Attribute quantization, as Draco's draco_encoder -qn, -qt, -qg (and its
   // defaults); 0 keeps an attribute's float32 values bit for bit. Integer
   // attributes (8-bit colours among them) are always exact.
-  //   normal_bits 0 or 2..16: normals as unit directions on an octahedral
-  //     grid of 2^bits - 1 steps per side (format-spec 16.4; the largest
-  //     angle error per bits is stated there).
+  //   normal_bits 0 or 2..16: normals as directions on an octahedral grid
+  //     of 2^bits - 1 steps per side (format-spec 16.4): within 5 / 2^bits
+  //     radians of the input's direction, decoded at length 1 whatever the
+  //     input's length (as Draco; a zero normal decodes as some unit vector).
   //   texcoord_bits, color_bits, generic_bits 0 or 1..30: each float
   //     attribute on a grid whose step is its largest per-component extent
   //     / (2^bits - 1); decoded values within half a step.

@@ -12,10 +12,6 @@
 namespace wfc {
 namespace {
 
-// A normal whose length is off 1 by more than this is not a direction: the
-// attribute is then coded on a grid, which keeps lengths (16.2).
-constexpr double kUnitLengthTolerance = 0.01;
-
 int64_t integerAt(const VertexAttribute& a, size_t i) {
   const uint8_t* p = a.data.data() + i * attributeTypeSize(a.type);
   switch (a.type) {
@@ -111,17 +107,13 @@ Status chooseAttributeCoding(const VertexAttribute& a, const EncodeOptions& opti
     out.coding = kCodingRaw;
     return Status::success();
   }
+  // Normals are directions (16.2): any finite normal goes on the octahedral
+  // grid, whatever its length (exporters write area-weighted sums too),
+  // and decodes at length 1, as Draco's normals do.
   if (normal) {
-    bool unit = true;
-    for (size_t v = 0; v < count / 3 && unit; ++v) {
-      const double x = floatAt(a, 3 * v), y = floatAt(a, 3 * v + 1), z = floatAt(a, 3 * v + 2);
-      unit = std::fabs(std::sqrt(x * x + y * y + z * z) - 1) <= kUnitLengthTolerance;
-    }
-    if (unit) {
-      out.coding = kCodingOctahedral;
-      out.bits = uint8_t(bits);
-      return Status::success();
-    }
+    out.coding = kCodingOctahedral;
+    out.bits = uint8_t(bits);
+    return Status::success();
   }
   // A grid as for positions (prepare/quantization.cpp): per-component
   // minimum, the largest extent over 2^bits - 1 steps.

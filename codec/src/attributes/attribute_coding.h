@@ -19,10 +19,10 @@ Status validateAttribute(const VertexAttribute& attribute, size_t vertex_count, 
 // The descriptor the encoder writes for an attribute (format-spec 16.2):
 //   integer types -> kCodingInteger when max - min < 2^31, else raw;
 //   float32 with 0 bits, or with a value that is not finite -> raw;
-//   normals whose lengths are all within 1% of 1 -> octahedral (normal_bits);
-//   other float32 -> a grid with the kind's bits (normals that are not unit
-//     vectors: normal_bits), origin the per-component minimum, step the
-//     largest per-component extent / (2^bits - 1), as for positions.
+//   normals -> octahedral (normal_bits): directions, decoded at length 1;
+//   other float32 -> a grid with the kind's bits, origin the per-component
+//     minimum, step the largest per-component extent / (2^bits - 1), as for
+//     positions.
 Status chooseAttributeCoding(const VertexAttribute& attribute, const EncodeOptions& options, AttributeHeader& out);
 
 // The cells of the grid and integer codings, components per vertex, of the
