@@ -446,12 +446,17 @@ nb::tuple readMeshFile(const std::string& path) {
   return meshToPython(std::move(mesh));
 }
 
-nb::bytes writeMesh(const AnyArray& vertices, const AnyArray& faces, const std::vector<AttributeIn>& attributes,
-                    const std::string& format) {
+// (bytes, [message per attribute left out]): with drop, an attribute the
+// format cannot hold is left out (as `wfc decode` does) instead of refused.
+nb::tuple writeMesh(const AnyArray& vertices, const AnyArray& faces, const std::vector<AttributeIn>& attributes,
+                    const std::string& format, bool drop) {
   checkShape(vertices, "vertices");
   checkShape(faces, "faces");
   const wfc::MeshFileFormat f = formatOf(format);
+  wfc::MeshWriteOptions options;
+  options.drop_unrepresentable_attributes = drop;
   std::string bytes;
+  std::vector<wfc::MeshNotice> dropped;
   wfc::Status st;
   wfc::Mesh mesh;
   mesh.attributes = attributeHeaders(attributes);
@@ -459,10 +464,12 @@ nb::bytes writeMesh(const AnyArray& vertices, const AnyArray& faces, const std::
     nb::gil_scoped_release release;
     copyAttributeValues(attributes, mesh.attributes);
     st = toMesh(vertices, faces, mesh);
-    if (st.ok()) st = wfc::writeMesh(mesh, f, bytes);
+    if (st.ok()) st = wfc::writeMesh(mesh, f, options, bytes, dropped);
   }
   throwIfFailed(st);
-  return nb::bytes(bytes.data(), bytes.size());
+  nb::list messages;
+  for (const wfc::MeshNotice& notice : dropped) messages.append(notice.message);
+  return nb::make_tuple(nb::bytes(bytes.data(), bytes.size()), messages);
 }
 
 // (code, name) of every wfc::Error but kOk, in code order: the Python side

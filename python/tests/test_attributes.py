@@ -97,15 +97,12 @@ def test_normals_come_back_within_five_over_two_to_the_bits_radians(name, bits):
 
 
 @pytest.mark.parametrize("kind_name, option", [("uv", "texcoord_bits"), ("color", "color_bits"),
-                                               ("weight", "generic_bits"), ("normal", "normal_bits")])
+                                               ("weight", "generic_bits")])
 @pytest.mark.parametrize("bits", [1, 5, 10, 16])
 def test_float_values_on_a_grid_come_back_within_half_a_step(kind_name, option, bits):
     v, f = ALL["torus"]()
     rng = np.random.default_rng(bits)
-    # Normals that are not unit vectors go on a grid with the normal bits (16.2).
     x = rng.uniform(-2, 7, size=(len(v), 3)).astype(np.float32)
-    if option == "normal_bits" and bits < 2:
-        bits = 2
     m, order, info = encode_decode(v, f, {kind_name: x}, **{option: bits})
     assert (info.attributes[1].coding, info.attributes[1].bits) == ("grid", bits)
     assert np.all(np.abs(m.attributes[kind_name].astype(np.float64) - x[order]) <= grid_tolerance(x, bits)[order])

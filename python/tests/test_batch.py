@@ -182,3 +182,15 @@ def test_encode_task_carries_and_verifies_the_attributes_the_loader_reads(tmp_pa
     os.utime(out, (os.stat(tmp_path / "m.ply").st_mtime + 10,) * 2)
     assert batch.encode_file(str(tmp_path / "m.ply"), str(out), "m.ply", options)["status"] == "encoded"
     assert batch.encode_file(str(tmp_path / "m.ply"), str(out), "m.ply", options)["status"] == "skipped"
+
+
+def test_decode_task_leaves_out_what_the_format_cannot_hold_and_resumes(tmp_path):
+    v, f = ALL["icosphere"](2)
+    attributes = {"normal": v / np.linalg.norm(v, axis=1, keepdims=True), "quality": np.arange(len(v), dtype=np.uint16)}
+    wfc.save(tmp_path / "m.wfc", wfc.Mesh(v, f), attributes=attributes, lossless=True, keep_order=True)
+    for ext, kept in (("obj", ["normal"]), ("ply", ["normal", "quality"])):
+        out = tmp_path / "out" / f"m.{ext}"
+        row = batch.decode_file(str(tmp_path / "m.wfc"), str(out), "m.wfc", {})
+        assert row["status"] == "decoded", row
+        assert list(wfc.load(out).attributes) == kept
+        assert batch.decode_file(str(tmp_path / "m.wfc"), str(out), "m.wfc", {})["status"] == "skipped"

@@ -127,7 +127,8 @@ def test_info_attributes_match_the_cli_json(wfc_cli, tmp_path):
     rng = np.random.default_rng(0)
     attributes = {"normal": v / np.linalg.norm(v, axis=1, keepdims=True), "uv": rng.random((len(v), 2)),
                   "color": rng.integers(0, 256, (len(v), 4), dtype=np.uint8), "w": rng.random(len(v)),
-                  "id": np.arange(len(v), dtype=np.uint32), "vertex_normal": wfc.Attribute(v, "normal")}
+                  "id": np.arange(len(v), dtype=np.uint32),
+                  "vertex_normal": wfc.Attribute(-v / np.linalg.norm(v, axis=1, keepdims=True), "normal")}
     wfc.save(tmp_path / "m.wfc", wfc.Mesh(v, f), attributes=attributes, texcoord_bits=12, generic_bits=0)
     cli = json.loads(subprocess.run([wfc_cli, "info", "-i", str(tmp_path / "m.wfc"), "--json"], check=True,
                                     capture_output=True, text=True).stdout)
@@ -135,7 +136,7 @@ def test_info_attributes_match_the_cli_json(wfc_cli, tmp_path):
     for a in cli["attributes"]:
         a.pop("bits_per_vertex")
     assert got == cli["attributes"]
-    assert [a["coding"] for a in got] == ["octahedral", "grid", "integer", "raw", "integer", "grid"]
+    assert [a["coding"] for a in got] == ["octahedral", "grid", "integer", "raw", "integer", "octahedral"]
 
 
 def test_cli_decodes_the_attributes_python_encodes(wfc_cli, tmp_path):

@@ -78,3 +78,19 @@ def test_ply_files_keep_the_attributes(tmp_path):
                                     "quality": "generic"}
     for name, x in attributes.items():
         assert np.array_equal(back.attributes[name], x), name
+
+
+@pytest.mark.parametrize("ext", ["stl", "obj", "off"])
+def test_an_attribute_the_format_cannot_hold_is_refused_or_dropped_with_a_warning(tmp_path, ext):
+    v, f = ALL["icosphere"](1)
+    mesh = wfc.Mesh(v, f, {"normal": v, "quality": np.ones(len(v), np.float32)})
+    with pytest.raises(wfc.Unrepresentable, match="PLY holds it"):
+        wfc.save(tmp_path / f"m.{ext}", mesh)
+    assert os.listdir(tmp_path) == []
+    with pytest.warns(RuntimeWarning) as warned:
+        wfc.save(tmp_path / f"m.{ext}", mesh, drop_unrepresentable=True)
+    assert any("'quality'" in str(w.message) for w in warned)
+    back = wfc.load(tmp_path / f"m.{ext}")
+    assert "quality" not in back.attributes and back.face_count == len(f)
+    with pytest.raises(TypeError):
+        wfc.save(tmp_path / "m.wfc", mesh, drop_unrepresentable=True)

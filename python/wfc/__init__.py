@@ -591,24 +591,34 @@ def _is_trimesh(mesh: Any) -> bool:
     return type(mesh).__module__.split(".")[0] == "trimesh"
 
 
-def save(path: PathLike, mesh: Any, **encode_options: Any) -> None:
+def save(path: PathLike, mesh: Any, *, drop_unrepresentable: bool = False, **encode_options: Any) -> None:
     """Write ``mesh`` (a Mesh, a trimesh.Trimesh, anything with ``vertices`` and ``faces``) to a
     mesh file (binary PLY and STL, ASCII OBJ and OFF, exact for float32), or encode it into a
     .wfc stream with ``encode_options`` (the keyword arguments of :func:`encode`). The
     attributes of a Mesh go with it, with their kinds (those of a trimesh as
-    :func:`from_trimesh` takes them); ``attributes=`` among the options replaces them. Written
-    atomically."""
+    :func:`from_trimesh` takes them); ``attributes=`` among the options replaces them. An
+    attribute the file format cannot hold (normals in STL, generic values in OBJ or OFF) raises
+    :class:`Unrepresentable`, or with ``drop_unrepresentable`` is left out with a
+    ``RuntimeWarning`` naming it (as ``wfc decode`` does). Written atomically."""
     if _is_trimesh(mesh):
         mesh = from_trimesh(mesh)
     ext = _extension(path)
     if ext == "wfc":
+        if drop_unrepresentable:
+            raise TypeError("save: drop_unrepresentable applies to mesh files only (.wfc holds every attribute)")
         encode_options.setdefault("attributes", _mesh_attributes(mesh))
         data = encode(mesh.vertices, mesh.faces, **encode_options)
     elif ext in MESH_FORMATS:
         if encode_options:
             raise TypeError(f"save: encode options apply to .wfc files only, got {sorted(encode_options)}")
         v = _vertices(mesh.vertices)
-        data = _wfc.write_mesh(v, _faces(mesh.faces), _attributes(_mesh_attributes(mesh), len(v)), ext)
+        data, dropped = _wfc.write_mesh(v, _faces(mesh.faces), _attributes(_mesh_attributes(mesh), len(v)), ext,
+                                        bool(drop_unrepresentable))
+        if dropped:
+            import warnings
+
+            for message in dropped:
+                warnings.warn(f"wfc.save: {os.fspath(path)}: {message}", RuntimeWarning, stacklevel=2)
     else:
         raise UnsupportedFileFormat(f"{os.fspath(path)}: unknown mesh file extension")
     _write_atomically(path, data)

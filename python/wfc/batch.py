@@ -8,9 +8,10 @@
 ``encode`` compresses every mesh file under IN_DIR (.ply .obj .off .stl, any depth) to
 OUT_DIR/<same relative path>.wfc (``bunny.ply`` -> ``bunny.ply.wfc``). ``decode`` turns every
 .wfc file under IN_DIR back into a mesh file (``bunny.ply.wfc`` -> ``bunny.ply``; ``--format``
-sets the extension). ``bench`` runs wfc and DracoPy on the same files (DracoPy at compression
-level 7 unless ``--draco-level``, its default being 1, and the same quantization bits) and
-writes sizes and times.
+sets the extension), leaving out, as ``wfc decode`` does, an attribute the format cannot hold.
+``bench`` runs wfc and DracoPy on the same files (DracoPy at compression level 7 unless
+``--draco-level``, its default being 1, and the same quantization bits) and writes sizes and
+times.
 
 Cluster: a local one with ``--workers N`` processes of one thread each (default: one per core),
 or an existing one with ``--scheduler tcp://HOST:PORT``. The workers of an existing cluster need
@@ -165,14 +166,17 @@ def encode_file(in_path: str, out_path: str, rel: str, options: Dict[str, Any]) 
     return row
 
 
-def _same_mesh_file(mesh: wfc.Mesh, path: str, ext: str) -> bool:
+def _same_mesh_file(mesh: wfc.Mesh, path: str, ext: str, dropped: int = 0) -> bool:
+    """Does the file read back as the mesh, but for the ``dropped`` attributes its format cannot
+    hold?"""
     back = wfc.load(path)
     if ext == "stl":  # no indices: vertex identity and unreferenced vertices are not kept
         return back.face_count == mesh.face_count
+    kept = [k for k in mesh.attributes if k in back.attributes]
     return (np.array_equal(back.vertices, mesh.vertices) and np.array_equal(back.faces, mesh.faces)
-            and list(back.attributes) == list(mesh.attributes)
-            and all(np.array_equal(back.attributes[k], a, equal_nan=a.dtype.kind == "f")
-                    for k, a in mesh.attributes.items()))
+            and list(back.attributes) == kept and len(kept) == len(mesh.attributes) - dropped
+            and all(np.array_equal(back.attributes[k], mesh.attributes[k],
+                                   equal_nan=mesh.attributes[k].dtype.kind == "f") for k in kept))
 
 
 def decode_file(in_path: str, out_path: str, rel: str, options: Dict[str, Any]) -> Dict[str, Any]:
@@ -185,23 +189,24 @@ def decode_file(in_path: str, out_path: str, rel: str, options: Dict[str, Any]) 
         mesh = wfc.decode(wfc._read_bytes(in_path))
         row["vertices"], row["faces"] = mesh.vertex_count, mesh.face_count
         ext = wfc._extension(out_path)
+        # As `wfc decode`: an attribute the format cannot hold is left out.
+        data, dropped = wfc._wfc.write_mesh(mesh.vertices, mesh.faces,
+                                            wfc._attributes(wfc._mesh_attributes(mesh), mesh.vertex_count), ext, True)
         skipped = False
         if _up_to_date(out_path, in_path):
             try:
-                skipped = _same_mesh_file(mesh, out_path, ext)
+                skipped = _same_mesh_file(mesh, out_path, ext, len(dropped))
             except wfc.WfcError:
                 skipped = False
         if skipped:
             row["status"] = "skipped"
         else:
-            data = wfc._wfc.write_mesh(mesh.vertices, mesh.faces,
-                                       wfc._attributes(wfc._mesh_attributes(mesh), mesh.vertex_count), ext)
 
             def check(temp: str) -> None:
                 # The temporary name has no mesh extension: read it as the target's format.
                 os.rename(temp, temp + "." + ext)
                 try:
-                    if not _same_mesh_file(mesh, temp + "." + ext, ext):
+                    if not _same_mesh_file(mesh, temp + "." + ext, ext, len(dropped)):
                         raise wfc.InvalidMesh(f"{out_path}: the written file does not read back as the decoded mesh")
                 finally:
                     os.rename(temp + "." + ext, temp)
