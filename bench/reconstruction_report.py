@@ -110,7 +110,7 @@ def main():
              "*Corrections* are triangles the encoder must send because the reconstruction got them wrong "
              "(removed false triangles, added missed faces, faces with a repeated vertex, extra copies of "
              "duplicate faces). *Decisions* are the propagating reconstruction's one-bit answers where the "
-             "edge graph left it stuck. Bytes are the zstd-compressed correction and hint streams (the hint stream carries the listed edge face counts and the decision bits). "
+             "edge graph left it stuck. Bytes are the stored correction and hint streams, as `wfc info` reports them (the hint stream carries the listed edge face counts and the decision bits). "
              "Time is 3-cycle listing plus reconstruction, one run, as measured by `wfc check`.", "",
              "## Totals", "",
              "| | paper | propagate | paper / propagate |", "| --- | ---: | ---: | ---: |"]
