@@ -553,7 +553,12 @@ void writeKeepOrder(std::ostringstream& md, const std::vector<MeshResult>& resul
     md << "Issue 16's measure: the order stream takes **" << fixed(corpus_order_bpv, 2)
        << " bits per vertex** over the corpus (every mesh in its file's order, vertex-weighted)";
     if (std::isfinite(family_order_bpv)) md << " and " << fixed(family_order_bpv, 2) << " over the families";
-    md << ", at q " << bits << ".\n\n";
+    md << ", at q " << bits << ". Before the structured order stream of format 5 (format 4, commit "
+       << "1aa5b43, measured on the same corpus files when format 5 was made): 58.95 bits per vertex "
+       << "(6,783,298 bytes of order streams); issue 16's target is at most half of that. A 1000 x 1000 "
+       << "grid written row-major (faces (a, a+n, a+1), (a+1, a+n, a+n+1) per cell) costs 0.05 to 0.08 "
+       << "bits per vertex more with the order than in canonical order (target: at most 2), measured with "
+       << "a one-off program at formats 5 and 6 (0.943 -> 0.995 bits per vertex at format 6).\n\n";
   } else if (std::isfinite(family_order_bpv)) {
     md << "The order stream takes **" << fixed(family_order_bpv, 2) << " bits per vertex** over the families "
        << "(vertex-weighted), at q " << bits << ".\n\n";
