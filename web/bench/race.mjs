@@ -6,7 +6,7 @@
 //   npm run race --prefix web -- --corpus /work/shared/corpus [--bits 11] [--only a.obj,b.ply]
 //        [--no-large] [--samples 15] [--out DIR]
 //
-// Streams: wfc from this tree's CLI (`wfc encode -q BITS`, default level 7),
+// Streams: wfc from this tree's CLI (`wfc encode -q BITS --no-attributes`, default level 7),
 // Draco from Debian's draco_encoder (`-qp BITS -cl 7`) on the same triangle
 // mesh (the file as wfc reads it, through a lossless keep-order round trip to
 // PLY, so that OFF files and STL welding reach Draco too). The native tools
@@ -79,13 +79,15 @@ function corpusMeshes(args) {
 
 // Both streams of one mesh into dir (kept between runs, keyed by the input's size and mtime and the CLI's).
 function encode(mesh, tools, bits, dir) {
-  const key = `${statSync(mesh.path).size}-${statSync(mesh.path).mtimeMs}-${statSync(tools.cli).mtimeMs}-q${bits}`;
+  const key = `${statSync(mesh.path).size}-${statSync(mesh.path).mtimeMs}-${statSync(tools.cli).mtimeMs}-q${bits}-bare`;
   const base = join(dir, `${mesh.name}.q${bits}`);
   const wfc = `${base}.wfc`, drc = `${base}.drc`, stamp = `${base}.key`;
   if (!existsSync(stamp) || readFileSync(stamp, 'utf8') !== key || !existsSync(wfc) || !existsSync(drc)) {
-    run(tools.cli, ['encode', '-i', mesh.path, '-o', wfc, '-q', String(bits), '--quiet']);
+    // Positions and faces only, for both (format 6 would carry the files' normals, colours and other
+    // values, of which draco_encoder's PLY reader keeps some and drops others).
+    run(tools.cli, ['encode', '-i', mesh.path, '-o', wfc, '-q', String(bits), '--no-attributes', '--quiet']);
     const lossless = `${base}.lossless.wfc`, ply = `${base}.ply`;
-    run(tools.cli, ['encode', '-i', mesh.path, '-o', lossless, '--lossless', '--keep-order', '--quiet']);
+    run(tools.cli, ['encode', '-i', mesh.path, '-o', lossless, '--lossless', '--keep-order', '--no-attributes', '--quiet']);
     run(tools.cli, ['decode', '-i', lossless, '-o', ply]);
     run('draco_encoder', ['-i', ply, '-o', drc, '-qp', String(bits), '-cl', '7']);
     rmSync(lossless); rmSync(ply);
@@ -202,9 +204,9 @@ function report(args, setup, rows, failed, notes) {
   const lines = [];
   lines.push('# wfc vs Draco: decoding in the browser (headless Chromium)', '');
   lines.push(`Written by \`npm run race --prefix web -- --corpus ${args.corpus}\` (web/bench/race.mjs) at git ${rev}${dirty}, format version ${version}, ${new Date().toISOString().slice(0, 10)}.`);
-  lines.push('The format and the decoder are still changing (the decode-speed format change is in progress): rerun the command after it lands; these numbers are of the tree named above.', '');
+  lines.push('Until a release is tagged a format change replaces the format: rerun the command after each; these numbers are of the tree named above.', '');
   lines.push(`- Browser: ${setup.agent}, headless, SwiftShader, cross-origin isolated: ${setup.isolated} (fine timers); 2 shared cores.`);
-  lines.push(`- Quantization ${args.bits} bits for both: \`wfc encode -q ${args.bits}\` (level 7, the default) and \`draco_encoder -qp ${args.bits} -cl 7\` (Debian's draco 1.5.5) on the same triangle mesh; decoded by dist/wfc.wasm and by draco3d 1.5.9's draco_decoder.wasm.`);
+  lines.push(`- Quantization ${args.bits} bits for both: \`wfc encode -q ${args.bits} --no-attributes\` (level 7, the default) and \`draco_encoder -qp ${args.bits} -cl 7\` (Debian's draco 1.5.5) on the same triangle mesh, positions and faces only; decoded by dist/wfc.wasm and by draco3d 1.5.9's draco_decoder.wasm.`);
   lines.push('- Timed span, the same for both: input bytes (a Uint8Array) to JS-owned Float32Array positions and Uint32Array indices (copies out of the wasm heap); Draco as three\'s DRACOLoader does it (a Decoder per decode, DecodeArrayToMesh, GetTrianglesUInt32Array, GetAttributeDataArrayForAllPoints).');
   lines.push('- Warm: each codec decodes each mesh for at least 200 ms first; then samples alternate between the codecs, each sample the mean of a batch of decodes lasting at least 40 ms; median and minimum over the samples (5 to ' + args.samples + ', within a time budget per mesh).');
   lines.push(`- Module instantiation, apart (fetch + compile + instantiate, once): wfc ${setup.wfcInstantiateMs.toFixed(1)} ms, Draco ${setup.dracoInstantiateMs.toFixed(1)} ms.`);
