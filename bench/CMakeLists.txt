@@ -77,3 +77,26 @@ add_executable(wfc_write_subdivided write_subdivided.cpp corpus.cpp subdivision.
 target_include_directories(wfc_write_subdivided PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(wfc_write_subdivided PRIVATE -Wall -Wextra)
 target_link_libraries(wfc_write_subdivided PRIVATE wfc_io wfc OpenMeshCore OpenMeshTools)
+
+# Vertex attributes against Draco (ATTRIBUTES.md; README.md,
+# "wfc_bench_attributes"). families.cpp needs subdivision.cpp (OpenMesh).
+add_executable(wfc_bench_attributes
+  attributes.cpp
+  attribute_inputs.cpp
+  attribute_check.cpp
+  attribute_codecs.cpp
+  attribute_runner.cpp
+  attribute_report.cpp
+  cell_grid.cpp
+  mesh_comparison.cpp
+  generated_meshes.cpp
+  families.cpp
+  corpus.cpp
+  subdivision.cpp
+  progress.cpp
+)
+target_include_directories(wfc_bench_attributes PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(wfc_bench_attributes PRIVATE -Wall -Wextra)
+target_link_libraries(wfc_bench_attributes PRIVATE wfc wfc_io draco::draco OpenMeshCore OpenMeshTools)
+add_test(NAME bench_attributes_quick
+         COMMAND wfc_bench_attributes --quick --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/attributes_quick)

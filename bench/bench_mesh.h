@@ -35,9 +35,11 @@ std::vector<BenchMesh> familyMeshes();
 
 // Every .obj/.off/.ply/.stl file of dir (sorted by name) through
 // wfc::readMeshFile; files that fail are listed in failures, not fatal.
-// only: if not empty, the file names to keep.
+// only: if not empty, the file names to keep. The attributes are dropped
+// (wfc_bench compares positions and faces) unless keep_attributes
+// (wfc_bench_attributes).
 void loadCorpus(const std::string& dir, const std::vector<std::string>& only, std::vector<BenchMesh>& meshes,
-                std::vector<LoadFailure>& failures);
+                std::vector<LoadFailure>& failures, bool keep_attributes = false);
 
 // Loop subdivision (OpenMesh's LoopT) of a closed manifold mesh, once per
 // entry of steps (ascending numbers of subdivision steps). False with a

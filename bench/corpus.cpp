@@ -7,7 +7,7 @@
 namespace wfc_bench {
 
 void loadCorpus(const std::string& dir, const std::vector<std::string>& only, std::vector<BenchMesh>& meshes,
-                std::vector<LoadFailure>& failures) {
+                std::vector<LoadFailure>& failures, bool keep_attributes) {
   std::vector<std::filesystem::path> files;
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
@@ -32,8 +32,8 @@ void loadCorpus(const std::string& dir, const std::vector<std::string>& only, st
     // Positions and faces only: every peer here is given the same bare
     // geometry (Draco, meshoptimizer and the naive peer take no attributes
     // in this benchmark), so sizes compare like with like. Attributes are
-    // measured separately (bench/attributes.cpp).
-    m.mesh.attributes.clear();
+    // measured separately (bench/attributes.cpp), which keeps them.
+    if (!keep_attributes) m.mesh.attributes.clear();
     meshes.push_back(std::move(m));
   }
 }

@@ -2,7 +2,8 @@
 # The full benchmark: build wfc_bench (Release), run it on the corpus, the
 # generated families and the large subdivided meshes, and plot. Writes
 # bench/RESULTS.md, bench/results.csv and bench/*.png. About 30-40 minutes on
-# 2 cores.
+# 2 cores. Then wfc_bench_attributes (about a minute): bench/ATTRIBUTES.md and
+# bench/attributes.csv.
 #   bench/run_full.sh [CORPUS_DIR]          (default /work/shared/corpus)
 # Environment: WFC_BENCH_BUILD (build dir, default /tmp/bench_build),
 # WFC_BENCH_CMAKE_ARGS (extra cmake arguments, e.g. -DWFC_BUILD_TESTS=OFF).
@@ -14,7 +15,7 @@ build="${WFC_BENCH_BUILD:-/tmp/bench_build}"
 
 # shellcheck disable=SC2086  # WFC_BENCH_CMAKE_ARGS is a list of arguments
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release ${WFC_BENCH_CMAKE_ARGS:-} >/dev/null
-cmake --build "$build" -j"$(nproc)" --target wfc_bench
+cmake --build "$build" -j"$(nproc)" --target wfc_bench wfc_bench_attributes
 
 rev="$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
 if [ -n "$(git -C "$root" status --porcelain -- codec 2>/dev/null)" ]; then
@@ -22,3 +23,4 @@ if [ -n "$(git -C "$root" status --porcelain -- codec 2>/dev/null)" ]; then
 fi
 "$build/bench/wfc_bench" --corpus "$corpus" --families --large --out "$here" --note "git $rev"
 python3 "$here/plot.py" "$here/results.csv"
+"$build/bench/wfc_bench_attributes" --corpus "$corpus" --runs 9 --out "$here" --note "git $rev"
