@@ -13,7 +13,7 @@ add_library(wfc_test_support STATIC test_meshes.cpp)
 target_include_directories(wfc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wfc_test_support PUBLIC wfc)
 
-add_executable(wfc_codec_tests roundtrip_test.cpp reconstruction_test.cpp work_limit_test.cpp)
+add_executable(wfc_codec_tests roundtrip_test.cpp reconstruction_test.cpp work_limit_test.cpp attribute_test.cpp)
 target_link_libraries(wfc_codec_tests PRIVATE wfc_test_support wfc GTest::gtest_main)
 
 add_executable(wfc_stream_tests
@@ -36,7 +36,7 @@ target_link_libraries(wfc_stream_tests PRIVATE wfc_internal wfc_test_support GTe
 
 # openmesh_reference_test reads PLY headers as the reader does (white-box),
 # so it compiles those two sources of wfc::io itself.
-add_executable(wfc_io_tests mesh_io_test.cpp openmesh_reference_test.cpp
+add_executable(wfc_io_tests mesh_io_test.cpp mesh_io_attributes_test.cpp openmesh_reference_test.cpp
                             ${PROJECT_SOURCE_DIR}/codec/io/src/ply_header.cpp
                             ${PROJECT_SOURCE_DIR}/codec/io/src/text_cursor.cpp)
 target_include_directories(wfc_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/codec/io/src)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -37,15 +38,15 @@ int exitCodeOf(Error e) { return 10 + int(e); }
 // (tests/cli_usage.sh compares the two, and each with its command's help).
 const char* kCommands =
     "commands:\n"
-    "  encode  -i IN -o OUT.wfc [-q BITS] [--level N] [--keep-order] [--lossless]\n"
-    "          [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper] [--format EXT] [--strict]\n"
-    "          [--quiet]\n"
+    "  encode  -i IN -o OUT.wfc [-q BITS] [-qn BITS] [-qt BITS] [-qc BITS] [-qg BITS] [--level N]\n"
+    "          [--keep-order] [--lossless] [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper]\n"
+    "          [--no-attributes] [--format EXT] [--strict] [--quiet]\n"
     "  decode  -i IN.wfc -o OUT [--format EXT] [--ascii] [--max-memory SIZE] [--quiet]\n"
     "  info    -i IN.wfc [--json]\n"
     "  check   -i IN [-q BITS | --lossless | --grid X,Y,Z,STEP] [--reconstruct=propagate|paper]\n"
     "          [--format EXT] [--strict] [--json]\n"
-    "  compare -i ORIGINAL -d DECODED [-q BITS | --lossless | --grid X,Y,Z,STEP] [--keep-order]\n"
-    "          [--format EXT]\n"
+    "  compare -i ORIGINAL -d DECODED [-q BITS | --lossless | --grid X,Y,Z,STEP] [-qn BITS]\n"
+    "          [-qt BITS] [-qc BITS] [-qg BITS] [--keep-order] [--format EXT]\n"
     "  demo    [-q BITS] [--level N]\n";
 
 // The exit codes, the library's from wfc::Error itself so that a new error
@@ -85,15 +86,25 @@ std::string topHelp() {
 // starting at two spaces (continuations deeper).
 const std::map<std::string, std::string> kCommandHelp = {
     {"encode",
-     "usage: wfc encode -i IN -o OUT.wfc [-q BITS] [--level N] [--keep-order] [--lossless]\n"
-     "                  [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper] [--format EXT] [--strict]\n"
-     "                  [--quiet]\n"
+     "usage: wfc encode -i IN -o OUT.wfc [-q BITS] [-qn BITS] [-qt BITS] [-qc BITS] [-qg BITS] [--level N]\n"
+     "                  [--keep-order] [--lossless] [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper]\n"
+     "                  [--no-attributes] [--format EXT] [--strict] [--quiet]\n"
      "Encode a mesh file (.ply .obj .off .stl) into a .wfc stream: vertices and edges,\n"
      "plus the corrections that make the decoded faces exactly the input's.\n"
      "  -i IN               mesh file, or - for stdin (then --format is required)\n"
      "  -o OUT              output stream, or - for stdout; written atomically\n"
      "  -q BITS             position quantization, 1..30 (default 14), Draco's grid\n"
-     "  --lossless          keep float32 positions bit for bit (no quantization)\n"
+     "  -qn BITS            normals: octahedral, 2..16 (default 8: within 1.1 degrees)\n"
+     "  -qt BITS            texture coordinates, 1..30 (default 10)\n"
+     "  -qc BITS            float colours, 1..30 (default 8); 8- and 16-bit colours\n"
+     "                      and every integer attribute are kept exactly\n"
+     "  -qg BITS            other float attributes, 1..30 (default 8)\n"
+     "                      (-qn/-qt/-qc/-qg 0: those values bit for bit)\n"
+     "  --lossless          keep float32 positions and attributes bit for bit (no\n"
+     "                      quantization; -qn/-qt/-qc/-qg still quantize theirs)\n"
+     "  --no-attributes     encode positions and faces only: drop the normals,\n"
+     "                      texture coordinates, colours and other values the\n"
+     "                      file has\n"
      "  --grid X,Y,Z,STEP   quantize on this grid (origin and step) instead, e.g. so\n"
      "                      that chunks of one model share a grid\n"
      "  --level N           compression effort 0..10 (default 7), like Draco's cl;\n"
@@ -125,12 +136,14 @@ const std::map<std::string, std::string> kCommandHelp = {
      "                      K, M, G or T suffix (powers of 1024); default 2G, about\n"
      "                      9 million triangles; a stream that needs more fails\n"
      "                      with limit_exceeded before it is decoded\n"
-     "  --quiet             no progress (shown on a terminal for a million faces)\n"},
+     "  --quiet             no progress (shown on a terminal for a million faces)\n"
+     "An attribute the output format cannot hold (generic values in OBJ or OFF,\n"
+     "anything in STL) is left out with a warning naming it; PLY holds all.\n"},
     {"info",
      "usage: wfc info -i IN.wfc [--json]\n"
      "Print a stream's header: version, flags, counts, grid, bytes and bits per\n"
-     "vertex per stream, and the number of correction triangles. Reads the header\n"
-     "only.\n"
+     "vertex per stream, the attributes (name, kind, type, coding, bits, bytes) and\n"
+     "the number of correction triangles. Reads the header only.\n"
      "  -i IN.wfc           stream, or - for stdin\n"
      "  --json              one JSON object (correction triangles: key \"corrections\")\n"},
     {"check",
@@ -152,11 +165,12 @@ const std::map<std::string, std::string> kCommandHelp = {
      "  --strict            refuse an input a warning names (exit 26), as for encode\n"
      "  --json              one JSON object (corrections: key \"corrections\")\n"},
     {"compare",
-     "usage: wfc compare -i ORIGINAL -d DECODED [-q BITS | --lossless | --grid X,Y,Z,STEP] [--keep-order]\n"
-     "                   [--format EXT]\n"
+     "usage: wfc compare -i ORIGINAL -d DECODED [-q BITS | --lossless | --grid X,Y,Z,STEP] [-qn BITS]\n"
+     "                   [-qt BITS] [-qc BITS] [-qg BITS] [--keep-order] [--format EXT]\n"
      "Is DECODED (a mesh file written by wfc decode) exactly ORIGINAL as encoded with\n"
      "these options? Same vertex count, positions within half a grid step (bit for\n"
-     "bit with --lossless), the same faces with the same winding; with --keep-order\n"
+     "bit with --lossless), every attribute within its error, the same faces with\n"
+     "the same winding; with --keep-order\n"
      "also the same vertex order, face order and first corners. Exit code 0 when\n"
      "equal, 12 (invalid_mesh) with the first difference otherwise.\n"
      "  -i ORIGINAL         the mesh file that was encoded, or - for stdin\n"
@@ -164,6 +178,7 @@ const std::map<std::string, std::string> kCommandHelp = {
      "  -q BITS             the quantization it was encoded with (default 14)\n"
      "  --lossless          it was encoded with --lossless\n"
      "  --grid X,Y,Z,STEP   it was encoded on this grid\n"
+     "  -qn -qt -qc -qg     the attribute quantization it was encoded with\n"
      "  --keep-order        it was encoded with --keep-order\n"
      "  --format EXT        the format (ply, obj, off, stl) of the input read from\n"
      "                      stdin; required there\n"},
@@ -396,6 +411,11 @@ Status reportNotices(const std::string& path, const Mesh& mesh, const EncodeOpti
     if (notice.kind == MeshNoticeKind::kPrecisionNarrowed && options && !options->lossless_positions &&
         notice.largest_change < 0.5 * gridStep(mesh, *options))
       continue;
+    // Attribute values rounded to float32 matter only where an attribute is
+    // kept bit for bit (bits 0); quantization moves them far more.
+    if (notice.kind == MeshNoticeKind::kAttributePrecisionNarrowed && options && options->normal_bits != 0 &&
+        options->texcoord_bits != 0 && options->color_bits != 0 && options->generic_bits != 0)
+      continue;
     progress.clear();
     std::fprintf(stderr, "wfc: warning: %s: %s (%s)\n", name.c_str(), notice.message.c_str(),
                  meshNoticeName(notice.kind));
@@ -405,6 +425,38 @@ Status reportNotices(const std::string& path, const Mesh& mesh, const EncodeOpti
   return Status::failure(Error::kStrictViolation, name + ": --strict: the input would lose or change data (" +
                                                       std::to_string(shown) + (shown == 1 ? " warning: " : " warnings: ") +
                                                       kinds + ")");
+}
+
+// Normals are stored as directions (format-spec 16.2): a normal whose
+// length is not 1 (within 1%) decodes at length 1. Said in a warning
+// (normals_rescaled), an error with --strict; -qn 0 keeps them bit for bit.
+Status reportRescaledNormals(const std::string& path, const Mesh& mesh, const EncodeOptions& options, bool strict) {
+  if (options.normal_bits == 0) return Status::success();
+  for (const VertexAttribute& a : mesh.attributes) {
+    if (a.kind != AttributeKind::kNormal || a.type != AttributeType::kFloat32 || a.components != 3) continue;
+    const float* n = a.values<float>();
+    uint64_t count = 0, first = 0;
+    double first_length = 0;
+    for (size_t v = 0; v < a.valueCount(); ++v) {
+      const double length = std::sqrt(double(n[3 * v]) * n[3 * v] + double(n[3 * v + 1]) * n[3 * v + 1] +
+                                      double(n[3 * v + 2]) * n[3 * v + 2]);
+      if (std::fabs(length - 1) <= 0.01) continue;
+      if (count++ == 0) first = v, first_length = length;
+    }
+    if (count == 0) continue;
+    const std::string name = path == "-" ? "stdin" : path;
+    char detail[160];
+    std::snprintf(detail, sizeof detail, "first: vertex %llu, length %.6g", (unsigned long long)first, first_length);
+    const std::string message = std::to_string(count) + " normal" + (count == 1 ? "" : "s") + " of attribute '" +
+                                a.name + (count == 1 ? "' is not a unit vector (" : "' are not unit vectors (") + detail +
+                                "): stored as directions, decoded at length 1; -qn 0 keeps them bit for bit";
+    progress.clear();
+    std::fprintf(stderr, "wfc: warning: %s: %s (normals_rescaled)\n", name.c_str(), message.c_str());
+    if (strict)
+      return Status::failure(Error::kStrictViolation,
+                             name + ": --strict: the input would lose or change data (1 warning: normals_rescaled)");
+  }
+  return Status::success();
 }
 
 double secondsSince(std::chrono::steady_clock::time_point t) {
@@ -420,8 +472,32 @@ void printStreamTable(FILE* out, const StreamInfo& info) {
   for (int s = 0; s < StreamInfo::kStreamCount; ++s)
     std::fprintf(out, "  %-10s %10llu %10llu %8.3f\n", info.stream_names[s], (unsigned long long)info.stored_bytes[s],
                  (unsigned long long)info.raw_bytes[s], bitsPerVertex(info.stored_bytes[s], info.vertex_count));
+  for (const StreamInfo::Attribute& a : info.attributes)
+    std::fprintf(out, "  %-10s %10llu %10llu %8.3f  %s %s x%u, %s%s\n", a.name.substr(0, 10).c_str(),
+                 (unsigned long long)a.bytes, (unsigned long long)a.bytes, bitsPerVertex(a.bytes, info.vertex_count),
+                 attributeKindName(a.kind), attributeTypeName(a.type), a.components, a.coding,
+                 a.bits ? (" " + std::to_string(a.bits) + " bits").c_str() : "");
   std::fprintf(out, "  %-10s %10llu %10s %8.3f\n", "total", (unsigned long long)info.total_bytes, "",
                bitsPerVertex(info.total_bytes, info.vertex_count));
+}
+
+// A JSON string literal of arbitrary bytes: quotes, backslashes and control
+// characters escaped, other bytes as they are (names are meant as UTF-8).
+std::string jsonString(const std::string& text) {
+  std::string out = "\"";
+  char buf[8];
+  for (unsigned char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += char(c);
+    } else if (c < 0x20) {
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += char(c);
+    }
+  }
+  return out + "\"";
 }
 
 std::string infoJson(const StreamInfo& info) {
@@ -445,7 +521,18 @@ std::string infoJson(const StreamInfo& info) {
                   (unsigned long long)info.raw_bytes[s], bitsPerVertex(info.stored_bytes[s], info.vertex_count));
     j += buf;
   }
-  return j + "}}";
+  j += "}, \"attributes\": [";
+  for (size_t i = 0; i < info.attributes.size(); ++i) {
+    const StreamInfo::Attribute& a = info.attributes[i];
+    j += std::string(i ? ", " : "") + "{\"name\": " + jsonString(a.name);
+    std::snprintf(buf, sizeof buf,
+                  ", \"kind\": \"%s\", \"type\": \"%s\", \"components\": %u, \"coding\": \"%s\", "
+                  "\"bits\": %d, \"bytes\": %llu, \"bits_per_vertex\": %.4f}",
+                  attributeKindName(a.kind), attributeTypeName(a.type), a.components, a.coding, a.bits,
+                  (unsigned long long)a.bytes, bitsPerVertex(a.bytes, info.vertex_count));
+    j += buf;
+  }
+  return j + "]}";
 }
 
 bool parseEncodeOptions(const Args& args, EncodeOptions& options, std::string& why) {
@@ -463,6 +550,23 @@ bool parseEncodeOptions(const Args& args, EncodeOptions& options, std::string& w
   }
   options.keep_order = args.flag("--keep-order");
   options.lossless_positions = args.flag("--lossless");
+  // --lossless: attributes bit for bit too, unless their own flag says otherwise.
+  if (options.lossless_positions)
+    options.normal_bits = options.texcoord_bits = options.color_bits = options.generic_bits = 0;
+  struct AttributeFlag {
+    const char* flag;
+    int* bits;
+    int lo;
+  };
+  for (const AttributeFlag& a : {AttributeFlag{"-qn", &options.normal_bits, 2}, AttributeFlag{"-qt", &options.texcoord_bits, 1},
+                                 AttributeFlag{"-qc", &options.color_bits, 1}, AttributeFlag{"-qg", &options.generic_bits, 1}}) {
+    if (!args.has(a.flag)) continue;
+    const int hi = a.lo == 2 ? 16 : 30;
+    if (!parseInt(args.get(a.flag), 0, hi, *a.bits) || (*a.bits != 0 && *a.bits < a.lo)) {
+      why = std::string(a.flag) + " takes 0 or " + std::to_string(a.lo) + ".." + std::to_string(hi);
+      return false;
+    }
+  }
   if (options.lossless_positions && (args.has("-q") || args.has("--grid"))) {
     why = "--lossless does not take -q or --grid";
     return false;
@@ -482,8 +586,9 @@ bool parseEncodeOptions(const Args& args, EncodeOptions& options, std::string& w
 }
 
 int runEncode(int argc, char** argv) {
-  Args args = parseArgs(argc, argv, 2, {"-i", "-o", "-q", "--level", "--reconstruct", "--grid", "--format"},
-                        {"--keep-order", "--lossless", "--quiet", "--strict"});
+  Args args = parseArgs(argc, argv, 2,
+                        {"-i", "-o", "-q", "-qn", "-qt", "-qc", "-qg", "--level", "--reconstruct", "--grid", "--format"},
+                        {"--keep-order", "--lossless", "--no-attributes", "--quiet", "--strict"});
   if (!args.error.empty()) return usageError("encode", args.error);
   if (!args.has("-i") || !args.has("-o")) return usageError("encode", "encode needs -i and -o");
   EncodeOptions options;
@@ -502,6 +607,9 @@ int runEncode(int argc, char** argv) {
   std::vector<MeshNotice> notices;
   st = loadMesh(args.get("-i"), format, mesh, notices);
   if (st.ok()) st = reportNotices(args.get("-i"), mesh, &options, args.flag("--strict"), notices);
+  if (!st.ok()) return fail(st);
+  if (args.flag("--no-attributes")) mesh.attributes.clear();  // asked for: no warning
+  st = reportRescaledNormals(args.get("-i"), mesh, options, args.flag("--strict"));
   if (!st.ok()) return fail(st);
   progress.start(mesh.triangleCount() >= kProgressTriangles);
   progress.phase(20, "encoding " + std::to_string(mesh.triangleCount()) + " triangles");
@@ -562,7 +670,20 @@ int runDecode(int argc, char** argv) {
   std::string file;
   MeshWriteOptions write_options;
   write_options.ascii = args.flag("--ascii");
-  st = writeMesh(mesh, format, write_options, file);
+  // An attribute the output format cannot hold (a generic value in OBJ,
+  // normals in STL) is left out with a warning naming it, so that scripts
+  // decoding to OBJ or STL keep working; PLY holds every attribute.
+  write_options.drop_unrepresentable_attributes = true;
+  std::vector<MeshNotice> dropped;
+  st = writeMesh(mesh, format, write_options, file, dropped);
+  if (st.ok()) {
+    const std::string shown = out_path == "-" ? "stdout" : out_path;
+    for (const MeshNotice& notice : dropped) {
+      progress.clear();
+      std::fprintf(stderr, "wfc: warning: %s: %s (%s)\n", shown.c_str(), notice.message.c_str(),
+                   meshNoticeName(notice.kind));
+    }
+  }
   if (!st.ok()) return fail(about(out_path, st));
   st = writeAtomically(out_path, file);
   if (!st.ok()) return fail(st);
@@ -670,7 +791,8 @@ int runCheck(int argc, char** argv) {
 }
 
 int runCompare(int argc, char** argv) {
-  Args args = parseArgs(argc, argv, 2, {"-i", "-d", "-q", "--grid", "--format"}, {"--keep-order", "--lossless"});
+  Args args = parseArgs(argc, argv, 2, {"-i", "-d", "-q", "-qn", "-qt", "-qc", "-qg", "--grid", "--format"},
+                        {"--keep-order", "--lossless"});
   if (!args.error.empty()) return usageError("compare", args.error);
   if (!args.has("-i") || !args.has("-d")) return usageError("compare", "compare needs -i and -d");
   EncodeOptions options;

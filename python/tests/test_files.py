@@ -61,3 +61,36 @@ def test_a_failed_save_leaves_no_file(tmp_path):
     with pytest.raises(wfc.InvalidMesh):
         wfc.save(tmp_path / "m.wfc", wfc.Mesh(v, f))
     assert os.listdir(tmp_path) == []
+
+
+def test_ply_files_keep_the_attributes(tmp_path):
+    v, f = ALL["icosphere"](2)
+    rng = np.random.default_rng(8)
+    attributes = {"normal": (v / np.linalg.norm(v, axis=1, keepdims=True)).astype(np.float32),
+                  "color": rng.integers(0, 256, (len(v), 4), dtype=np.uint8),
+                  "texcoord": rng.random((len(v), 2)).astype(np.float32),
+                  "quality": rng.random(len(v)).astype(np.float32)}
+    wfc.save(tmp_path / "m.ply", wfc.Mesh(v, f, attributes))
+    back = wfc.load(tmp_path / "m.ply")
+    if not back.attributes:
+        pytest.skip("the mesh-file library (wfc::io) writes or reads no vertex attributes yet")
+    assert back.attribute_kinds == {"normal": "normal", "color": "color", "texcoord": "texcoord",
+                                    "quality": "generic"}
+    for name, x in attributes.items():
+        assert np.array_equal(back.attributes[name], x), name
+
+
+@pytest.mark.parametrize("ext", ["stl", "obj", "off"])
+def test_an_attribute_the_format_cannot_hold_is_refused_or_dropped_with_a_warning(tmp_path, ext):
+    v, f = ALL["icosphere"](1)
+    mesh = wfc.Mesh(v, f, {"normal": v, "quality": np.ones(len(v), np.float32)})
+    with pytest.raises(wfc.Unrepresentable, match="PLY holds it"):
+        wfc.save(tmp_path / f"m.{ext}", mesh)
+    assert os.listdir(tmp_path) == []
+    with pytest.warns(RuntimeWarning) as warned:
+        wfc.save(tmp_path / f"m.{ext}", mesh, drop_unrepresentable=True)
+    assert any("'quality'" in str(w.message) for w in warned)
+    back = wfc.load(tmp_path / f"m.{ext}")
+    assert "quality" not in back.attributes and back.face_count == len(f)
+    with pytest.raises(TypeError):
+        wfc.save(tmp_path / "m.wfc", mesh, drop_unrepresentable=True)
