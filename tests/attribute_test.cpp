@@ -33,7 +33,7 @@ VertexAttribute attribute(const std::string& name, AttributeKind kind, Attribute
   a.type = type;
   a.components = components;
   a.data.resize(values.size() * sizeof(T));
-  std::memcpy(a.data.data(), values.data(), a.data.size());
+  if (!values.empty()) std::memcpy(a.data.data(), values.data(), a.data.size());  // (no null pointers to memcpy)
   return a;
 }
 
