@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <vector>
 
@@ -25,6 +26,14 @@ inline wfc::DecodeLimits fuzzLimits() {
   limits.max_edges = 1 << 21;
   limits.max_memory_bytes = uint64_t(512) << 20;
   return limits;
+}
+
+// Says which rule broke (and the codec's message, when there is one) before
+// aborting, so that a crash report names its cause.
+[[noreturn]] inline void fail(const char* rule, const wfc::Status* status = nullptr) {
+  std::fprintf(stderr, "decode_check: %s%s%s\n", rule, status ? ": " : "",
+               status ? status->message.c_str() : "");
+  std::abort();
 }
 
 inline void checkDecode(const uint8_t* data, size_t size) {
@@ -58,11 +67,14 @@ inline void checkDecode(const uint8_t* data, size_t size) {
   std::vector<uint8_t> stream;
   st = wfc::encode(mesh, options, stream);
   if (st.code == wfc::Error::kUnrepresentable) return;
-  if (!st.ok()) std::abort();
+  if (!st.ok()) fail("the encoder refused a decoded mesh", &st);
   wfc::Mesh back;
-  if (!wfc::decode(stream.data(), stream.size(), wfc::DecodeLimits{}, back).ok()) std::abort();
-  if (back.positions.size() != mesh.positions.size() || back.triangles != mesh.triangles) std::abort();
-  if (!wfc::verifyDecoded(mesh, options, back).ok()) std::abort();
+  st = wfc::decode(stream.data(), stream.size(), wfc::DecodeLimits{}, back);
+  if (!st.ok()) fail("the re-encoded stream does not decode", &st);
+  if (back.positions.size() != mesh.positions.size() || back.triangles != mesh.triangles)
+    fail("the re-encoded stream decodes to other triangles");
+  st = wfc::verifyDecoded(mesh, options, back);
+  if (!st.ok()) fail("the re-encoded stream is outside the documented error", &st);
 }
 
 }  // namespace wfc_fuzz

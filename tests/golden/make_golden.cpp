@@ -1138,6 +1138,9 @@ int main(int argc, char** argv) {
     writeMustFail(fail_dir, "corrupt_stream-attribute-components-zero", descriptor(2, 2, 0));
     writeMustFail(fail_dir, "corrupt_stream-attribute-unknown-coding", descriptor(4, 3, 4));
     writeMustFail(fail_dir, "corrupt_stream-attribute-octahedral-not-a-normal", descriptor(0, 0, 3));
+    // The texture coordinates (grid, 2 components) relabelled a normal: a
+    // normal is 3 float32 components in every coding.
+    writeMustFail(fail_dir, "corrupt_stream-attribute-normal-of-two-components", descriptor(1, 0, 0));
     writeMustFail(fail_dir, "corrupt_stream-attribute-octahedral-bits-17", descriptor(0, 5 + 6, 17));
     writeMustFail(fail_dir, "corrupt_stream-attribute-grid-bits-31", descriptor(1, fields_of_texcoord, 31));
     writeMustFail(fail_dir, "corrupt_stream-attribute-grid-of-an-integer-type", descriptor(1, 1, 2));

@@ -104,6 +104,9 @@ Status checkAttribute(size_t i, const AttributeHeader& a) {
   if (uint8_t(a.type) > uint8_t(AttributeType::kUint32)) return corruptAttribute(i, "unknown type");
   if (a.components < 1 || a.components > 4) return corruptAttribute(i, "components must be 1..4");
   if (a.coding >= kAttributeCodingCount) return corruptAttribute(i, "unknown coding");
+  // A normal has one shape whatever its coding: the encoder takes no other.
+  if (a.kind == AttributeKind::kNormal && (a.type != AttributeType::kFloat32 || a.components != 3))
+    return corruptAttribute(i, "a normal must be 3 float32 components");
   const bool is_float = a.type == AttributeType::kFloat32;
   switch (a.coding) {
     case kCodingGrid:
@@ -122,8 +125,7 @@ Status checkAttribute(size_t i, const AttributeHeader& a) {
       break;
     }
     case kCodingOctahedral:
-      if (a.kind != AttributeKind::kNormal || !is_float || a.components != 3)
-        return corruptAttribute(i, "octahedral coding of something other than float32 normals");
+      if (a.kind != AttributeKind::kNormal) return corruptAttribute(i, "octahedral coding of something other than a normal");
       if (a.bits < 2 || a.bits > 16) return corruptAttribute(i, "octahedral bits must be 2..16");
       break;
     default:
