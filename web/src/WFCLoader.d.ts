@@ -1,6 +1,6 @@
 // Types of src/WFCLoader.js.
 import { BufferGeometry, Loader, LoadingManager } from 'three';
-import type { DecodeLimits } from '../dist/wfc.mjs';
+import type { DecodedMesh, DecodeLimits, StreamInfo } from '../dist/wfc.mjs';
 
 export class WFCLoader extends Loader<BufferGeometry> {
   constructor(manager?: LoadingManager);
@@ -14,6 +14,10 @@ export class WFCLoader extends Loader<BufferGeometry> {
        onError?: (error: unknown) => void): void;
   parse(buffer: ArrayBuffer, onLoad: (geometry: BufferGeometry) => void, onError?: (error: unknown) => void): void;
   decodeGeometry(buffer: ArrayBuffer | Uint8Array): Promise<BufferGeometry>;
+  /** The decoder's result, decoded on the loader's worker pool. */
+  decodeMesh(buffer: ArrayBuffer | Uint8Array): Promise<DecodedMesh>;
+  /** What the stream's header says. */
+  streamInfo(buffer: ArrayBuffer | Uint8Array): Promise<StreamInfo>;
   /** Terminates the decoder's workers. */
   dispose(): this;
 }

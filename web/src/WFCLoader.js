@@ -9,10 +9,8 @@
 // in the native decoder's order, and the stream's vertex attributes under
 // three.js's names (geometryAttributes below; web/README.md).
 //
-// TODO(glTF extension): a GLTFLoader plugin for the wfc glTF extension
-// (GLTFLoader.register((parser) => new GLTFWfcExtension(parser, this))), as
-// DRACOLoader serves KHR_draco_mesh_compression, once that extension is
-// specified.
+// For glTF with WFC_mesh_compression primitives, GLTFWfcExtension.js is
+// the GLTFLoader plugin, decoding on this loader's pool.
 import { BufferAttribute, BufferGeometry, FileLoader, Loader, REVISION } from 'three';
 
 // three.js's texture coordinate sets: 'uv', then 'uv1' .. 'uv3' since r151
@@ -101,10 +99,22 @@ export class WFCLoader extends Loader {
     this.decodeGeometry(buffer).then(onLoad).catch(onError);
   }
 
+  // Resolves to the decoder's result (dist/wfc.d.mts, DecodedMesh), decoded
+  // on the pool; rejects with the decoder's WfcError.
+  async decodeMesh(buffer) {
+    const pool = await this._getPool();
+    return pool.decode(buffer, { limits: this.decodeLimits });
+  }
+
+  // Resolves to what the stream's header says (StreamInfo).
+  async streamInfo(buffer) {
+    const pool = await this._getPool();
+    return pool.info(buffer);
+  }
+
   // Resolves to a BufferGeometry; rejects with the decoder's WfcError.
   async decodeGeometry(buffer) {
-    const pool = await this._getPool();
-    const mesh = await pool.decode(buffer, { limits: this.decodeLimits });
+    const mesh = await this.decodeMesh(buffer);
     const geometry = new BufferGeometry();
     geometry.setIndex(new BufferAttribute(mesh.indices, 1));
     geometry.setAttribute('position', new BufferAttribute(mesh.positions, 3));

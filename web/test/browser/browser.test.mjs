@@ -175,6 +175,42 @@ test('WFCLoader puts attributes-q14\'s attributes on the geometry; the pool retu
   await page.close();
 });
 
+test('GLTFLoader with GLTFWfcExtension decodes a WFC_mesh_compression primitive on the workers', { skip }, async () => {
+  const page = await openPage(browser, `${server.url}/test/browser/blank.html`, errors);
+  const result = await page.evaluate(async () => {
+    const { createDecoder } = await import('/dist/wfc.mjs');
+    const { WFCLoader } = await import('/src/WFCLoader.js');
+    const { GLTFWfcExtension } = await import('/src/GLTFWfcExtension.js');
+    const { GLTFLoader } = await import('/node_modules/three/examples/jsm/loaders/GLTFLoader.js');
+    const { compressedAsset } = await import('/test/common/gltf_asset.mjs');
+    const stream = new Uint8Array(await (await fetch('/golden/must-decode/attributes-q14.wfc')).arrayBuffer());
+    const direct = (await createDecoder()).decode(stream);
+    const wfcLoader = new WFCLoader().setWorkerLimit(1);
+    const loader = new GLTFLoader().register((parser) => new GLTFWfcExtension(parser, wfcLoader));
+    const gltf = await loader.parseAsync(compressedAsset(direct, stream), '');
+    const broken = stream.slice();
+    broken[broken.length - 9] ^= 0x40;
+    const error = await loader.parseAsync(compressedAsset(direct, stream, { bin: broken }), '').then(() => null, (e) => e.code);
+    wfcLoader.dispose();
+    let geometry = null;
+    gltf.scene.traverse((o) => { if (o.isMesh) geometry = o.geometry; });
+    const same = (a, b) => a.constructor === b.constructor && a.length === b.length && a.every((x, i) => Object.is(x, b[i]));
+    return {
+      index: same(geometry.index.array, direct.indices),
+      position: same(geometry.getAttribute('position').array, direct.positions),
+      attributes: ['normal', 'uv', 'color', '_label', '_weight'].map((name, i) =>
+        `${name} ${same(geometry.getAttribute(name).array, direct.attributes[i].values)}`),
+      error,
+    };
+  });
+  assert.deepEqual(result, {
+    index: true, position: true,
+    attributes: ['normal true', 'uv true', 'color true', '_label true', '_weight true'],
+    error: 'checksum_mismatch',
+  });
+  await page.close();
+});
+
 test('the demo page draws the mesh (the screenshot is not a blank canvas)', { skip }, async () => {
   const page = await openPage(browser, `${server.url}/demo/`, errors);
   await page.waitForFunction(() => window.wfcDemo && (window.wfcDemo.error || window.wfcDemo.frames > 5), { timeout: 60000 });
