@@ -2,8 +2,8 @@
 # The full benchmark: build wfc_bench (Release), run it on the corpus, the
 # generated families and the large subdivided meshes, and plot. Writes
 # bench/RESULTS.md, bench/results.csv and bench/*.png. About 30-40 minutes on
-# 2 cores. Then wfc_bench_attributes (about a minute): bench/ATTRIBUTES.md and
-# bench/attributes.csv.
+# 2 cores. Then wfc_bench_attributes (about a minute): bench/ATTRIBUTES.md,
+# bench/attributes.csv and bench/attributes_*.png.
 #   bench/run_full.sh [CORPUS_DIR]          (default /work/shared/corpus)
 # Environment: WFC_BENCH_BUILD (build dir, default /tmp/bench_build),
 # WFC_BENCH_CMAKE_ARGS (extra cmake arguments, e.g. -DWFC_BUILD_TESTS=OFF).
@@ -24,3 +24,4 @@ fi
 "$build/bench/wfc_bench" --corpus "$corpus" --families --large --out "$here" --note "git $rev"
 python3 "$here/plot.py" "$here/results.csv"
 "$build/bench/wfc_bench_attributes" --corpus "$corpus" --runs 9 --out "$here" --note "git $rev"
+python3 "$here/plot_attributes.py" "$here/attributes.csv"
