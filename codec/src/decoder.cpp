@@ -199,6 +199,11 @@ Status decodeProfiled(const uint8_t* data, size_t size, const DecodeLimits& limi
   Status st = readContainer(data, size, limits, h, streams);
   clock.stageDone(0);
   if (st.ok()) st = decodeFaces(h, streams, limits, model, instances, out, clock);
+  // What only the reconstruction reads, freed before the vertex predictor
+  // builds its tables (the decode's peak of memory).
+  model.graph = EdgeGraph{};
+  std::vector<uint32_t>().swap(model.edge_share);
+  std::vector<uint8_t>().swap(model.accepted);
   if (st.ok()) st = decodePositions(h, streams, model, instances, out.positions);
   if (st.ok() && !h.attributes.empty()) st = decodeAttributes(h, model, instances, out);
   clock.stageDone(7);

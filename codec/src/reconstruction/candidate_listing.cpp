@@ -21,8 +21,12 @@ Status listThreeCycles(const EdgeGraph& g, const EdgeList& edges, uint64_t max_c
     share_of = edge_share->data();
   }
   const uint32_t n = g.vertex_count;
-  // A mesh has about as many triangles as 2/3 of its edges.
-  out.reserve(std::min<uint64_t>(max_candidates, g.edge_count));
+  // A closed mesh has 2/3 as many triangles as edges; a few false 3-cycles
+  // come on top. Reserving for that (rather than one per edge) keeps the
+  // list, alive through the whole decode, a third smaller; a graph with
+  // more 3-cycles (inner faces, tetrahedra) grows it.
+  const uint64_t expected = uint64_t(g.edge_count) * 2 / 3;
+  out.reserve(std::min<uint64_t>(max_candidates, expected + expected / 16 + 16));
   // mark[a] = 1 + id of edge {a, c} while c is being processed.
   std::vector<uint32_t> mark(n, 0);
   uint64_t work = 0;

@@ -20,6 +20,10 @@ Corrections computeCorrections(const std::vector<uint8_t>& accepted, const std::
 
 std::vector<uint32_t> faceInstances(const std::vector<uint8_t>& accepted, const Corrections& corrections) {
   std::vector<uint32_t> faces;
+  // At most the accepted ones and the added ones: reserved so that the
+  // array, alive through the decode, has no doubling slack.
+  faces.reserve(size_t(std::count_if(accepted.begin(), accepted.end(), [](uint8_t x) { return x != 0; })) +
+                corrections.added.size());
   size_t r = 0, a = 0;
   for (uint32_t i = 0; i < uint32_t(accepted.size()); ++i) {
     bool keep = accepted[i];
