@@ -59,6 +59,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s: %s\n", file.c_str(), st.message.c_str());
       continue;
     }
+    // Positions and faces, as the Draco peer gets them (and as wfc_bench's
+    // corpus reads them): a file's attributes would be timed on wfc's side only.
+    mesh.attributes.clear();
     wfc::EncodeOptions options;
     options.quantization_bits = bits;
     options.level = level;
