@@ -100,3 +100,8 @@ target_compile_options(wfc_bench_attributes PRIVATE -Wall -Wextra)
 target_link_libraries(wfc_bench_attributes PRIVATE wfc wfc_io draco::draco OpenMeshCore OpenMeshTools)
 add_test(NAME bench_attributes_quick
          COMMAND wfc_bench_attributes --quick --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/attributes_quick)
+
+# The coincident-vertex families (COINCIDENT.md; bench/coincident.sh runs them).
+add_executable(wfc_coincident_meshes coincident.cpp)
+target_compile_options(wfc_coincident_meshes PRIVATE -Wall -Wextra)
+target_link_libraries(wfc_coincident_meshes PRIVATE wfc_io wfc)
