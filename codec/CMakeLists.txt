@@ -14,6 +14,7 @@ set(wfc_codec_sources
   src/prepare/quantization.cpp
   src/prepare/canonical_order.cpp
   src/prepare/traversal_order.cpp
+  src/prepare/weld.cpp
   src/reconstruction/edge_graph.cpp
   src/reconstruction/candidate_listing.cpp
   src/reconstruction/reconstruction.cpp

@@ -13,7 +13,8 @@ add_library(wfc_test_support STATIC test_meshes.cpp)
 target_include_directories(wfc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wfc_test_support PUBLIC wfc)
 
-add_executable(wfc_codec_tests roundtrip_test.cpp reconstruction_test.cpp work_limit_test.cpp attribute_test.cpp)
+add_executable(wfc_codec_tests roundtrip_test.cpp reconstruction_test.cpp work_limit_test.cpp attribute_test.cpp
+                               weld_test.cpp)
 target_link_libraries(wfc_codec_tests PRIVATE wfc_test_support wfc GTest::gtest_main)
 
 add_executable(wfc_stream_tests

@@ -335,6 +335,24 @@ run encode -i attr.ply -o bare.wfc --no-attributes --strict
 want_rc 0 "encode --no-attributes"
 run info -i bare.wfc --json
 grep -q '"attributes": \[\]' out.txt || fail "--no-attributes left attributes: $(cat out.txt)"
+# --weld merges copies with equal position and attributes only: a quad split
+# into two triangles of its own vertices (6 at 4 positions), one corner's copy
+# with another texture coordinate (a seam), so 5 vertices are left.
+printf 'OFF\n6 2 0\n0 0 0\n1 0 0\n1 1 0\n0 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 3 4 5\n' >split.off
+run encode -i split.off -o split.wfc --weld
+want_rc 0 "encode --weld"
+want_err '^wfc: welded: 2 vertices merged .*, 4 left$' "encode --weld names the merged vertices"
+run decode -i split.wfc -o split-back.off
+want_rc 0 "decode a welded stream"
+grep -q '^4 2 ' split-back.off || fail "--weld: the decoded quad is not 4 vertices, 2 faces: $(head -3 split-back.off | tr '\n' ' ')"
+run compare -i split.off -d split-back.off
+[ "$rc" -ne 0 ] || fail "compare of a welded decode against its input says equal"
+run encode -i split.off -o split.wfc
+want_no_err 'welded' "encode without --weld welds nothing"
+printf 'STOFF\n6 2 0\n0 0 0 0 0\n1 0 0 1 0\n1 1 0 1 1\n0 0 0 0.5 0\n1 1 0 1 1\n0 1 0 0 1\n3 0 1 2\n3 3 4 5\n' >seam.off
+run encode -i seam.off -o seam.wfc --weld
+want_rc 0 "encode --weld with texture coordinates"
+want_err '^wfc: welded: 1 vertices merged .*, 5 left$' "--weld keeps copies whose texture coordinates differ"
 for bad in '-qn 1' '-qn 17' '-qt 31' '-qc -1' '-qg x'; do
   run encode -i attr.ply -o attr.wfc $bad
   want_rc 2 "encode $bad"

@@ -40,7 +40,7 @@ const char* kCommands =
     "commands:\n"
     "  encode  -i IN -o OUT.wfc [-q BITS] [-qn BITS] [-qt BITS] [-qc BITS] [-qg BITS] [--level N]\n"
     "          [--keep-order] [--lossless] [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper]\n"
-    "          [--no-attributes] [--format EXT] [--strict] [--quiet]\n"
+    "          [--no-attributes] [--weld] [--format EXT] [--strict] [--quiet]\n"
     "  decode  -i IN.wfc -o OUT [--format EXT] [--ascii] [--max-memory SIZE] [--quiet]\n"
     "  info    -i IN.wfc [--json]\n"
     "  check   -i IN [-q BITS | --lossless | --grid X,Y,Z,STEP] [--reconstruct=propagate|paper]\n"
@@ -88,7 +88,7 @@ const std::map<std::string, std::string> kCommandHelp = {
     {"encode",
      "usage: wfc encode -i IN -o OUT.wfc [-q BITS] [-qn BITS] [-qt BITS] [-qc BITS] [-qg BITS] [--level N]\n"
      "                  [--keep-order] [--lossless] [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper]\n"
-     "                  [--no-attributes] [--format EXT] [--strict] [--quiet]\n"
+     "                  [--no-attributes] [--weld] [--format EXT] [--strict] [--quiet]\n"
      "Encode a mesh file (.ply .obj .off .stl) into a .wfc stream: vertices and edges,\n"
      "plus the corrections that make the decoded faces exactly the input's.\n"
      "  -i IN               mesh file, or - for stdin (then --format is required)\n"
@@ -105,6 +105,10 @@ const std::map<std::string, std::string> kCommandHelp = {
      "  --no-attributes     encode positions and faces only: drop the normals,\n"
      "                      texture coordinates, colours and other values the\n"
      "                      file has\n"
+     "  --weld              merge the copies of each vertex first (equal float32\n"
+     "                      position and equal attribute values, bit for bit), as\n"
+     "                      Draco does: gives up vertex identity (fewer vertices,\n"
+     "                      other indices; compare then fails against the input)\n"
      "  --grid X,Y,Z,STEP   quantize on this grid (origin and step) instead, e.g. so\n"
      "                      that chunks of one model share a grid\n"
      "  --level N           compression effort 0..10 (default 7), like Draco's cl;\n"
@@ -588,7 +592,7 @@ bool parseEncodeOptions(const Args& args, EncodeOptions& options, std::string& w
 int runEncode(int argc, char** argv) {
   Args args = parseArgs(argc, argv, 2,
                         {"-i", "-o", "-q", "-qn", "-qt", "-qc", "-qg", "--level", "--reconstruct", "--grid", "--format"},
-                        {"--keep-order", "--lossless", "--no-attributes", "--quiet", "--strict"});
+                        {"--keep-order", "--lossless", "--no-attributes", "--weld", "--quiet", "--strict"});
   if (!args.error.empty()) return usageError("encode", args.error);
   if (!args.has("-i") || !args.has("-o")) return usageError("encode", "encode needs -i and -o");
   EncodeOptions options;
@@ -611,6 +615,10 @@ int runEncode(int argc, char** argv) {
   if (args.flag("--no-attributes")) mesh.attributes.clear();  // asked for: no warning
   st = reportRescaledNormals(args.get("-i"), mesh, options, args.flag("--strict"));
   if (!st.ok()) return fail(st);
+  // Asked for, so no warning: the summary says how many were merged.
+  size_t welded = 0;
+  const bool weld = args.flag("--weld");
+  if (weld && !(st = weldVertices(mesh, &welded)).ok()) return fail(about(args.get("-i"), st));
   progress.start(mesh.triangleCount() >= kProgressTriangles);
   progress.phase(20, "encoding " + std::to_string(mesh.triangleCount()) + " triangles");
   auto start = std::chrono::steady_clock::now();
@@ -633,6 +641,9 @@ int runEncode(int argc, char** argv) {
                  (unsigned long long)report.info.correction_count, (unsigned long long)report.false_accepted,
                  (unsigned long long)report.added_from_candidates, (unsigned long long)report.added_explicit,
                  (unsigned long long)report.winding_exceptions);
+    if (weld)
+      std::fprintf(stderr, "wfc: welded: %zu vertices merged into their copies (equal position and attributes), %llu left\n",
+                   welded, (unsigned long long)report.info.vertex_count);
   }
   return 0;
 }

@@ -51,7 +51,8 @@ for kind in static shared; do
     exported=$(nm -DC --defined-only "$lib" | grep ' T ' | sed 's/^.* T //' | grep '^wfc::' | sed 's/(.*//' | sort -u)
     expected=$(printf '%s\n' wfc::analyze wfc::attributeKindName wfc::attributeTypeName wfc::attributeTypeSize \
                  wfc::decode wfc::defaultMesh wfc::encode wfc::errorName \
-                 wfc::formatVersion wfc::gridStep wfc::maxPositionError wfc::readInfo wfc::verifyDecoded | sort -u)
+                 wfc::formatVersion wfc::gridStep wfc::maxPositionError wfc::readInfo wfc::verifyDecoded \
+                 wfc::weldVertices | sort -u)
     [ "$exported" = "$expected" ] || fail "shared: exported functions differ from the public API:
 $exported"
     if nm -DC --defined-only "$lib" | grep -qi 'zstd'; then fail "shared: libwfc.so exports zstd symbols"; fi

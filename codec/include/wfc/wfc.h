@@ -253,6 +253,19 @@ WFC_API Status decode(const uint8_t* data, size_t size, const DecodeLimits& limi
 // Read and check only the header (and its checksum).
 WFC_API Status readInfo(const uint8_t* data, size_t size, StreamInfo& info);
 
+// Merges the copies of each vertex, as Draco's encoder does: vertices whose
+// float32 positions are bitwise equal and whose values of every attribute
+// are bitwise equal too become the first of them (so attributes are kept,
+// and seam copies with different texture coordinates or normals stay
+// apart); the survivors keep their input order, the triangles are remapped,
+// no vertex is dropped for being unreferenced, and faces are neither
+// dropped nor reordered. This gives up vertex identity: the mesh has fewer
+// vertices and other indices, so encode() then no longer reproduces the
+// caller's original mesh. merged_count (optional) gets the vertices merged
+// away. kInvalidMesh, with mesh unchanged, for a corner index out of range or
+// an attribute without one value per vertex.
+WFC_API Status weldVertices(Mesh& mesh, size_t* merged_count = nullptr);
+
 // What encode() with these options would need (candidates, decisions,
 // corrections, winding exceptions), without writing a stream. The counts of
 // the propagating reconstruction depend on the canonical vertex order, hence
