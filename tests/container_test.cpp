@@ -110,7 +110,7 @@ TEST(Container, onlyTheFormatVersionIsRead) {
 
 TEST(Container, headerFieldChecksHaveTheirOwnErrors) {
   const std::vector<uint8_t> s = written();
-  EXPECT_EQ(readError(withByte(s, 5, 0x10)), Error::kReservedBitsSet);      // a reserved flag bit
+  EXPECT_EQ(readError(withByte(s, 5, 0x20)), Error::kReservedBitsSet);      // a reserved flag bit
   EXPECT_EQ(readError(withByte(s, 6, 31)), Error::kCorruptStream);          // quantization_bits
   EXPECT_EQ(readError(withByte(s, 7, 2)), Error::kUnsupportedVersion);      // unknown reconstruction
   std::vector<uint8_t> damaged = s;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "test_meshes.h"
+#include "wfc/verify.h"
 #include "wfc/wfc.h"
 
 namespace wfc_test {
@@ -1024,6 +1025,74 @@ TEST(DecodeLimitsTest, candidatesCountAgainstTheMemoryBudgetAsTheyAreListed) {
   status = wfc::decode(encoded.bytes.data(), encoded.bytes.size(), limits, out);
   EXPECT_EQ(status.code, wfc::Error::kLimitExceeded) << statusText(status);
   EXPECT_NE(status.message.find("header"), std::string::npos) << status.message;
+}
+
+// ---------------------------------------------------------------------------
+// Copies: vertices at an already coded position (format-spec 9.1.8).
+
+// icosphere(2) as a soup (every face its own vertices) plus, at the end, an
+// unreferenced copy of vertex 0.
+wfc::Mesh sphereSoup() {
+  const wfc::Mesh sphere = icosphere(2);
+  wfc::Mesh soup;
+  for (uint32_t t : sphere.triangles) {
+    soup.positions.insert(soup.positions.end(), sphere.positions.begin() + 3 * t, sphere.positions.begin() + 3 * t + 3);
+    soup.triangles.push_back(uint32_t(soup.triangles.size()));
+  }
+  soup.positions.insert(soup.positions.end(), soup.positions.begin(), soup.positions.begin() + 3);
+  return soup;
+}
+
+// Every input vertex at one float position decodes to one float position.
+void expectCopiesDecodeAlike(const wfc::Mesh& input, const wfc::Mesh& decoded) {
+  ASSERT_EQ(decoded.vertexCount(), input.vertexCount());
+  std::map<std::vector<uint32_t>, std::vector<uint32_t>> decoded_at;
+  for (size_t v = 0; v < input.vertexCount(); ++v) {
+    std::vector<uint32_t> key(3), value(3);
+    std::memcpy(key.data(), &input.positions[3 * v], 12);
+    std::memcpy(value.data(), &decoded.positions[3 * v], 12);
+    auto [it, inserted] = decoded_at.emplace(key, value);
+    EXPECT_TRUE(inserted || it->second == value) << "input vertex " << v << " decodes apart from its copies";
+  }
+}
+
+TEST(RoundTrip, soupCopiesRoundTripExactlyAndSetCopies) {
+  const wfc::Mesh soup = sphereSoup();
+  for (const char* name : {"q14", "q11_keep_order", "q14_level10", "q11_keep_order_level10", "q14_paper"}) {
+    SCOPED_TRACE(name);
+    const wfc::EncodeOptions options = optionsFor(configNamed(name));
+    Encoded encoded = encodeMesh(soup, options);
+    ASSERT_TRUE(encoded.status.ok()) << statusText(encoded.status);
+    EXPECT_TRUE(encoded.report.info.copies);
+    wfc::Mesh decoded;
+    ASSERT_TRUE(decodeBytes(encoded.bytes, decoded));
+    const wfc::Status st = wfc::verifyDecoded(soup, options, decoded);
+    EXPECT_TRUE(st.ok()) << st.message;
+    if (options.keep_order) expectCopiesDecodeAlike(soup, decoded);
+    // Without copies the same soup is far larger: the copies are what it saves.
+    wfc::Mesh welded = soup;
+    ASSERT_TRUE(wfc::weldVertices(welded).ok());
+    Encoded welded_encoded = encodeMesh(welded, options);
+    ASSERT_TRUE(welded_encoded.status.ok());
+    EXPECT_LT(encoded.bytes.size(), 4 * welded_encoded.bytes.size());
+  }
+}
+
+TEST(RoundTrip, meshWithoutCopiesLeavesCopiesClear) {
+  Encoded encoded = encodeMesh(icosphere(3), optionsFor(configNamed("q14")));
+  ASSERT_TRUE(encoded.status.ok());
+  EXPECT_FALSE(encoded.report.info.copies);
+  EXPECT_EQ(encoded.bytes[5] & 0x10, 0);
+}
+
+TEST(RoundTrip, losslessCopiesAreNotCoded) {
+  // Float positions (9.2) are stored as they are; COPIES is for grid cells.
+  Encoded encoded = encodeMesh(sphereSoup(), optionsFor(configNamed("lossless")));
+  ASSERT_TRUE(encoded.status.ok());
+  EXPECT_FALSE(encoded.report.info.copies);
+  wfc::Mesh decoded;
+  ASSERT_TRUE(decodeBytes(encoded.bytes, decoded));
+  EXPECT_TRUE(wfc::verifyDecoded(sphereSoup(), optionsFor(configNamed("lossless")), decoded).ok());
 }
 
 }  // namespace

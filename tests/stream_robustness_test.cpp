@@ -124,7 +124,7 @@ TEST(StreamRobustness, decodeRejectsUnknownVersion) {
   const std::vector<uint8_t> base = encodeOrDie(awkwardMesh());
   // Every other version, older ones included: one format version until a
   // release (format-spec 1.3).
-  for (int version : {0, 1, 2, 3, 4, 5, 7, 255}) {
+  for (int version : {0, 1, 2, 3, 4, 5, 6, 8, 255}) {
     std::vector<uint8_t> s = withHeaderByte(base, 4, uint8_t(version));
     wfc::Mesh out;
     EXPECT_EQ(decodeCopy(s.data(), s.size(), out), Error::kUnsupportedVersion) << "version " << version;
@@ -133,7 +133,7 @@ TEST(StreamRobustness, decodeRejectsUnknownVersion) {
 
 TEST(StreamRobustness, decodeRejectsReservedFlagBits) {
   std::vector<uint8_t> base = encodeOrDie(awkwardMesh());
-  for (int bit = 4; bit < 8; ++bit) {  // bit 3 is ATTRIBUTES (format-spec 3.2)
+  for (int bit = 5; bit < 8; ++bit) {  // bit 3 is ATTRIBUTES, bit 4 COPIES (format-spec 3.2)
     std::vector<uint8_t> s = withHeaderByte(base, 5, uint8_t(base[5] | (1u << bit)));
     wfc::Mesh out;
     EXPECT_EQ(decodeCopy(s.data(), s.size(), out), Error::kReservedBitsSet) << "bit " << bit;

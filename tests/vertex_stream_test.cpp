@@ -35,6 +35,7 @@ VertexStreamOptions optionsOf(Stream s) {
   VertexStreamOptions o;
   o.id_order = s == Stream::kIdOrder;
   o.prediction_order = s == Stream::kPredictionOrder;
+  o.try_copies = false;  // the copies tests (9.1.8) ask for them
   return o;
 }
 using Edges = wfc::EdgeList;
@@ -155,7 +156,7 @@ wfc::Status decode(const std::vector<uint8_t>& bytes, size_t size, const CellMes
   std::copy(bytes.begin(), bytes.begin() + size, copy.get());
   const wfc_test::ReferenceFaces faces = wfc_test::referenceFaces(m.triangles, m.edges);
   return wfc::readPredictedCells(copy.get(), size, m.vertexCount(), faces.candidates, faces.instances, m.edges, min_cell,
-                                 max_cell, cells);
+                                 max_cell, false, cells);
 }
 
 // In both orders.
@@ -480,7 +481,7 @@ TEST(VertexStream, listedCandidatesWriteTheSameBytesAsTheTriangleList) {
       EXPECT_EQ(by_ids, encode(listed, stream)) << nameOf(stream);
       std::vector<int32_t> cells;
       ASSERT_TRUE(wfc::readPredictedCells(by_ids.data(), by_ids.size(), m.vertexCount(), model.candidates, instances,
-                                          m.edges, kInt32Min, kInt32Max, cells)
+                                          m.edges, kInt32Min, kInt32Max, false, cells)
                       .ok());
       EXPECT_EQ(cells, m.cells);
     }
@@ -544,6 +545,90 @@ TEST(VertexStream, decodeOfArbitraryBytesFailsOrStaysInRange) {
     for (int32_t c : cells) ASSERT_TRUE(c >= 0 && c <= 1023);
   }
   (void)accepted;
+}
+
+// ---------------------------------------------------------------------------
+// Copies (format-spec 9.1.8).
+
+// icosphere(2) as a triangle soup: every face its own three vertices, so
+// every cell but the first of each position is a copy.
+CellMesh soupOfSphere() {
+  const CellMesh sphere = quantized(wfc_test::icosphere(2));
+  CellMesh soup;
+  for (uint32_t t : sphere.triangles) {
+    soup.cells.insert(soup.cells.end(), sphere.cells.begin() + 3 * t, sphere.cells.begin() + 3 * t + 3);
+    soup.triangles.push_back(uint32_t(soup.triangles.size()));
+  }
+  soup.edges = edgeGraph(soup.triangles);
+  return soup;
+}
+
+// Writes with copies allowed (the default); *copies gets the writer's answer.
+std::vector<uint8_t> encodeWithCopies(const CellMesh& m, Stream stream, bool& copies) {
+  VertexStreamOptions options = optionsOf(stream);
+  options.min_cell = 0, options.max_cell = (1 << 14) - 1, options.try_copies = true;
+  const wfc_test::ReferenceFaces faces = wfc_test::referenceFaces(m.triangles, m.edges);
+  std::vector<uint8_t> bytes;
+  copies = wfc::writePredictedCells(m.cells, faces.candidates, faces.instances, m.edges, options, bytes);
+  return bytes;
+}
+
+wfc::Status decodeWithCopies(const std::vector<uint8_t>& bytes, const CellMesh& m, std::vector<int32_t>& cells) {
+  std::unique_ptr<uint8_t[]> copy(new uint8_t[std::max<size_t>(bytes.size(), 1)]);
+  std::copy(bytes.begin(), bytes.end(), copy.get());
+  const wfc_test::ReferenceFaces faces = wfc_test::referenceFaces(m.triangles, m.edges);
+  return wfc::readPredictedCells(copy.get(), bytes.size(), m.vertexCount(), faces.candidates, faces.instances, m.edges,
+                                 0, (1 << 14) - 1, true, cells);
+}
+
+TEST(VertexStream, copiesRoundTripInBothOrdersAndShrinkASoup) {
+  const CellMesh soup = soupOfSphere();
+  for (Stream stream : kAllStreams) {
+    bool copies = false;
+    const std::vector<uint8_t> bytes = encodeWithCopies(soup, stream, copies);
+    ASSERT_TRUE(copies) << nameOf(stream);
+    std::vector<int32_t> cells;
+    const wfc::Status st = decodeWithCopies(bytes, soup, cells);
+    ASSERT_TRUE(st.ok()) << nameOf(stream) << ": " << st.message;
+    EXPECT_EQ(cells, soup.cells) << nameOf(stream);
+    const std::vector<uint8_t> without = encode(soup, stream, 0, (1 << 14) - 1);
+    EXPECT_LT(2 * bytes.size(), without.size()) << nameOf(stream) << ": copies should halve a soup's vertex stream";
+  }
+}
+
+TEST(VertexStream, meshWithoutCopiesIsWrittenWithoutThem) {
+  const CellMesh sphere = breadthFirst(quantized(wfc_test::icosphere(3)));
+  for (Stream stream : kAllStreams) {
+    bool copies = true;
+    const std::vector<uint8_t> bytes = encodeWithCopies(sphere, stream, copies);
+    EXPECT_FALSE(copies) << nameOf(stream);
+    VertexStreamOptions none = optionsOf(stream);
+    none.min_cell = 0, none.max_cell = (1 << 14) - 1, none.try_copies = false;
+    EXPECT_EQ(bytes, write(sphere, none)) << nameOf(stream);
+  }
+}
+
+TEST(VertexStream, decodeRejectsCopyOfAVertexNotYetDecoded) {
+  // Some single-byte change of a soup's stream makes a copy name a distance
+  // beyond the vertices decoded so far: corrupt_stream naming it, never a
+  // read outside the cells.
+  const CellMesh soup = soupOfSphere();
+  bool copies = false;
+  const std::vector<uint8_t> bytes = encodeWithCopies(soup, Stream::kIdOrder, copies);
+  ASSERT_TRUE(copies);
+  bool found = false;
+  for (size_t at = 4; at < bytes.size() && !found; ++at)
+    for (int bit = 0; bit < 8 && !found; ++bit) {
+      std::vector<uint8_t> damaged = bytes;
+      damaged[at] ^= uint8_t(1 << bit);
+      std::vector<int32_t> cells;
+      const wfc::Status st = decodeWithCopies(damaged, soup, cells);
+      if (st.code == Error::kCorruptStream && st.message.find("places back, but only") != std::string::npos) {
+        found = true;
+        EXPECT_TRUE(cells.empty());
+      }
+    }
+  EXPECT_TRUE(found) << "no single-bit change names a copy beyond the decoded vertices";
 }
 
 }  // namespace

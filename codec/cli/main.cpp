@@ -508,12 +508,12 @@ std::string infoJson(const StreamInfo& info) {
   char buf[512];
   std::string j = "{";
   std::snprintf(buf, sizeof buf,
-                "\"format_version\": %u, \"keep_order\": %s, \"lossless_positions\": %s, \"quantization_bits\": %d, "
+                "\"format_version\": %u, \"keep_order\": %s, \"lossless_positions\": %s, \"copies\": %s, \"quantization_bits\": %d, "
                 "\"reconstruction\": \"%s\", \"vertices\": %llu, \"triangles\": %llu, \"edges\": %llu, "
                 "\"corrections\": %llu, \"grid_origin\": [%.9g, %.9g, %.9g], \"grid_step\": %.17g, "
                 "\"header_bytes\": %llu, \"total_bytes\": %llu, \"bits_per_vertex\": %.4f, \"streams\": {",
                 info.format_version, info.keep_order ? "true" : "false", info.lossless_positions ? "true" : "false",
-                info.quantization_bits, reconstructionName(info.reconstruction),
+                info.copies ? "true" : "false", info.quantization_bits, reconstructionName(info.reconstruction),
                 (unsigned long long)info.vertex_count, (unsigned long long)info.triangle_count,
                 (unsigned long long)info.edge_count, (unsigned long long)info.correction_count, info.grid_origin[0],
                 info.grid_origin[1], info.grid_origin[2], info.grid_step, (unsigned long long)info.header_bytes,
@@ -720,8 +720,9 @@ int runInfo(int argc, char** argv) {
   std::printf("wfc stream, format version %u\n", info.format_version);
   if (info.lossless_positions) std::printf("positions: float32, lossless\n");
   else
-    std::printf("positions: %d bits, grid origin (%.9g, %.9g, %.9g), step %.9g\n", info.quantization_bits,
-                info.grid_origin[0], info.grid_origin[1], info.grid_origin[2], info.grid_step);
+    std::printf("positions: %d bits, grid origin (%.9g, %.9g, %.9g), step %.9g%s\n", info.quantization_bits,
+                info.grid_origin[0], info.grid_origin[1], info.grid_origin[2], info.grid_step,
+                info.copies ? "; copies coded (format-spec 9.1.8)" : "");
   std::printf("order: %s; reconstruction: %s\n", info.keep_order ? "kept" : "canonical",
               reconstructionName(info.reconstruction));
   std::printf("vertices %llu, triangles %llu, edges %llu, corrections %llu\n", (unsigned long long)info.vertex_count,

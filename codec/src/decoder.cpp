@@ -120,7 +120,7 @@ Status decodePositions(const Header& h, const Streams& streams, const FaceModel&
   if (h.flags & kFlagExplicitGrid) min_cell = INT32_MIN, max_cell = INT32_MAX;
   std::vector<int32_t> cells;
   Status st = readPredictedCells(s.data, s.size, h.vertex_count, model.candidates, instances, model.edges, min_cell,
-                                 max_cell, cells);
+                                 max_cell, (h.flags & kFlagCopies) != 0, cells);
   if (!st.ok()) return st;
   positions.resize(cells.size());
   for (size_t i = 0; i < cells.size(); ++i) {

@@ -369,7 +369,10 @@ Status encode(const Mesh& mesh, const EncodeOptions& options, std::vector<uint8_
     if (!p.grid.explicit_grid) vertex_options.min_cell = 0, vertex_options.max_cell = (int64_t(1) << p.grid.bits) - 1;
     vertex_options.prediction_order = options.level >= kPredictionOrderLevel;
     vertex_options.id_order = options.level < kPredictionOrderLevel || options.level >= kBothOrdersLevel;
-    writePredictedCells(p.cells, p.model.candidates, p.instances, p.model.edges, vertex_options, raw[kVertexStream]);
+    // COPIES (9.1.8) only when the stream that codes copies is the smaller.
+    if (writePredictedCells(p.cells, p.model.candidates, p.instances, p.model.edges, vertex_options,
+                            raw[kVertexStream]))
+      h.flags |= kFlagCopies;
   }
   st = writeFrontEdges(h.vertex_count, p.model.edges, raw[kEdgeStream]);
   if (!st.ok()) return st;

@@ -30,6 +30,7 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -162,6 +163,17 @@ wfc::Mesh mobiusStrip(uint32_t n) {
   return m;
 }
 
+// Every face of m with its own three vertices, in face order: a triangle
+// soup, whose copies the vertex stream codes as references (format-spec 9.1.8).
+wfc::Mesh soupOf(const wfc::Mesh& m) {
+  wfc::Mesh out;
+  for (uint32_t t : m.triangles) {
+    out.positions.insert(out.positions.end(), m.positions.begin() + 3 * t, m.positions.begin() + 3 * t + 3);
+    out.triangles.push_back(uint32_t(out.triangles.size()));
+  }
+  return out;
+}
+
 wfc::Mesh pointCloud() { return {{0, 0, 0, 1, 2, 3, -1, 0.5f, 2, 1, 2, 3}, {}}; }
 
 template <typename T>
@@ -291,6 +303,27 @@ bool sameMeshUpToNumbering(const wfc::Mesh& input, const wfc::EncodeOptions& opt
   return true;
 }
 
+// Whether two input vertices share a float position: then the greedy match
+// of sameMeshUpToNumbering may pair a decoded vertex with the wrong copy,
+// and only the canonical correspondence (wfc::verifyDecoded) can tell.
+bool hasCopies(const wfc::Mesh& m) {
+  std::set<std::array<uint32_t, 3>> seen;
+  for (size_t v = 0; v < m.vertexCount(); ++v) {
+    std::array<uint32_t, 3> key;
+    std::memcpy(key.data(), &m.positions[3 * v], 12);
+    if (!seen.insert(key).second) return true;
+  }
+  return false;
+}
+
+bool decodesToInput(const wfc::Mesh& input, const wfc::EncodeOptions& options, const wfc::Mesh& decoded,
+                    std::string& why) {
+  if (!hasCopies(input)) return sameMeshUpToNumbering(input, options, decoded, why);
+  const wfc::Status st = wfc::verifyDecoded(input, options, decoded);
+  why = st.message;
+  return st.ok();
+}
+
 void writeMustDecode(const fs::path& dir, const std::string& name, const Bytes& stream, const wfc::Mesh* input,
                      const wfc::EncodeOptions& options) {
   wfc::Mesh decoded;
@@ -302,7 +335,7 @@ void writeMustDecode(const fs::path& dir, const std::string& name, const Bytes& 
     // vertices by position), so a stale canonical order in verify.cpp and
     // a wrong mesh are told apart.
     std::string why;
-    check(sameMeshUpToNumbering(*input, options, decoded, why), name + ": decodes to another mesh: " + why);
+    check(decodesToInput(*input, options, decoded, why), name + ": decodes to another mesh: " + why);
     if (options.keep_order) {
       st = wfc::verifyDecoded(*input, options, decoded);
       check(st.ok(), name + ": decodes to another mesh: " + st.message);
@@ -567,6 +600,10 @@ int writeSpecVectors(const fs::path& dir) {
        "A 6 x 6 grid with one face listed twice and a vertex joined by faces with a repeated vertex only; "
        "in its q14-level9 files the duplicate face counts twice in the prediction order (format-spec 9.1.2).",
        gridWithDuplicateFace(), false},
+      {"tetrahedron-soup",
+       "The tetrahedron as a triangle soup, every face with its own three vertices: 12 vertices at 4 "
+       "positions, coded as copies (COPIES, format-spec 9.1.8) in the quantized modes.",
+       soupOf(tetrahedron()), false},
       {"attributes",
        "The two tetrahedra of Fig. 9 with one attribute of each coding (format-spec 16): unit normals "
        "(octahedral), texture coordinates (grid), RGBA colours and an int16 label (integer), a float weight "
@@ -604,7 +641,7 @@ int writeSpecVectors(const fs::path& dir) {
         wfc::Status st = wfc::decode(s.data(), s.size(), wfc::DecodeLimits{}, decoded);
         std::string why;
         check(st.ok() && s[4] == kCurrentVersion, name + ": " + st.message);
-        check(sameMeshUpToNumbering(in.mesh, o, decoded, why), name + ": decodes to another mesh: " + why);
+        check(decodesToInput(in.mesh, o, decoded, why), name + ": decodes to another mesh: " + why);
         for (size_t n = 0; n < s.size(); ++n)
           if (wfc::decode(s.data(), n, wfc::DecodeLimits{}, decoded).code != wfc::Error::kTruncated) {
             check(false, name + ": prefix " + std::to_string(n) + " is not truncated");
@@ -693,6 +730,17 @@ int main(int argc, char** argv) {
   writeMustDecode(decode_dir, "empty-q14", encodeOrDie(wfc::Mesh{}, plain), nullptr, plain);
   wfc::Mesh cloud = pointCloud();
   writeMustDecode(decode_dir, "point-cloud-q14", encodeOrDie(cloud, plain), &cloud, plain);
+  {
+    // Copies (format-spec 9.1.8): a soup in the default, keep-order and
+    // prediction-order modes; the header's COPIES flag must be set.
+    const wfc::Mesh soup = soupOf(twoTetrahedra());
+    for (const Mode& m : modes()) {
+      if (m.options.lossless_positions || m.options.explicit_grid) continue;
+      Bytes s = encodeOrDie(soup, m.options);
+      check((s[5] & 0x10) != 0, std::string("copies-") + m.suffix + ": COPIES is not set");
+      writeMustDecode(decode_dir, std::string("copies-") + m.suffix, s, &soup, m.options);
+    }
+  }
   wfc::Mesh mobius_mesh = mobiusStrip(5);
   writeMustDecode(decode_dir, "moebius-strip-q14", encodeOrDie(mobius_mesh, plain), &mobius_mesh, plain);
   {
@@ -728,7 +776,7 @@ int main(int argc, char** argv) {
     const Bytes& vs = c.raw[kVertex];
     const wfc_test::ReferenceFaces faces = wfc_test::referenceFaces(canonical.triangles, edges);
     wfc::Status st = wfc::readPredictedCells(vs.data(), vs.size(), 4, faces.candidates, faces.instances, edges, 0,
-                                             (1 << 14) - 1, cells);
+                                             (1 << 14) - 1, false, cells);
     check(st.ok(), "unused-edge: base cells: " + st.message);
     edges.emplace_back(2, 3);
     c.raw[kEdge] = frontEdges(4, edges);
@@ -905,12 +953,13 @@ int main(int argc, char** argv) {
     s.back() ^= 1;
     return s;
   }());
-  writeMustFail(fail_dir, "reserved_bits_set-flags", header(tet, 5, {0x10}));
+  writeMustFail(fail_dir, "reserved_bits_set-flags", header(tet, 5, {0x20}));
   writeMustFail(fail_dir, "reserved_bits_set-flags-bit7", header(tet, 5, {0x80}));
   writeMustFail(fail_dir, "corrupt_stream-quantization-bits-31", header(tet, 6, {31}));
   writeMustFail(fail_dir, "corrupt_stream-quantization-bits-0", header(tet, 6, {0}));
   writeMustFail(fail_dir, "corrupt_stream-float-positions-with-quantization-bits", header(tet_lossless, 6, {14}));
   writeMustFail(fail_dir, "corrupt_stream-float-positions-with-explicit-grid", header(tet_lossless, 5, {0x06}));
+  writeMustFail(fail_dir, "corrupt_stream-float-positions-with-copies", header(tet_lossless, 5, {0x12}));
   writeMustFail(fail_dir, "corrupt_stream-grid-origin-infinite", header(tet, 24, {0, 0, 0x80, 0x7f}));
   writeMustFail(fail_dir, "corrupt_stream-grid-step-nan", header(tet, 36, {0, 0, 0, 0, 0, 0, 0xf8, 0x7f}));
   writeMustFail(fail_dir, "corrupt_stream-grid-step-zero", header(tet, 36, {0, 0, 0, 0, 0, 0, 0, 0}));
@@ -971,6 +1020,17 @@ int main(int argc, char** argv) {
     putU32(c.fixed + 16, 435);
   }));
   // The quantized vertex stream (format-spec 9.1), read last.
+  {
+    // A copy that names a vertex not decoded yet (9.1.7, rule 4).
+    const Bytes soup = encodeOrDie(soupOf(twoTetrahedra()), plain);
+    Bytes s;
+    check(searchByteChange(soup, kVertex, wfc::Error::kCorruptStream, "places back, but only", s),
+          "no single-byte change of the soup's vertex stream makes a copy name a vertex not yet decoded");
+    writeMustFail(fail_dir, "corrupt_stream-copy-beyond-decoded-vertices", s);
+    // COPIES set on a stream written without: the first vertex after the
+    // first reads a copy decision where a residual was coded.
+    writeMustFail(fail_dir, "corrupt_stream-copies-flag-on-a-stream-without", header(tet, 5, {0x10}));
+  }
   writeMustFail(fail_dir, "corrupt_stream-vertex-stream-cut-short", raw(tet, [](RawContainer& c) { c.raw[kVertex].resize(c.raw[kVertex].size() - 2); }));
   writeMustFail(fail_dir, "corrupt_stream-vertex-stream-odd-size",
                 raw(tet, [](RawContainer& c) { c.raw[kVertex].push_back(0); }));

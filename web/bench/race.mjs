@@ -83,7 +83,7 @@ function encode(mesh, tools, bits, dir) {
   const base = join(dir, `${mesh.name}.q${bits}`);
   const wfc = `${base}.wfc`, drc = `${base}.drc`, stamp = `${base}.key`;
   if (!existsSync(stamp) || readFileSync(stamp, 'utf8') !== key || !existsSync(wfc) || !existsSync(drc)) {
-    // Positions and faces only, for both (format 6 would carry the files' normals, colours and other
+    // Positions and faces only, for both (wfc, since format 6, would carry the files' normals, colours and other
     // values, of which draco_encoder's PLY reader keeps some and drops others).
     run(tools.cli, ['encode', '-i', mesh.path, '-o', wfc, '-q', String(bits), '--no-attributes', '--quiet']);
     const lossless = `${base}.lossless.wfc`, ply = `${base}.ply`;

@@ -192,6 +192,7 @@ struct StreamInfo {
   uint32_t format_version = 0;
   bool keep_order = false;
   bool lossless_positions = false;
+  bool copies = false;  // the vertex stream codes copies of earlier cells (format-spec 9.1.8)
   int quantization_bits = 0;
   Reconstruction reconstruction = Reconstruction::kPropagate;
   uint64_t vertex_count = 0;

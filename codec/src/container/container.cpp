@@ -243,6 +243,8 @@ Status readHeader(const uint8_t* data, size_t size, Header& h) {
                       : (h.quantization_bits < 1 || h.quantization_bits > 30))
     return Status::failure(Error::kCorruptStream, "header: quantization_bits " + std::to_string(h.quantization_bits) +
                                                       " does not fit the position flags");
+  if (float_positions && (h.flags & kFlagCopies))
+    return Status::failure(Error::kCorruptStream, "header: COPIES set with float positions (copies are of grid cells, spec 3.1, 9.1.8)");
   if (h.reconstruction > uint8_t(Reconstruction::kPropagate))
     return Status::failure(Error::kUnsupportedVersion, "header: reconstruction method " +
                                                            std::to_string(h.reconstruction) +
@@ -307,6 +309,7 @@ StreamInfo streamInfoOf(const Header& h) {
   info.format_version = h.version;
   info.keep_order = h.flags & kFlagKeepOrder;
   info.lossless_positions = h.flags & kFlagFloatPositions;
+  info.copies = h.flags & kFlagCopies;
   info.quantization_bits = h.quantization_bits;
   info.reconstruction = Reconstruction(h.reconstruction);
   info.vertex_count = h.vertex_count;

@@ -22,7 +22,7 @@ constexpr uint8_t kMagic[4] = {'W', 'F', 'C', 0x1A};
 // The one format version this code writes and reads. Until a release is
 // tagged, a format change replaces it (format-spec 1.3): the decoder reads
 // no other version.
-constexpr uint8_t kFormatVersion = 6;
+constexpr uint8_t kFormatVersion = 7;
 constexpr int kStreamCount = StreamInfo::kStreamCount;
 enum StreamId {
   kVertexStream = 0,
@@ -38,7 +38,8 @@ constexpr uint8_t kFlagKeepOrder = 1 << 0;
 constexpr uint8_t kFlagFloatPositions = 1 << 1;
 constexpr uint8_t kFlagExplicitGrid = 1 << 2;
 constexpr uint8_t kFlagAttributes = 1 << 3;
-constexpr uint8_t kReservedFlags = 0xF0;
+constexpr uint8_t kFlagCopies = 1 << 4;  // the vertex stream codes copies (9.1.8)
+constexpr uint8_t kReservedFlags = 0xE0;
 
 // How an attribute's values are coded (format-spec 16.2).
 enum AttributeCoding : uint8_t {

@@ -1,12 +1,14 @@
 #include "streams/vertex_stream.h"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <limits>
 #include <string>
+#include <unordered_map>
 
 #include "common/byte_io.h"
 #include "common/rans_coder.h"
@@ -289,6 +291,15 @@ struct SnapModels {
   BitModel rank[4];
 };
 
+// Copies (spec 9.1.8, COPIES set): whether a vertex repeats an earlier
+// vertex's cell, [rule]; whether it lies as many places back as the last
+// copy did; else how many places back, less one.
+struct CopyModels {
+  BitModel copy[kRuleCount];
+  BitModel same_distance;
+  GammaModel distance;
+};
+
 template <int K>
 class Contexts {
  public:
@@ -341,13 +352,18 @@ constexpr int kNoOrderDecision = -1;
 
 // One stream: the order decision (spec 9.1.1) unless kNoOrderDecision, the
 // snapping decision, the cells. cells: by place, K per vertex.
+// copy_distance (spec 9.1.8): empty without COPIES, else per place 0 or how
+// many places back the latest earlier vertex with the same cell lies.
 template <int K>
 void writeWithPredictor(const Predictor& predictor, const std::vector<int32_t>& cells, bool snapping,
-                        int order_decision, int classes, std::vector<uint8_t>& out) {
+                        int order_decision, int classes, const std::vector<uint32_t>& copy_distance,
+                        std::vector<uint8_t>& out) {
   out.clear();
   const uint32_t n = uint32_t(cells.size() / K);
   Contexts<K> contexts(n, classes);
   SnapModels snap;
+  CopyModels copy;
+  uint32_t last_distance = 0;
   RansEncoder rc;
   if (order_decision != kNoOrderDecision) rc.putBits(uint32_t(order_decision != 0), 1);
   rc.putBits(snapping, 1);
@@ -355,6 +371,20 @@ void writeWithPredictor(const Predictor& predictor, const std::vector<int32_t>& 
     Prediction p;
     predictor.predict<K>(v, cells.data(), p);
     int current_bits[K] = {};
+    if (!copy_distance.empty() && v > 0) {
+      const uint32_t distance = copy_distance[v];
+      copy.copy[p.rule].encode(rc, distance != 0);
+      if (distance != 0) {
+        if (last_distance != 0) copy.same_distance.encode(rc, distance == last_distance);
+        if (distance != last_distance) encodeGamma(rc, copy.distance, distance - 1);
+        last_distance = distance;
+        for (int d = 0; d < K; ++d) {
+          const int64_t r = int64_t(cells[K * size_t(v) + d]) - p.cell[d];
+          contexts.record(v, d, uint64_t(r < 0 ? -r : r));
+        }
+        continue;
+      }
+    }
     int snapped = 0;
     for (int d = 0; d < K; ++d) {
       ResidualModel& m = contexts.model(p, d, current_bits);
@@ -408,17 +438,63 @@ double snapOpportunity(const std::vector<int32_t>& cells, const EdgeList& edges)
 // stream changes at q 11 or q 14 with it (the same bytes as trying always).
 constexpr double kSnapOpportunityToTry = 0.02;
 
+// Spec 9.1.8: per place, 0 or how many places back the latest earlier
+// vertex with the same cell lies; empty when no vertex repeats a cell.
+std::vector<uint32_t> copyDistances(const std::vector<int32_t>& cells_by_place) {
+  struct CellHash {
+    size_t operator()(const std::array<int32_t, 3>& c) const {
+      uint64_t h = uint32_t(c[0]);
+      h = h * 0x9E3779B97F4A7C15ull ^ uint32_t(c[1]);
+      h = h * 0x9E3779B97F4A7C15ull ^ uint32_t(c[2]);
+      return size_t(h ^ (h >> 29));
+    }
+  };
+  const uint32_t n = uint32_t(cells_by_place.size() / 3);
+  std::unordered_map<std::array<int32_t, 3>, uint32_t, CellHash> latest;
+  latest.reserve(n);
+  std::vector<uint32_t> distance(n, 0);
+  bool any = false;
+  for (uint32_t v = 0; v < n; ++v) {
+    const std::array<int32_t, 3> cell = {cells_by_place[3 * size_t(v)], cells_by_place[3 * size_t(v) + 1],
+                                         cells_by_place[3 * size_t(v) + 2]};
+    auto [it, inserted] = latest.emplace(cell, v);
+    if (!inserted) {
+      distance[v] = v - it->second;
+      it->second = v;
+      any = true;
+    }
+  }
+  if (!any) distance.clear();
+  return distance;
+}
+
+// With copies (positions only, K = 3) it also tries COPIES (spec 9.1.8)
+// with the snapping decision already taken, and keeps the smaller, the
+// stream without on a tie: a mesh without copies pays nothing, and one whose
+// copies cost more as flags than as residuals neither. *copies_used says
+// which.
 template <int K>
 void writeSmaller(const Predictor& predictor, const std::vector<int32_t>& cells_by_id, const EdgeList& edges,
-                  int order_decision, const VertexStreamOptions& options, std::vector<uint8_t>& out) {
+                  int order_decision, const VertexStreamOptions& options, std::vector<uint8_t>& out,
+                  bool* copies_used = nullptr) {
   std::vector<int32_t> copy;
   const std::vector<int32_t>& cells = cellsByPlace<K>(predictor, cells_by_id, copy);
   const int classes = sizeClasses(options.min_cell, options.max_cell);
-  std::vector<uint8_t> snapped;
-  writeWithPredictor<K>(predictor, cells, false, order_decision, classes, out);
-  if (!options.try_snapping || snapOpportunity<K>(cells_by_id, edges) < kSnapOpportunityToTry) return;
-  writeWithPredictor<K>(predictor, cells, true, order_decision, classes, snapped);
-  if (snapped.size() < out.size()) out.swap(snapped);
+  const std::vector<uint32_t> no_copies;
+  bool snapping = false;
+  writeWithPredictor<K>(predictor, cells, false, order_decision, classes, no_copies, out);
+  if (options.try_snapping && snapOpportunity<K>(cells_by_id, edges) >= kSnapOpportunityToTry) {
+    std::vector<uint8_t> snapped;
+    writeWithPredictor<K>(predictor, cells, true, order_decision, classes, no_copies, snapped);
+    if (snapped.size() < out.size()) out.swap(snapped), snapping = true;
+  }
+  if (copies_used) *copies_used = false;
+  if (!copies_used || !options.try_copies || K != 3) return;  // positions only
+  const std::vector<uint32_t> distances = copyDistances(cells);
+  if (distances.empty()) return;
+  std::vector<uint8_t> copied;
+  writeWithPredictor<K>(predictor, cells, snapping, order_decision, classes, distances, copied);
+  if (copied.size() < out.size()) out.swap(copied), *copies_used = true;
 }
 
 // Every order the options allow, each through writeSmaller; the smallest
@@ -426,34 +502,59 @@ void writeSmaller(const Predictor& predictor, const std::vector<int32_t>& cells_
 // predictor's tables.
 template <typename Build>
 void writeSmallest(const std::vector<int32_t>& cells, const EdgeList& edges, const VertexStreamOptions& options,
-                   Build build, std::vector<uint8_t>& out) {
+                   Build build, std::vector<uint8_t>& out, bool& copies_used) {
   assert(options.id_order || options.prediction_order);
   bool written = false;
+  copies_used = false;
   for (VertexPredictionOrder order : {VertexPredictionOrder::kVertexIds, VertexPredictionOrder::kPredictionDegree}) {
     const bool prediction = order == VertexPredictionOrder::kPredictionDegree;
     if (prediction ? !options.prediction_order : !options.id_order) continue;
     Predictor predictor;
     build(predictor, order);
     std::vector<uint8_t> stream;
-    writeSmaller<3>(predictor, cells, edges, int(prediction), options, stream);
-    if (!written || stream.size() < out.size()) out.swap(stream);
+    bool copies = false;
+    writeSmaller<3>(predictor, cells, edges, int(prediction), options, stream, &copies);
+    if (!written || stream.size() < out.size()) out.swap(stream), copies_used = copies;
     written = true;
   }
 }
 
 // rc: positioned after the order decision, if any. what: "vertex stream"
 // or an attribute stream's name, for messages.
+// copies: the header's COPIES (spec 9.1.8), positions only.
 template <int K>
 Status readWithPredictor(const Predictor& predictor, RansDecoder& rc, uint32_t vertex_count, int64_t min_cell,
-                         int64_t max_cell, const char* what, std::vector<int32_t>& cells) {
+                         int64_t max_cell, const char* what, bool copies, std::vector<int32_t>& cells) {
   Contexts<K> contexts(vertex_count, sizeClasses(min_cell, max_cell));
   SnapModels snap;
+  CopyModels copy;
+  uint32_t last_distance = 0;
   cells.resize(size_t(vertex_count) * K);
   const bool snapping = rc.bits(1) != 0;
   for (uint32_t v = 0; v < vertex_count; ++v) {  // v: a place; cells by place until the end
     Prediction p;
     predictor.predict<K>(v, cells.data(), p);
     int current_bits[K] = {};
+    if (copies && v > 0 && copy.copy[p.rule].decode(rc)) {
+      const bool same = last_distance != 0 && copy.same_distance.decode(rc);
+      // At most 2^32 - 1: decodeGamma returns at most 2^32 - 2.
+      const uint32_t distance = same ? last_distance : decodeGamma(rc, copy.distance) + 1;
+      if (distance > v) {
+        cells.clear();
+        return Status::failure(Error::kCorruptStream,
+                               std::string(what) + ": vertex " + std::to_string(predictor.vertexAt(v)) +
+                                   " copies the vertex " + std::to_string(distance) + " places back, but only " +
+                                   std::to_string(v) + " are decoded (spec 9.1.8)");
+      }
+      last_distance = distance;
+      for (int d = 0; d < K; ++d) {
+        const int64_t c = cells[K * size_t(v - distance) + d];
+        cells[K * size_t(v) + d] = int32_t(c);
+        contexts.record(v, d, uint64_t(c < p.cell[d] ? p.cell[d] - c : c - p.cell[d]));
+      }
+      if (rc.overrun()) break;
+      continue;
+    }
     int snapped = 0;
     for (int d = 0; d < K; ++d) {
       ResidualModel& m = contexts.model(p, d, current_bits);
@@ -510,18 +611,21 @@ Status checkCellRange(int64_t min_cell, int64_t max_cell, uint32_t vertex_count)
 
 }  // namespace
 
-void writePredictedCells(const std::vector<int32_t>& cells, const std::vector<Candidate>& candidates,
+bool writePredictedCells(const std::vector<int32_t>& cells, const std::vector<Candidate>& candidates,
                          const std::vector<uint32_t>& instances, const EdgeList& edges,
                          const VertexStreamOptions& options, std::vector<uint8_t>& out) {
   assert(cells.size() % 3 == 0 && cells.size() / 3 < kNone);
+  bool copies = false;
   writeSmallest(cells, edges, options, [&](Predictor& predictor, VertexPredictionOrder order) {
     predictor.build(uint32_t(cells.size() / 3), candidates, instances, edges, order);
-  }, out);
+  }, out, copies);
+  return copies;
 }
 
 Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_count,
                           const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
-                          const EdgeList& edges, int64_t min_cell, int64_t max_cell, std::vector<int32_t>& cells) {
+                          const EdgeList& edges, int64_t min_cell, int64_t max_cell, bool copies,
+                          std::vector<int32_t>& cells) {
   cells.clear();
   Status st = checkCellRange(min_cell, max_cell, vertex_count);
   if (!st.ok()) return st;
@@ -531,7 +635,7 @@ Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_coun
       rc.bits(1) ? VertexPredictionOrder::kPredictionDegree : VertexPredictionOrder::kVertexIds;
   Predictor predictor;
   predictor.build(vertex_count, candidates, instances, edges, order);
-  return readWithPredictor<3>(predictor, rc, vertex_count, min_cell, max_cell, "vertex stream", cells);
+  return readWithPredictor<3>(predictor, rc, vertex_count, min_cell, max_cell, "vertex stream", copies, cells);
 }
 
 void writePredictedComponents(const std::vector<int32_t>& cells, int components, const std::vector<Candidate>& candidates,
@@ -562,10 +666,10 @@ Status readPredictedComponents(const uint8_t* data, size_t size, uint32_t vertex
   Predictor predictor;
   predictor.build(vertex_count, candidates, instances, edges, VertexPredictionOrder::kVertexIds);
   switch (components) {
-    case 1: return readWithPredictor<1>(predictor, rc, vertex_count, min_cell, max_cell, what, cells);
-    case 2: return readWithPredictor<2>(predictor, rc, vertex_count, min_cell, max_cell, what, cells);
-    case 3: return readWithPredictor<3>(predictor, rc, vertex_count, min_cell, max_cell, what, cells);
-    default: return readWithPredictor<4>(predictor, rc, vertex_count, min_cell, max_cell, what, cells);
+    case 1: return readWithPredictor<1>(predictor, rc, vertex_count, min_cell, max_cell, what, false, cells);
+    case 2: return readWithPredictor<2>(predictor, rc, vertex_count, min_cell, max_cell, what, false, cells);
+    case 3: return readWithPredictor<3>(predictor, rc, vertex_count, min_cell, max_cell, what, false, cells);
+    default: return readWithPredictor<4>(predictor, rc, vertex_count, min_cell, max_cell, what, false, cells);
   }
 }
 

@@ -42,6 +42,7 @@ struct VertexStreamOptions {
   bool id_order = true;          // try the vertex id order
   bool prediction_order = true;  // try the prediction order
   bool try_snapping = true;      // try snapping on as well as off (9.1.6)
+  bool try_copies = true;        // positions: try COPIES when a cell repeats (9.1.8)
   // The range every cell lies in (the grid's): it bounds the residuals'
   // size classes, as the decoder's min_cell and max_cell do.
   int64_t min_cell = INT32_MIN;
@@ -51,17 +52,20 @@ struct VertexStreamOptions {
 // cells: x y z per vertex. The faces are the decoder's face instances (the
 // candidates of instances, in order: the faces of the canonical list that
 // have three distinct vertices, format-spec 5.2), whose edge ids the
-// candidates carry. edges: the edge list (6.1). out is replaced.
-void writePredictedCells(const std::vector<int32_t>& cells, const std::vector<Candidate>& candidates,
+// candidates carry. edges: the edge list (6.1). out is replaced. Returns
+// whether the stream codes copies (9.1.8): the header's COPIES flag.
+bool writePredictedCells(const std::vector<int32_t>& cells, const std::vector<Candidate>& candidates,
                          const std::vector<uint32_t>& instances, const EdgeList& edges,
                          const VertexStreamOptions& options, std::vector<uint8_t>& out);
 
 // Decodes vertex_count cells, each in [min_cell, max_cell] (a subrange of
 // int32), else kCorruptStream; truncated or padded streams are
-// kCorruptStream. On error, cells is left empty.
+// kCorruptStream. copies: the header's COPIES flag (9.1.8). On error, cells
+// is left empty.
 Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_count,
                           const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
-                          const EdgeList& edges, int64_t min_cell, int64_t max_cell, std::vector<int32_t>& cells);
+                          const EdgeList& edges, int64_t min_cell, int64_t max_cell, bool copies,
+                          std::vector<int32_t>& cells);
 
 // Attribute cells (format-spec 16.3): components (1..4) per vertex,
 // predicted like the positions over the same faces, always in vertex id
