@@ -898,6 +898,38 @@ TEST(MeshIo, coordinatesThatFloat32CannotHoldAreCounted) {
   expectNotice(notices, MeshNoticeKind::kPrecisionNarrowed, 2, 0);
 }
 
+// Found by fuzz_read_stl and fuzz_read_ply: what wfc writes read back with
+// a precision_narrowed notice (and failed wfc --strict) for two kinds of
+// float. 2^-12 = 0.000244140625 lies exactly half a unit of the 11th digit
+// from 0.00024414062, its shortest decimal, and from 0.00024414063: either
+// keeps it. 2^90 = 1.23794003929e27 prints as 1.2379401e27, 0.6 units of
+// the 8th digit away: at a power of two the values that round to a float
+// reach further up than down, so its shortest decimal keeps it too.
+TEST(MeshIo, floatsOwnShortestDecimalOrATieIsNotNarrowed) {
+  std::vector<MeshNotice> notices;
+  loadNoticing("v 0.00024414062 0.00024414063 2.4414062e-4\nv 1.2379401e27 0 0\nv 0 1 0\nf 1 2 3\n",
+               MeshFileFormat::kObj, notices);
+  EXPECT_TRUE(notices.empty()) << kindsOf(notices);
+  // A little more than half a unit, and not the float's shortest, is narrowed.
+  loadNoticing("v 0.000244140619 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", MeshFileFormat::kObj, notices);
+  expectNotice(notices, MeshNoticeKind::kPrecisionNarrowed, 1, 1);
+
+  Mesh mesh;
+  mesh.positions = {std::ldexp(1.0f, -12), 0, 0, 1, 0, 0, 0, std::ldexp(1.0f, 90), std::ldexp(1.0f, -12)};
+  mesh.triangles = {0, 1, 2};
+  for (MeshFileFormat format : {MeshFileFormat::kPly, MeshFileFormat::kObj, MeshFileFormat::kOff, MeshFileFormat::kStl}) {
+    SCOPED_TRACE(int(format));
+    wfc::MeshWriteOptions options;
+    options.ascii = true;
+    std::string bytes;
+    ASSERT_TRUE(wfc::writeMesh(mesh, format, options, bytes).ok());
+    ASSERT_NE(bytes.find("0.00024414062"), std::string::npos) << bytes;
+    ASSERT_NE(bytes.find("1.2379401e+27"), std::string::npos) << bytes;
+    loadNoticing(bytes, format, notices);
+    EXPECT_TRUE(notices.empty()) << kindsOf(notices);
+  }
+}
+
 TEST(MeshIo, meshNoticeNamesAreStable) {
   const std::vector<std::pair<MeshNoticeKind, const char*>> names = {
       {MeshNoticeKind::kUnknownLines, "unknown_lines"},

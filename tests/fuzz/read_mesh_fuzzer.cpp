@@ -8,11 +8,11 @@
 //                mesh and no notices;
 //   a success    is a valid mesh (indices in range, finite positions, each
 //                attribute's bytes = vertices x components x type size) and
-//                every notice has a count and a message;
+//                every notice has a count and a message, one per kind;
 //   written back (writeMesh, same format, binary and, for PLY and STL,
 //                ASCII, dropping what the format cannot hold), it reads back
-//                to the same positions and triangles bit for bit, and every
-//                attribute written reads back as itself;
+//                without notices to the same positions and triangles bit for
+//                bit, and every attribute written reads back as itself;
 //   small meshes encode losslessly and decode to themselves (verifyDecoded).
 #include <cmath>
 #include <cstddef>
@@ -113,6 +113,9 @@ void checkWrittenBack(const wfc::Mesh& mesh, bool ascii) {
   st = wfc::readMesh(bytes, kFormat, "written", back, notices);
   if (!st.ok()) fail("the written file does not read back", st.message);
   checkValid(back, "read back");
+  // Shortest decimals read back exactly, and the writer puts nothing where
+  // its reader would skip or drop it (MeshIo.whatWfcWritesReadsBackWithoutNotices).
+  if (!notices.empty()) fail("the written file reads back with a notice", notices[0].message);
   // Positions and triangles bit for bit. STL holds no indices, but its
   // reader's welding (bitwise-equal corners, numbered in first appearance)
   // gives back a mesh the STL reader made: every vertex distinct and
@@ -184,11 +187,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return 0;
   }
   checkValid(mesh, "read");
-  for (const wfc::MeshNotice& n : notices) {
+  for (size_t i = 0; i < notices.size(); ++i) {
+    const wfc::MeshNotice& n = notices[i];
     if (n.count == 0) fail("a notice with a count of 0", n.message);
     if (n.message.empty()) fail("a notice without a message", wfc::meshNoticeName(n.kind));
     if (int(n.kind) < 0 || n.kind > wfc::MeshNoticeKind::kAttributePrecisionNarrowed)
       fail("a notice of unknown kind", n.message);
+    for (size_t j = 0; j < i; ++j)
+      if (notices[j].kind == n.kind) fail("two notices of one kind", wfc::meshNoticeName(n.kind));
   }
   checkWrittenBack(mesh, false);
   if (kFormat == wfc::MeshFileFormat::kPly || kFormat == wfc::MeshFileFormat::kStl) checkWrittenBack(mesh, true);

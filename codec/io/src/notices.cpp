@@ -211,11 +211,27 @@ double halfUnit(int last_exponent) {
 // kept keeps value (whose shortest decimal has these digits) when it lies
 // within half a unit of the last digit; up to 6 significant digits always
 // survive float32 (FLT_DIG) in its normal range.
+// Exactly half a unit keeps it too: a float halfway between two decimals of
+// that length (2^-12 = 0.000244140625, between 0.00024414062 and ...63) has
+// either as its shortest decimal. change and the half unit are doubles,
+// each a rounding away from its exact value, so a tie compares as "more"
+// or "less" at random: the slack is those roundings' bound (value's half
+// ulp, the half unit's ulp), far below any digit the decimal has.
+// And the float's own shortest decimal (std::to_chars, what wfc's writers
+// print) keeps it wherever it lies: at a power of two the values that round
+// to the float reach further up than down, and the shortest decimal may be
+// beyond half a unit (2^90 = 1.23794003929e27 prints as 1.2379401e27).
 bool narrows(double value, float kept, int significant, int last_exponent, double& change) {
   change = std::fabs(double(kept) - value);
   if (change == 0) return false;
   if (significant <= 6 && std::fabs(value) >= kFloatMinNormal) return false;
-  return change > halfUnit(last_exponent);
+  const double half = halfUnit(last_exponent);
+  if (change <= half + (std::fabs(value) + half) * 0x1p-52) return false;
+  char buffer[32];
+  const auto printed = std::to_chars(buffer, buffer + sizeof buffer, kept);
+  double own = 0;
+  if (std::from_chars(buffer, printed.ptr, own).ec == std::errc() && own == value) return false;
+  return true;
 }
 
 }  // namespace
