@@ -136,7 +136,7 @@ CellMesh heightField(uint32_t n, int32_t origin, int32_t step) {
 std::vector<uint8_t> write(const CellMesh& m, const VertexStreamOptions& options) {
   const wfc_test::ReferenceFaces faces = wfc_test::referenceFaces(m.triangles, m.edges);
   std::vector<uint8_t> bytes;
-  wfc::writePredictedCells(m.cells, faces.candidates, faces.instances, m.edges, options, bytes);
+  wfc::writePredictedCells(m.cells, wfc::PredictorFaces::ofCandidates(faces.candidates, faces.instances), m.edges, options, bytes);
   return bytes;
 }
 
@@ -155,7 +155,7 @@ wfc::Status decode(const std::vector<uint8_t>& bytes, size_t size, const CellMes
   std::unique_ptr<uint8_t[]> copy(new uint8_t[std::max<size_t>(size, 1)]);
   std::copy(bytes.begin(), bytes.begin() + size, copy.get());
   const wfc_test::ReferenceFaces faces = wfc_test::referenceFaces(m.triangles, m.edges);
-  return wfc::readPredictedCells(copy.get(), size, m.vertexCount(), faces.candidates, faces.instances, m.edges, min_cell,
+  return wfc::readPredictedCells(copy.get(), size, m.vertexCount(), wfc::PredictorFaces::ofCandidates(faces.candidates, faces.instances), m.edges, min_cell,
                                  max_cell, false, cells);
 }
 
@@ -477,10 +477,10 @@ TEST(VertexStream, listedCandidatesWriteTheSameBytesAsTheTriangleList) {
       }
       ASSERT_EQ(listed.triangles.size(), m.triangles.size());
       std::vector<uint8_t> by_ids;
-      wfc::writePredictedCells(m.cells, model.candidates, instances, m.edges, optionsOf(stream), by_ids);
+      wfc::writePredictedCells(m.cells, wfc::PredictorFaces::ofCandidates(model.candidates, instances), m.edges, optionsOf(stream), by_ids);
       EXPECT_EQ(by_ids, encode(listed, stream)) << nameOf(stream);
       std::vector<int32_t> cells;
-      ASSERT_TRUE(wfc::readPredictedCells(by_ids.data(), by_ids.size(), m.vertexCount(), model.candidates, instances,
+      ASSERT_TRUE(wfc::readPredictedCells(by_ids.data(), by_ids.size(), m.vertexCount(), wfc::PredictorFaces::ofCandidates(model.candidates, instances),
                                           m.edges, kInt32Min, kInt32Max, false, cells)
                       .ok());
       EXPECT_EQ(cells, m.cells);
@@ -569,7 +569,7 @@ std::vector<uint8_t> encodeWithCopies(const CellMesh& m, Stream stream, bool& co
   options.min_cell = 0, options.max_cell = (1 << 14) - 1, options.try_copies = true;
   const wfc_test::ReferenceFaces faces = wfc_test::referenceFaces(m.triangles, m.edges);
   std::vector<uint8_t> bytes;
-  copies = wfc::writePredictedCells(m.cells, faces.candidates, faces.instances, m.edges, options, bytes);
+  copies = wfc::writePredictedCells(m.cells, wfc::PredictorFaces::ofCandidates(faces.candidates, faces.instances), m.edges, options, bytes);
   return bytes;
 }
 
@@ -577,7 +577,7 @@ wfc::Status decodeWithCopies(const std::vector<uint8_t>& bytes, const CellMesh& 
   std::unique_ptr<uint8_t[]> copy(new uint8_t[std::max<size_t>(bytes.size(), 1)]);
   std::copy(bytes.begin(), bytes.end(), copy.get());
   const wfc_test::ReferenceFaces faces = wfc_test::referenceFaces(m.triangles, m.edges);
-  return wfc::readPredictedCells(copy.get(), bytes.size(), m.vertexCount(), faces.candidates, faces.instances, m.edges,
+  return wfc::readPredictedCells(copy.get(), bytes.size(), m.vertexCount(), wfc::PredictorFaces::ofCandidates(faces.candidates, faces.instances), m.edges,
                                  0, (1 << 14) - 1, true, cells);
 }
 

@@ -49,7 +49,7 @@ class StageClock {
 // (format-spec 6 to 8), into mesh.triangles in canonical order (5.2).
 // instances: the face instances (7.2), which the vertex stream predicts over.
 Status decodeFaces(const Header& h, const Streams& streams, const DecodeLimits& limits, FaceModel& model,
-                   std::vector<uint32_t>& instances, Mesh& mesh, StageClock& clock) {
+                   std::vector<uint32_t>& face_edges, Mesh& mesh, StageClock& clock) {
   const StreamView es = streams[kEdgeStream];
   Status st = readFrontEdges(es.data, es.size, h.vertex_count, h.edge_count, model.edges);
   if (!st.ok()) return st;
@@ -89,7 +89,12 @@ Status decodeFaces(const Header& h, const Streams& streams, const DecodeLimits& 
     return Status::failure(Error::kCorruptStream, "correction stream: " + std::to_string(corrections.count()) +
                                                       " corrections, header says " +
                                                       std::to_string(h.correction_count));
-  instances = faceInstances(model.accepted, corrections);
+  std::vector<uint32_t> instances = faceInstances(model.accepted, corrections);
+  // What only the reconstruction reads, freed before the arrays of the
+  // faces and the vertex predictor's tables are made (the decode's peaks).
+  model.graph = EdgeGraph{};
+  std::vector<uint32_t>().swap(model.edge_share);
+  std::vector<uint8_t>().swap(model.accepted);
   if (instances.size() + corrections.explicit_faces.size() != h.triangle_count)
     return Status::failure(Error::kCorruptStream,
                            "decoded " + std::to_string(instances.size() + corrections.explicit_faces.size()) +
@@ -105,22 +110,41 @@ Status decodeFaces(const Header& h, const Streams& streams, const DecodeLimits& 
   if (!st.ok()) return st;
   clock.stageDone(5);
   canonicalFaces(model.candidates, instances, orientation, corrections, mesh.triangles);
+  // What the predictors need of the candidates (PredictorFaces): the edge
+  // ids of each face instance, in the corner order canonicalFaces wrote;
+  // then the candidates go, a third of the decoder's memory, before the
+  // predictor builds its tables (the peak).
+  face_edges.resize(3 * instances.size());
+  for (size_t i = 0; i < instances.size(); ++i) {
+    const Candidate& c = model.candidates[instances[i]];
+    // c.e: (v0,v1), (v1,v2), (v2,v0); orientation 1 has the corners v0 v2 v1.
+    uint32_t* e = &face_edges[3 * i];
+    e[0] = orientation[i] ? c.e[2] : c.e[0];
+    e[1] = c.e[1];
+    e[2] = orientation[i] ? c.e[0] : c.e[2];
+  }
+  std::vector<Candidate>().swap(model.candidates);
   clock.stageDone(6);
   return Status::success();
 }
 
 // Positions (format-spec 9, 4.3): read last, because quantized cells are
 // predicted over the decoded faces.
-Status decodePositions(const Header& h, const Streams& streams, const FaceModel& model,
-                       const std::vector<uint32_t>& instances, std::vector<float>& positions) {
+Status decodePositions(const Header& h, const Streams& streams, const PredictorFaces& faces, const EdgeList& edges,
+                       std::vector<uint32_t>& face_edges, std::vector<float>& positions) {
   const StreamView s = streams[kVertexStream];
   if (h.flags & kFlagFloatPositions) return readFloatVertices(s.data, s.size, h.vertex_count, positions);
   // The default grid holds cells 0 .. 2^bits - 1; an explicit one any int32.
   int64_t min_cell = 0, max_cell = (int64_t(1) << h.quantization_bits) - 1;
   if (h.flags & kFlagExplicitGrid) min_cell = INT32_MIN, max_cell = INT32_MAX;
   std::vector<int32_t> cells;
-  Status st = readPredictedCells(s.data, s.size, h.vertex_count, model.candidates, instances, model.edges, min_cell,
-                                 max_cell, (h.flags & kFlagCopies) != 0, cells);
+  // Without attribute streams nothing after the positions reads the faces'
+  // edge ids: they go once the predictor has its tables.
+  auto release = [&] {
+    if (h.attributes.empty()) std::vector<uint32_t>().swap(face_edges);
+  };
+  Status st = readPredictedCells(s.data, s.size, h.vertex_count, faces, edges, min_cell, max_cell,
+                                 (h.flags & kFlagCopies) != 0, cells, release);
   if (!st.ok()) return st;
   positions.resize(cells.size());
   for (size_t i = 0; i < cells.size(); ++i) {
@@ -134,9 +158,9 @@ Status decodePositions(const Header& h, const Streams& streams, const FaceModel&
 
 // Attributes (format-spec 16): read after the positions, which the
 // octahedral normals are predicted from, in canonical vertex order.
-Status decodeAttributes(const Header& h, const FaceModel& model, const std::vector<uint32_t>& instances, Mesh& mesh) {
-  const AttributeContext context{h.vertex_count, &model.candidates, &instances, &model.edges,
-                                 mesh.positions.data(), mesh.triangles.data(), h.triangle_count};
+Status decodeAttributes(const Header& h, const PredictorFaces& faces, const EdgeList& edges, Mesh& mesh) {
+  const AttributeContext context{h.vertex_count, faces, &edges, mesh.positions.data(), mesh.triangles.data(),
+                                 h.triangle_count};
   mesh.attributes.resize(h.attributes.size());
   for (size_t i = 0; i < h.attributes.size(); ++i) {
     Status st = readAttributeStream(h.attributes[i], context, mesh.attributes[i]);
@@ -195,17 +219,13 @@ Status decodeProfiled(const uint8_t* data, size_t size, const DecodeLimits& limi
   Header h;
   Streams streams;
   FaceModel model;
-  std::vector<uint32_t> instances;
+  std::vector<uint32_t> face_edges;
   Status st = readContainer(data, size, limits, h, streams);
   clock.stageDone(0);
-  if (st.ok()) st = decodeFaces(h, streams, limits, model, instances, out, clock);
-  // What only the reconstruction reads, freed before the vertex predictor
-  // builds its tables (the decode's peak of memory).
-  model.graph = EdgeGraph{};
-  std::vector<uint32_t>().swap(model.edge_share);
-  std::vector<uint8_t>().swap(model.accepted);
-  if (st.ok()) st = decodePositions(h, streams, model, instances, out.positions);
-  if (st.ok() && !h.attributes.empty()) st = decodeAttributes(h, model, instances, out);
+  if (st.ok()) st = decodeFaces(h, streams, limits, model, face_edges, out, clock);
+  const PredictorFaces faces = PredictorFaces::ofTriples(out.triangles.data(), face_edges.data(), face_edges.size() / 3);
+  if (st.ok()) st = decodePositions(h, streams, faces, model.edges, face_edges, out.positions);
+  if (st.ok() && !h.attributes.empty()) st = decodeAttributes(h, faces, model.edges, out);
   clock.stageDone(7);
   if (st.ok() && (h.flags & kFlagKeepOrder)) st = restoreOrder(h, streams, model.edges, out);
   clock.stageDone(8);

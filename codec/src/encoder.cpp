@@ -370,7 +370,7 @@ Status encode(const Mesh& mesh, const EncodeOptions& options, std::vector<uint8_
     vertex_options.prediction_order = options.level >= kPredictionOrderLevel;
     vertex_options.id_order = options.level < kPredictionOrderLevel || options.level >= kBothOrdersLevel;
     // COPIES (9.1.8) only when the stream that codes copies is the smaller.
-    if (writePredictedCells(p.cells, p.model.candidates, p.instances, p.model.edges, vertex_options,
+    if (writePredictedCells(p.cells, PredictorFaces::ofCandidates(p.model.candidates, p.instances), p.model.edges, vertex_options,
                             raw[kVertexStream]))
       h.flags |= kFlagCopies;
   }
@@ -397,7 +397,7 @@ Status encode(const Mesh& mesh, const EncodeOptions& options, std::vector<uint8_
   writeHints(p.hints, raw[kHintStream]);
 
   // Attributes (format-spec 16), in canonical vertex order.
-  AttributeContext context{h.vertex_count, &p.model.candidates, &p.instances, &p.model.edges,
+  AttributeContext context{h.vertex_count, PredictorFaces::ofCandidates(p.model.candidates, p.instances), &p.model.edges,
                            positions.data(), triangles.data(), h.triangle_count};
   std::vector<std::vector<uint8_t>> attribute_streams(mesh.attributes.size());
   for (size_t i = 0; i < mesh.attributes.size(); ++i)

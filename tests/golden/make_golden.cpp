@@ -775,7 +775,7 @@ int main(int argc, char** argv) {
     std::vector<int32_t> cells;
     const Bytes& vs = c.raw[kVertex];
     const wfc_test::ReferenceFaces faces = wfc_test::referenceFaces(canonical.triangles, edges);
-    wfc::Status st = wfc::readPredictedCells(vs.data(), vs.size(), 4, faces.candidates, faces.instances, edges, 0,
+    wfc::Status st = wfc::readPredictedCells(vs.data(), vs.size(), 4, wfc::PredictorFaces::ofCandidates(faces.candidates, faces.instances), edges, 0,
                                              (1 << 14) - 1, false, cells);
     check(st.ok(), "unused-edge: base cells: " + st.message);
     edges.emplace_back(2, 3);
@@ -783,7 +783,7 @@ int main(int argc, char** argv) {
     const wfc_test::ReferenceFaces new_faces = wfc_test::referenceFaces(canonical.triangles, edges);
     wfc::VertexStreamOptions on_the_grid;  // the cells of a 14-bit default grid
     on_the_grid.min_cell = 0, on_the_grid.max_cell = (1 << 14) - 1;
-    wfc::writePredictedCells(cells, new_faces.candidates, new_faces.instances, edges, on_the_grid, c.raw[kVertex]);
+    wfc::writePredictedCells(cells, wfc::PredictorFaces::ofCandidates(new_faces.candidates, new_faces.instances), edges, on_the_grid, c.raw[kVertex]);
     putU32(c.fixed + 16, 4);  // edge_count
     Bytes crafted = pack(c);
     wfc::Mesh got;

@@ -132,7 +132,7 @@ void writeAttributeStream(const VertexAttribute& a, const AttributeHeader& codin
       options.try_snapping = try_snapping;
       options.min_cell = 0;
       options.max_cell = coding.coding == kCodingInteger ? int64_t(coding.value_range) : (int64_t(1) << coding.bits) - 1;
-      writePredictedComponents(cells, coding.components, *c.candidates, *c.instances, *c.edges, options, out);
+      writePredictedComponents(cells, coding.components, c.faces, *c.edges, options, out);
       return;
     }
   }
@@ -156,7 +156,7 @@ Status readAttributeStream(const AttributeHeader& coding, const AttributeContext
   }
   const int64_t max_cell = coding.coding == kCodingInteger ? int64_t(coding.value_range) : (int64_t(1) << coding.bits) - 1;
   Status st = readPredictedComponents(coding.stream.data, coding.stream.size, c.vertex_count, coding.components,
-                                      *c.candidates, *c.instances, *c.edges, 0, max_cell, what.c_str(), cells);
+                                      c.faces, *c.edges, 0, max_cell, what.c_str(), cells);
   if (!st.ok()) return st;
   return attributeFromCells(coding, cells, out);
 }

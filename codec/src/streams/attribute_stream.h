@@ -10,6 +10,7 @@
 
 #include "container/container.h"
 #include "reconstruction/candidate_listing.h"
+#include "streams/vertex_stream.h"
 #include "wfc/wfc.h"
 
 namespace wfc {
@@ -19,8 +20,7 @@ namespace wfc {
 // and edges (6.1), and the decoded positions.
 struct AttributeContext {
   uint32_t vertex_count = 0;
-  const std::vector<Candidate>* candidates = nullptr;
-  const std::vector<uint32_t>* instances = nullptr;
+  PredictorFaces faces;  // the face instances with their edge ids
   const EdgeList* edges = nullptr;
   const float* positions = nullptr;    // decoded, canonical order
   const uint32_t* triangles = nullptr; // canonical faces and corners

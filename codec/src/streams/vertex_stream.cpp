@@ -75,19 +75,24 @@ struct Prediction {
 // coincide.
 class Predictor {
  public:
-  // The same tables from the decoder's face instances, whose candidates
-  // carry their edge ids: the usable faces of the canonical list (5.2) are
-  // exactly the instances, in order (the explicit faces after them have a
-  // repeated vertex). Orientation does not matter to the tables.
-  void build(uint32_t n, const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
-             const EdgeList& edges, VertexPredictionOrder order) {
-    buildTables(n, edges, order, [&](auto&& visit) {
-      for (uint32_t c : instances) {
-        const Candidate& cand = candidates[c];
-        // Edges (v0,v1), (v1,v2), (v2,v0): e[0], e[1], e[2].
-        visit(cand.v, cand.e);
-      }
-    });
+  // The tables from the face instances with their edge ids (PredictorFaces,
+  // either form): the usable faces of the canonical list (5.2) are exactly
+  // the instances, in order (the explicit faces after them have a repeated
+  // vertex). Orientation does not matter to the tables.
+  void build(uint32_t n, const PredictorFaces& faces, const EdgeList& edges, VertexPredictionOrder order) {
+    if (faces.candidates) {
+      buildTables(n, edges, order, [&](auto&& visit) {
+        for (uint32_t c : *faces.instances) {
+          const Candidate& cand = (*faces.candidates)[c];
+          // Edges (v0,v1), (v1,v2), (v2,v0): e[0], e[1], e[2].
+          visit(cand.v, cand.e);
+        }
+      });
+    } else {
+      buildTables(n, edges, order, [&](auto&& visit) {
+        for (size_t f = 0; f < faces.corner_face_count; ++f) visit(faces.corners + 3 * f, faces.edge_ids + 3 * f);
+      });
+    }
   }
 
 
@@ -611,21 +616,19 @@ Status checkCellRange(int64_t min_cell, int64_t max_cell, uint32_t vertex_count)
 
 }  // namespace
 
-bool writePredictedCells(const std::vector<int32_t>& cells, const std::vector<Candidate>& candidates,
-                         const std::vector<uint32_t>& instances, const EdgeList& edges,
+bool writePredictedCells(const std::vector<int32_t>& cells, const PredictorFaces& faces, const EdgeList& edges,
                          const VertexStreamOptions& options, std::vector<uint8_t>& out) {
   assert(cells.size() % 3 == 0 && cells.size() / 3 < kNone);
   bool copies = false;
   writeSmallest(cells, edges, options, [&](Predictor& predictor, VertexPredictionOrder order) {
-    predictor.build(uint32_t(cells.size() / 3), candidates, instances, edges, order);
+    predictor.build(uint32_t(cells.size() / 3), faces, edges, order);
   }, out, copies);
   return copies;
 }
 
-Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_count,
-                          const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
+Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_count, const PredictorFaces& faces,
                           const EdgeList& edges, int64_t min_cell, int64_t max_cell, bool copies,
-                          std::vector<int32_t>& cells) {
+                          std::vector<int32_t>& cells, const std::function<void()>& tables_built) {
   cells.clear();
   Status st = checkCellRange(min_cell, max_cell, vertex_count);
   if (!st.ok()) return st;
@@ -634,17 +637,17 @@ Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_coun
   const VertexPredictionOrder order =
       rc.bits(1) ? VertexPredictionOrder::kPredictionDegree : VertexPredictionOrder::kVertexIds;
   Predictor predictor;
-  predictor.build(vertex_count, candidates, instances, edges, order);
+  predictor.build(vertex_count, faces, edges, order);
+  if (tables_built) tables_built();
   return readWithPredictor<3>(predictor, rc, vertex_count, min_cell, max_cell, "vertex stream", copies, cells);
 }
 
-void writePredictedComponents(const std::vector<int32_t>& cells, int components, const std::vector<Candidate>& candidates,
-                              const std::vector<uint32_t>& instances, const EdgeList& edges,
-                              const VertexStreamOptions& options, std::vector<uint8_t>& out) {
+void writePredictedComponents(const std::vector<int32_t>& cells, int components, const PredictorFaces& faces,
+                              const EdgeList& edges, const VertexStreamOptions& options, std::vector<uint8_t>& out) {
   assert(components >= 1 && components <= kMaxComponents && cells.size() % components == 0);
   const uint32_t n = uint32_t(cells.size() / components);
   Predictor predictor;
-  predictor.build(n, candidates, instances, edges, VertexPredictionOrder::kVertexIds);
+  predictor.build(n, faces, edges, VertexPredictionOrder::kVertexIds);
   switch (components) {
     case 1: writeSmaller<1>(predictor, cells, edges, kNoOrderDecision, options, out); break;
     case 2: writeSmaller<2>(predictor, cells, edges, kNoOrderDecision, options, out); break;
@@ -654,9 +657,8 @@ void writePredictedComponents(const std::vector<int32_t>& cells, int components,
 }
 
 Status readPredictedComponents(const uint8_t* data, size_t size, uint32_t vertex_count, int components,
-                               const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
-                               const EdgeList& edges, int64_t min_cell, int64_t max_cell, const char* what,
-                               std::vector<int32_t>& cells) {
+                               const PredictorFaces& faces, const EdgeList& edges, int64_t min_cell,
+                               int64_t max_cell, const char* what, std::vector<int32_t>& cells) {
   cells.clear();
   Status st = checkCellRange(min_cell, max_cell, vertex_count);
   if (!st.ok()) return st;
@@ -664,7 +666,7 @@ Status readPredictedComponents(const uint8_t* data, size_t size, uint32_t vertex
     return Status::failure(Error::kInvalidArgument, "attribute: components must be 1..4");
   RansDecoder rc(data, size);
   Predictor predictor;
-  predictor.build(vertex_count, candidates, instances, edges, VertexPredictionOrder::kVertexIds);
+  predictor.build(vertex_count, faces, edges, VertexPredictionOrder::kVertexIds);
   switch (components) {
     case 1: return readWithPredictor<1>(predictor, rc, vertex_count, min_cell, max_cell, what, false, cells);
     case 2: return readWithPredictor<2>(predictor, rc, vertex_count, min_cell, max_cell, what, false, cells);

@@ -22,6 +22,7 @@
 #include <cstddef>
 #include <climits>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "common/ids.h"
@@ -49,36 +50,60 @@ struct VertexStreamOptions {
   int64_t max_cell = INT32_MAX;
 };
 
-// cells: x y z per vertex. The faces are the decoder's face instances (the
-// candidates of instances, in order: the faces of the canonical list that
-// have three distinct vertices, format-spec 5.2), whose edge ids the
-// candidates carry. edges: the edge list (6.1). out is replaced. Returns
-// whether the stream codes copies (9.1.8): the header's COPIES flag.
-bool writePredictedCells(const std::vector<int32_t>& cells, const std::vector<Candidate>& candidates,
-                         const std::vector<uint32_t>& instances, const EdgeList& edges,
+// The faces the predictors walk (spec 9.1.1): the face instances, in order
+// (the faces of the canonical list that have three distinct vertices,
+// format-spec 5.2), each with the ids of its edges (t[0], t[1]), (t[1],
+// t[2]), (t[2], t[0]). Either as listed candidates (what the encoder has), or
+// as corner and edge-id triples: the decoder's, so that it can free the
+// candidates, a third of its memory, before the predictor builds its tables
+// (the decode's peak). Orientation does not matter to the tables.
+struct PredictorFaces {
+  const std::vector<Candidate>* candidates = nullptr;  // with instances
+  const std::vector<uint32_t>* instances = nullptr;
+  const uint32_t* corners = nullptr;   // or 3 per face
+  const uint32_t* edge_ids = nullptr;  // 3 per face, edge i = (corner i, corner i + 1)
+  size_t corner_face_count = 0;
+
+  static PredictorFaces ofCandidates(const std::vector<Candidate>& c, const std::vector<uint32_t>& i) {
+    PredictorFaces f;
+    f.candidates = &c;
+    f.instances = &i;
+    return f;
+  }
+  static PredictorFaces ofTriples(const uint32_t* corners, const uint32_t* edge_ids, size_t count) {
+    PredictorFaces f;
+    f.corners = corners;
+    f.edge_ids = edge_ids;
+    f.corner_face_count = count;
+    return f;
+  }
+};
+
+// cells: x y z per vertex. edges: the edge list (6.1). out is replaced.
+// Returns whether the stream codes copies (9.1.8): the header's COPIES flag.
+bool writePredictedCells(const std::vector<int32_t>& cells, const PredictorFaces& faces, const EdgeList& edges,
                          const VertexStreamOptions& options, std::vector<uint8_t>& out);
 
 // Decodes vertex_count cells, each in [min_cell, max_cell] (a subrange of
 // int32), else kCorruptStream; truncated or padded streams are
 // kCorruptStream. copies: the header's COPIES flag (9.1.8). On error, cells
-// is left empty.
-Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_count,
-                          const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
+// is left empty. tables_built, when given, is called once the predictor has
+// built its tables, after which faces is not read again: the decoder frees
+// the face arrays there when no attribute stream needs them.
+Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_count, const PredictorFaces& faces,
                           const EdgeList& edges, int64_t min_cell, int64_t max_cell, bool copies,
-                          std::vector<int32_t>& cells);
+                          std::vector<int32_t>& cells, const std::function<void()>& tables_built = {});
 
 // Attribute cells (format-spec 16.3): components (1..4) per vertex,
 // predicted like the positions over the same faces, always in vertex id
 // order, so the stream starts with the snapping decision. Uses
 // options.try_snapping, min_cell and max_cell only.
-void writePredictedComponents(const std::vector<int32_t>& cells, int components, const std::vector<Candidate>& candidates,
-                              const std::vector<uint32_t>& instances, const EdgeList& edges,
-                              const VertexStreamOptions& options, std::vector<uint8_t>& out);
+void writePredictedComponents(const std::vector<int32_t>& cells, int components, const PredictorFaces& faces,
+                              const EdgeList& edges, const VertexStreamOptions& options, std::vector<uint8_t>& out);
 // what names the stream in messages ("attribute stream 'color'").
 Status readPredictedComponents(const uint8_t* data, size_t size, uint32_t vertex_count, int components,
-                               const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,
-                               const EdgeList& edges, int64_t min_cell, int64_t max_cell, const char* what,
-                               std::vector<int32_t>& cells);
+                               const PredictorFaces& faces, const EdgeList& edges, int64_t min_cell,
+                               int64_t max_cell, const char* what, std::vector<int32_t>& cells);
 
 // FLOAT_POSITIONS (9.2): 12 bytes per vertex, little-endian.
 void writeFloatVertices(const std::vector<float>& positions, std::vector<uint8_t>& out);
