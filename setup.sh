@@ -6,7 +6,8 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-packages=(cmake g++ make pkg-config libdraco-dev draco libopenmesh-dev libzstd-dev libgtest-dev libmeshoptimizer-dev)
+packages=(cmake g++ make pkg-config libdraco-dev draco libopenmesh-dev libzstd-dev libgtest-dev libmeshoptimizer-dev
+          libtinygltf-dev nlohmann-json3-dev)
 
 install_missing() {
   local missing=()

@@ -86,6 +86,9 @@ if(WFC_BUILD_IO)
     io/src/off_reader.cpp
     io/src/stl_reader.cpp
     io/src/mesh_writers.cpp
+    io/src/gltf_library.cpp
+    io/src/gltf_reader.cpp
+    io/src/gltf_writer.cpp
     io/src/mesh_file.cpp
   )
   add_library(wfc::io ALIAS wfc_io)
@@ -94,6 +97,20 @@ if(WFC_BUILD_IO)
                                     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io/src)
   target_link_libraries(wfc_io PUBLIC wfc)
   target_compile_options(wfc_io PRIVATE -Wall -Wextra)
+  # glTF: tinygltf (libtinygltf-dev) and the nlohmann JSON it parses with
+  # (nlohmann-json3-dev), both headers only. gltf_library.cpp compiles
+  # tinygltf's implementation into wfc_io (with images and tinygltf's own
+  # file access switched off), rather than linking Debian's libtinygltf.so,
+  # which is built with stb_image and its file functions: so wfc_io adds no
+  # library to link and no image decoder to its attack surface.
+  find_path(WFC_TINYGLTF_INCLUDE_DIR tiny_gltf.h)
+  find_path(WFC_NLOHMANN_JSON_INCLUDE_DIR nlohmann/json.hpp)
+  if(NOT WFC_TINYGLTF_INCLUDE_DIR OR NOT WFC_NLOHMANN_JSON_INCLUDE_DIR)
+    message(FATAL_ERROR "wfc::io reads glTF with tinygltf: install libtinygltf-dev and nlohmann-json3-dev "
+                        "(./setup.sh does)")
+  endif()
+  target_include_directories(wfc_io SYSTEM PRIVATE ${WFC_TINYGLTF_INCLUDE_DIR} ${WFC_NLOHMANN_JSON_INCLUDE_DIR})
+  set_source_files_properties(io/src/gltf_library.cpp PROPERTIES COMPILE_OPTIONS "-w")
   set_target_properties(wfc_io PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
                                           VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                                           EXPORT_NAME io)

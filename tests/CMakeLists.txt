@@ -36,7 +36,8 @@ target_link_libraries(wfc_stream_tests PRIVATE wfc_internal wfc_test_support GTe
 
 # openmesh_reference_test reads PLY headers as the reader does (white-box),
 # so it compiles those two sources of wfc::io itself.
-add_executable(wfc_io_tests mesh_io_test.cpp mesh_io_attributes_test.cpp openmesh_reference_test.cpp
+add_executable(wfc_io_tests mesh_io_test.cpp mesh_io_attributes_test.cpp mesh_io_gltf_test.cpp
+                            openmesh_reference_test.cpp
                             ${PROJECT_SOURCE_DIR}/codec/io/src/ply_header.cpp
                             ${PROJECT_SOURCE_DIR}/codec/io/src/text_cursor.cpp)
 target_include_directories(wfc_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/codec/io/src)

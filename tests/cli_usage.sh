@@ -167,13 +167,19 @@ mkdir folder.off
 run encode -i folder.off -o out.wfc
 want_rc 23 "a folder as input"
 want_err "folder\.off: .*is a directory" "a folder as input"
-for ext in gltf glb drc xyz; do
+for ext in drc xyz; do
   cp good.off "mesh.$ext"
   run encode -i "mesh.$ext" -o out.wfc
   want_rc 24 "encode -i mesh.$ext"
-  want_err "mesh\.$ext: .*\.ply.*\.obj.*\.off.*\.stl" "encode -i mesh.$ext (lists the supported extensions)"
+  want_err "mesh\.$ext: .*\.ply.*\.obj.*\.off.*\.stl.*\.gltf.*\.glb" "encode -i mesh.$ext (lists the supported extensions)"
 done
-for pair in gltf:glTF glb:glTF drc:Draco; do
+# glTF is read: an OFF named .gltf or .glb is a malformed glTF (exit 25).
+for ext in gltf glb; do
+  cp good.off "mesh.$ext"
+  run encode -i "mesh.$ext" -o out.wfc
+  want_rc 25 "encode -i mesh.$ext (an OFF file)"
+done
+for pair in drc:Draco; do
   cp good.off "mesh.${pair%%:*}"
   run encode -i "mesh.${pair%%:*}" -o out.wfc
   want_err "${pair#*:}" "encode -i mesh.${pair%%:*} (names the format)"

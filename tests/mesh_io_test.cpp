@@ -612,13 +612,17 @@ TEST_F(MeshIoFiles, readMeshFileNamesADirectoryAndUnsupportedExtensions) {
   wfc::Status status = wfc::readMeshFile((dir_ / "folder.obj").string(), mesh);
   EXPECT_EQ(status.code, Error::kIoError);
   EXPECT_NE(status.message.find("is a directory"), std::string::npos) << status.message;
-  for (const char* file : {"mesh.gltf", "mesh.glb", "mesh.drc", "mesh.xyz"}) {
+  for (const char* file : {"mesh.drc", "mesh.xyz"}) {
     status = wfc::readMeshFile(write(file, "v 0 0 0\n"), mesh);
     EXPECT_EQ(status.code, Error::kUnsupportedFileFormat);
-    EXPECT_NE(status.message.find(".ply .obj .off .stl"), std::string::npos) << status.message;
+    EXPECT_NE(status.message.find(".ply .obj .off .stl .gltf .glb"), std::string::npos) << status.message;
   }
   EXPECT_NE(wfc::unsupportedExtensionMessage("a.drc").find("Draco"), std::string::npos);
-  EXPECT_NE(wfc::unsupportedExtensionMessage("a.glb").find("glTF"), std::string::npos);
+  // glTF is read now: an OBJ named .gltf is no glTF (malformed), not an unknown extension.
+  for (const char* file : {"mesh.gltf", "mesh.glb"}) {
+    status = wfc::readMeshFile(write(file, "v 0 0 0\n"), mesh);
+    EXPECT_EQ(status.code, Error::kMalformedFile) << status.message;
+  }
 }
 
 // ---------------------------------------------------------------------------
@@ -912,7 +916,12 @@ TEST(MeshIo, meshNoticeNamesAreStable) {
       {MeshNoticeKind::kPointsDropped, "points_dropped"},
       {MeshNoticeKind::kFreeFormDropped, "free_form_dropped"},
       {MeshNoticeKind::kPrecisionNarrowed, "precision_narrowed"},
-      {MeshNoticeKind::kAttributePrecisionNarrowed, "attribute_precision_narrowed"}};
+      {MeshNoticeKind::kAttributePrecisionNarrowed, "attribute_precision_narrowed"},
+      {MeshNoticeKind::kMorphTargetsDropped, "morph_targets_dropped"},
+      {MeshNoticeKind::kTexturesDropped, "textures_dropped"},
+      {MeshNoticeKind::kSkinsDropped, "skins_dropped"},
+      {MeshNoticeKind::kAnimationsDropped, "animations_dropped"},
+      {MeshNoticeKind::kMeshesNotInScene, "meshes_not_in_scene"}};
   for (size_t i = 0; i < names.size(); ++i) {
     EXPECT_EQ(int(names[i].first), int(i));
     EXPECT_STREQ(wfc::meshNoticeName(names[i].first), names[i].second);

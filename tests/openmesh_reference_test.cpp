@@ -334,6 +334,8 @@ std::string forOpenMesh(const std::string& bytes, MeshFileFormat format, const M
       return plyForOpenMesh(bytes, header, layout);
     }
     case MeshFileFormat::kStl:
+    case MeshFileFormat::kGltf:  // OpenMesh reads no glTF
+    case MeshFileFormat::kGlb:
       return "";
   }
   return "";

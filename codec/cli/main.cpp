@@ -77,7 +77,7 @@ std::string topHelp() {
          kCommands +
          "\n"
          "'wfc COMMAND --help' describes each command. '-' as IN or OUT is stdin or\n"
-         "stdout; a mesh on stdin or stdout needs --format ply|obj|off|stl.\n"
+         "stdout; a mesh on stdin or stdout needs --format ply|obj|off|stl|gltf|glb.\n"
          "\n" +
          exitCodesHelp();
 }
@@ -89,8 +89,10 @@ const std::map<std::string, std::string> kCommandHelp = {
      "usage: wfc encode -i IN -o OUT.wfc [-q BITS] [-qn BITS] [-qt BITS] [-qc BITS] [-qg BITS] [--level N]\n"
      "                  [--keep-order] [--lossless] [--grid X,Y,Z,STEP] [--reconstruct=propagate|paper]\n"
      "                  [--no-attributes] [--format EXT] [--strict] [--quiet]\n"
-     "Encode a mesh file (.ply .obj .off .stl) into a .wfc stream: vertices and edges,\n"
-     "plus the corrections that make the decoded faces exactly the input's.\n"
+     "Encode a mesh file (.ply .obj .off .stl .gltf .glb) into a .wfc stream: vertices\n"
+     "and edges, plus the corrections that make the decoded faces exactly the input's.\n"
+     "A glTF is read as one mesh: every triangle primitive its scene draws, with the\n"
+     "node transforms applied.\n"
      "  -i IN               mesh file, or - for stdin (then --format is required)\n"
      "  -o OUT              output stream, or - for stdout; written atomically\n"
      "  -q BITS             position quantization, 1..30 (default 14), Draco's grid\n"
@@ -112,8 +114,8 @@ const std::map<std::string, std::string> kCommandHelp = {
      "  --keep-order        keep vertex order, face order and first corners\n"
      "  --reconstruct=M     face reconstruction: propagate (default) or paper (Skala's\n"
      "                      stages 1-4, as in the seed paper)\n"
-     "  --format EXT        the input's format (ply, obj, off, stl) instead of its\n"
-     "                      extension; required with -i -\n"
+     "  --format EXT        the input's format (ply, obj, off, stl, gltf, glb) instead\n"
+     "                      of its extension; required with -i -\n"
      "  --strict            refuse (exit 26, strict_violation) an input that a warning\n"
      "                      says loses or changes data: lines not understood, normals,\n"
      "                      colours and other data dropped, coordinates float32 changes\n"
@@ -127,9 +129,9 @@ const std::map<std::string, std::string> kCommandHelp = {
      "  -i IN.wfc           stream, or - for stdin\n"
      "  -o OUT              mesh file, or - for stdout; written atomically; its\n"
      "                      extension gives the format: .ply (binary), .obj, .off,\n"
-     "                      .stl (binary)\n"
-     "  --format EXT        the output's format (ply, obj, off, stl) instead of its\n"
-     "                      extension; required with -o -\n"
+     "                      .stl (binary), .glb, .gltf (its buffer in a data: URI)\n"
+     "  --format EXT        the output's format (ply, obj, off, stl, gltf, glb)\n"
+     "                      instead of its extension; required with -o -\n"
      "  --ascii             PLY and STL as text (shortest decimals that read back\n"
      "                      exactly), not binary; OBJ and OFF are text anyway\n"
      "  --max-memory SIZE   the decoder's working-memory budget, bytes or with a\n"
@@ -138,7 +140,8 @@ const std::map<std::string, std::string> kCommandHelp = {
      "                      with limit_exceeded before it is decoded\n"
      "  --quiet             no progress (shown on a terminal for a million faces)\n"
      "An attribute the output format cannot hold (generic values in OBJ or OFF,\n"
-     "anything in STL) is left out with a warning naming it; PLY holds all.\n"},
+     "anything in STL, 32-bit integers or non-unit normals in glTF) is left out with\n"
+     "a warning naming it; PLY holds all.\n"},
     {"info",
      "usage: wfc info -i IN.wfc [--json]\n"
      "Print a stream's header: version, flags, counts, grid, bytes and bits per\n"
@@ -160,8 +163,8 @@ const std::map<std::string, std::string> kCommandHelp = {
      "  --lossless          float32 positions, as for encode\n"
      "  --grid X,Y,Z,STEP   an explicit grid, as for encode\n"
      "  --reconstruct=M     propagate (default) or paper\n"
-     "  --format EXT        the input's format (ply, obj, off, stl) instead of its\n"
-     "                      extension; required with -i -\n"
+     "  --format EXT        the input's format (ply, obj, off, stl, gltf, glb) instead\n"
+     "                      of its extension; required with -i -\n"
      "  --strict            refuse an input a warning names (exit 26), as for encode\n"
      "  --json              one JSON object (corrections: key \"corrections\")\n"},
     {"compare",
@@ -180,8 +183,8 @@ const std::map<std::string, std::string> kCommandHelp = {
      "  --grid X,Y,Z,STEP   it was encoded on this grid\n"
      "  -qn -qt -qc -qg     the attribute quantization it was encoded with\n"
      "  --keep-order        it was encoded with --keep-order\n"
-     "  --format EXT        the format (ply, obj, off, stl) of the input read from\n"
-     "                      stdin; required there\n"},
+     "  --format EXT        the format (ply, obj, off, stl, gltf, glb) of the input\n"
+     "                      read from stdin; required there\n"},
     {"demo",
      "usage: wfc demo [-q BITS] [--level N]\n"
      "Encode the built-in default mesh (a trefoil knot tube), decode it, verify the\n"
@@ -354,12 +357,12 @@ Status meshFormatOf(const std::string& path, const Args& args, bool& usage, Mesh
   if (args.has("--format")) {
     if (!formatFromName(args.get("--format"), format))
       return Status::failure(Error::kUnsupportedFileFormat,
-                             "unknown format '" + args.get("--format") + "' (expected ply, obj, off or stl)");
+                             "unknown format '" + args.get("--format") + "' (expected ply, obj, off, stl, gltf or glb)");
     return Status::success();
   }
   if (path == "-") {
     usage = true;
-    return Status::failure(Error::kInvalidArgument, "a mesh on stdin or stdout needs --format ply|obj|off|stl");
+    return Status::failure(Error::kInvalidArgument, "a mesh on stdin or stdout needs --format ply|obj|off|stl|gltf|glb");
   }
   if (!meshFileFormatFromPath(path, format))
     return Status::failure(Error::kUnsupportedFileFormat, unsupportedExtensionMessage(path));
@@ -380,7 +383,8 @@ Status aboutStream(const std::string& path, const std::string& bytes, Status st)
     std::string what = describeFileContent(bytes);
     if (!what.empty() && what != "a wfc stream") {
       bool mesh = what.find(" PLY ") != std::string::npos || what.find(" OBJ ") != std::string::npos ||
-                  what.find(" OFF ") != std::string::npos || what.find(" STL ") != std::string::npos;
+                  what.find(" OFF ") != std::string::npos || what.find(" STL ") != std::string::npos ||
+                  what.find(" glTF ") != std::string::npos;
       st.message = "is " + what + ", not a wfc stream" + (mesh ? " (wfc encode makes one of it)" : "");
     }
   }
@@ -388,10 +392,13 @@ Status aboutStream(const std::string& path, const std::string& bytes, Status st)
 }
 
 Status loadMesh(const std::string& path, MeshFileFormat format, Mesh& mesh, std::vector<MeshNotice>& notices) {
+  // A file is read by the library, which knows its folder (a .gltf's
+  // buffers may be files beside it); stdin has none.
+  if (path != "-") return readMeshFile(path, format, mesh, notices);
   std::string bytes;
   Status st = readAll(path, bytes);
   if (!st.ok()) return st;
-  return readMesh(bytes, format, path == "-" ? "stdin" : path, mesh, notices);
+  return readMesh(bytes, format, "stdin", mesh, notices);
 }
 
 // What the loader skipped, dropped or changed, one warning per kind:

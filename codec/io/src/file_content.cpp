@@ -83,7 +83,7 @@ FileContent identifyFileContent(const std::string& bytes) {
   // Magic numbers first: they are exact.
   if (startsWith(bytes, "WFC\x1a")) return other("a wfc stream");
   if (startsWith(bytes, "DRACO")) return other("a Draco stream");
-  if (startsWith(bytes, "glTF")) return other("a binary glTF file");
+  if (startsWith(bytes, "glTF")) return mesh("a binary glTF file", MeshFileFormat::kGlb, content.first_binary_byte);
   if (startsWith(bytes, "\x1f\x8b")) return other("gzip-compressed data");
   if (startsWith(bytes, "\x28\xb5\x2f\xfd")) return other("zstd-compressed data");
   if (startsWith(bytes, "PK\x03\x04")) return other("a zip archive");
@@ -96,7 +96,9 @@ FileContent identifyFileContent(const std::string& bytes) {
   if (equalsIgnoringCase(word, "solid") && content.first_binary_byte == std::string::npos)
     return mesh("an ASCII STL file", MeshFileFormat::kStl, content.first_binary_byte);
   if (!word.empty() && word[0] == '{') {
-    return other(bytes.find("\"asset\"") != std::string::npos ? "a glTF file (JSON)" : "JSON data");
+    if (bytes.find("\"asset\"") != std::string::npos)
+      return mesh("a glTF file (JSON)", MeshFileFormat::kGltf, content.first_binary_byte);
+    return other("JSON data");
   }
   // A binary STL is known by its size only (its 80-byte header is free).
   if (bytes.size() >= kStlHeaderBytes) {
@@ -123,9 +125,7 @@ std::string unsupportedExtensionMessage(const std::string& path) {
   static const struct {
     const char* extension;
     const char* what;
-  } kKnown[] = {{"gltf", "glTF, which wfc does not read"},
-                {"glb", "binary glTF, which wfc does not read"},
-                {"drc", "a Draco stream, which wfc does not read"},
+  } kKnown[] = {{"drc", "a Draco stream, which wfc does not read"},
                 {"wfc", "a wfc stream: wfc decode makes a mesh file of it"},
                 {"fbx", "FBX, which wfc does not read"},
                 {"3mf", "3MF, which wfc does not read"},
@@ -142,7 +142,7 @@ std::string unsupportedExtensionMessage(const std::string& path) {
     for (const auto& known : kKnown)
       if (extension == known.extension) why = "'." + path.substr(dot + 1) + "' is " + known.what;
   }
-  return path + ": " + why + " (supported: .ply .obj .off .stl)";
+  return path + ": " + why + " (supported: .ply .obj .off .stl .gltf .glb)";
 }
 
 }  // namespace wfc

@@ -26,6 +26,17 @@ Status checkWritable(const Mesh& mesh, MeshFileFormat format) {
     return Status::failure(Error::kUnrepresentable, "more than 2^32 - 1 vertices or triangles");
   if (format == MeshFileFormat::kStl && mesh.triangleCount() > (std::numeric_limits<size_t>::max() - 84) / 50)
     return Status::failure(Error::kUnrepresentable, "too many triangles for STL");
+  const bool gltf = format == MeshFileFormat::kGltf || format == MeshFileFormat::kGlb;
+  if (gltf && mesh.triangleCount() == 0 && mesh.vertexCount() > 0)
+    return Status::failure(Error::kUnrepresentable,
+                           "a glTF triangle primitive needs triangles: vertices without faces are no glTF mesh");
+  if (gltf) {
+    // GLB's lengths are 32-bit; a bound over every attribute written.
+    uint64_t bytes = 12 * uint64_t(mesh.vertexCount()) + 12 * uint64_t(mesh.triangleCount()) + (uint64_t(1) << 20);
+    for (const VertexAttribute& a : mesh.attributes) bytes += 4 * uint64_t(a.data.size());
+    if (bytes > std::numeric_limits<uint32_t>::max())
+      return Status::failure(Error::kUnrepresentable, "the mesh is too large for glTF's 4 GiB buffer");
+  }
   for (size_t i = 0; i < mesh.positions.size(); ++i)
     if (!std::isfinite(mesh.positions[i]))
       return Status::failure(Error::kInvalidMesh,
@@ -58,6 +69,8 @@ const char* formatName(MeshFileFormat format) {
     case MeshFileFormat::kObj: return "an OBJ";
     case MeshFileFormat::kOff: return "an OFF";
     case MeshFileFormat::kStl: return "an STL";
+    case MeshFileFormat::kGltf: return "a glTF (JSON)";
+    case MeshFileFormat::kGlb: return "a binary glTF (GLB)";
   }
   return "a mesh";
 }
@@ -113,6 +126,8 @@ bool meshFileFormatFromPath(const std::string& path, MeshFileFormat& format) {
   else if (extension == "obj") format = MeshFileFormat::kObj;
   else if (extension == "off") format = MeshFileFormat::kOff;
   else if (extension == "stl") format = MeshFileFormat::kStl;
+  else if (extension == "gltf") format = MeshFileFormat::kGltf;
+  else if (extension == "glb") format = MeshFileFormat::kGlb;
   else return false;
   return true;
 }
@@ -132,12 +147,20 @@ const char* meshNoticeName(MeshNoticeKind kind) {
     case MeshNoticeKind::kFreeFormDropped: return "free_form_dropped";
     case MeshNoticeKind::kPrecisionNarrowed: return "precision_narrowed";
     case MeshNoticeKind::kAttributePrecisionNarrowed: return "attribute_precision_narrowed";
+    case MeshNoticeKind::kMorphTargetsDropped: return "morph_targets_dropped";
+    case MeshNoticeKind::kTexturesDropped: return "textures_dropped";
+    case MeshNoticeKind::kSkinsDropped: return "skins_dropped";
+    case MeshNoticeKind::kAnimationsDropped: return "animations_dropped";
+    case MeshNoticeKind::kMeshesNotInScene: return "meshes_not_in_scene";
   }
   return "unknown_notice";
 }
 
-Status readMesh(const std::string& bytes, MeshFileFormat format, const std::string& name, Mesh& out,
-                std::vector<MeshNotice>& notices) {
+namespace {
+
+// folder: where a glTF's buffer URIs may point (readMeshFile's), or null.
+Status readMeshFrom(const std::string& bytes, MeshFileFormat format, const std::string& name, const std::string* folder,
+                    Mesh& out, std::vector<MeshNotice>& notices) {
   out = Mesh();
   notices.clear();
   if (bytes.empty()) return detail::malformed(name, "empty file");
@@ -149,10 +172,19 @@ Status readMesh(const std::string& bytes, MeshFileFormat format, const std::stri
     case MeshFileFormat::kObj: status = detail::readObj(bytes, name, mesh, notices); break;
     case MeshFileFormat::kOff: status = detail::readOff(bytes, name, mesh, notices); break;
     case MeshFileFormat::kStl: status = detail::readStl(bytes, name, mesh, notices); break;
+    case MeshFileFormat::kGltf: status = detail::readGltf(bytes, false, name, folder, mesh, notices); break;
+    case MeshFileFormat::kGlb: status = detail::readGltf(bytes, true, name, folder, mesh, notices); break;
   }
   if (status.ok()) out = std::move(mesh);
   else notices.clear();
   return status;
+}
+
+}  // namespace
+
+Status readMesh(const std::string& bytes, MeshFileFormat format, const std::string& name, Mesh& out,
+                std::vector<MeshNotice>& notices) {
+  return readMeshFrom(bytes, format, name, nullptr, out, notices);
 }
 
 Status readMesh(const std::string& bytes, MeshFileFormat format, const std::string& name, Mesh& out) {
@@ -171,6 +203,12 @@ Status readMeshFile(const std::string& path, Mesh& out, std::vector<MeshNotice>&
   MeshFileFormat format;
   if (!meshFileFormatFromPath(path, format))
     return Status::failure(Error::kUnsupportedFileFormat, unsupportedExtensionMessage(path));
+  return readMeshFile(path, format, out, notices);
+}
+
+Status readMeshFile(const std::string& path, MeshFileFormat format, Mesh& out, std::vector<MeshNotice>& notices) {
+  out = Mesh();
+  notices.clear();
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (!file) return Status::failure(Error::kIoError, path + ": cannot open: " + std::strerror(errno));
   struct stat info;
@@ -186,7 +224,9 @@ Status readMeshFile(const std::string& path, Mesh& out, std::vector<MeshNotice>&
   int error = errno;
   std::fclose(file);
   if (failed) return Status::failure(Error::kIoError, path + ": cannot read: " + std::strerror(error));
-  return readMesh(bytes, format, path, out, notices);
+  const size_t slash = path.find_last_of('/');
+  const std::string folder = slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
+  return readMeshFrom(bytes, format, path, &folder, out, notices);
 }
 
 Status writeMesh(const Mesh& mesh, MeshFileFormat format, const MeshWriteOptions& options, std::string& bytes,
@@ -205,6 +245,8 @@ Status writeMesh(const Mesh& mesh, MeshFileFormat format, const MeshWriteOptions
     case MeshFileFormat::kObj: detail::writeObj(mesh, plan, bytes); break;
     case MeshFileFormat::kOff: detail::writeOff(mesh, plan, bytes); break;
     case MeshFileFormat::kStl: options.ascii ? detail::writeStlAscii(mesh, bytes) : detail::writeStl(mesh, bytes); break;
+    case MeshFileFormat::kGltf: detail::writeGltf(mesh, plan, false, bytes); break;
+    case MeshFileFormat::kGlb: detail::writeGltf(mesh, plan, true, bytes); break;
   }
   // One notice per attribute left out, of the kind a reader would drop it as.
   for (size_t k = 0; k < plan.dropped.size(); ++k) {

@@ -256,12 +256,16 @@ const char* formatName(MeshFileFormat format) {
     case MeshFileFormat::kObj: return "OBJ";
     case MeshFileFormat::kOff: return "OFF";
     case MeshFileFormat::kStl: return "STL";
+    case MeshFileFormat::kGltf:
+    case MeshFileFormat::kGlb: return "glTF";
   }
   return "this format";
 }
 
 bool planFor(const Mesh& mesh, MeshFileFormat format, const std::vector<bool>& refused, AttributePlan& plan,
              size_t& culprit, std::string& why) {
+  if (format == MeshFileFormat::kGltf || format == MeshFileFormat::kGlb)
+    return planGltf(mesh, refused, plan, culprit, why);
   return format == MeshFileFormat::kPly ? planPly(mesh, refused, plan, culprit, why)
                                         : planPlaces(mesh, format, refused, plan, culprit, why);
 }

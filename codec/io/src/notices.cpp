@@ -34,6 +34,11 @@ Wording wordingOf(MeshNoticeKind kind) {
     case MeshNoticeKind::kPrecisionNarrowed: return {"coordinate", "coordinates", "changed when rounded to float32"};
     case MeshNoticeKind::kAttributePrecisionNarrowed:
       return {"attribute value", "attribute values", "changed when rounded to float32"};
+    case MeshNoticeKind::kMorphTargetsDropped: return {"morph target", "morph targets", "dropped"};
+    case MeshNoticeKind::kTexturesDropped: return {"texture or image", "textures and images", "dropped"};
+    case MeshNoticeKind::kSkinsDropped: return {"skin", "skins", "dropped"};
+    case MeshNoticeKind::kAnimationsDropped: return {"animation", "animations", "dropped"};
+    case MeshNoticeKind::kMeshesNotInScene: return {"mesh not in the scene", "meshes not in the scene", "skipped"};
   }
   return {"item", "items", "dropped"};
 }

@@ -20,6 +20,11 @@ Status readPly(const std::string& bytes, const std::string& name, Mesh& out, std
 Status readObj(const std::string& bytes, const std::string& name, Mesh& out, std::vector<MeshNotice>& notices);
 Status readOff(const std::string& bytes, const std::string& name, Mesh& out, std::vector<MeshNotice>& notices);
 Status readStl(const std::string& bytes, const std::string& name, Mesh& out, std::vector<MeshNotice>& notices);
+// glTF (binary: GLB). folder: where buffer URIs may name files (the .gltf's
+// own folder, "" for the current one); null when read from bytes, which
+// makes an external buffer an error.
+Status readGltf(const std::string& bytes, bool binary, const std::string& name, const std::string* folder, Mesh& out,
+                std::vector<MeshNotice>& notices);
 
 // Where a writer puts each attribute of a mesh (wfc/mesh_io.h, writeMesh).
 struct AttributePlan {
@@ -30,6 +35,9 @@ struct AttributePlan {
   int normal = -1;
   int texcoord = -1;
   int color = -1;
+  // glTF: each written attribute's attribute semantic (NORMAL, TEXCOORD_0,
+  // COLOR_0, _NAME), in written's order.
+  std::vector<std::string> gltf_names;
   // Left out (drop_unrepresentable_attributes), and why.
   std::vector<size_t> dropped;
   std::vector<std::string> dropped_why;
@@ -47,5 +55,11 @@ void writeStlAscii(const Mesh& mesh, std::string& bytes);
 void writeObj(const Mesh& mesh, const AttributePlan& plan, std::string& bytes);
 void writeOff(const Mesh& mesh, const AttributePlan& plan, std::string& bytes);
 void writeStl(const Mesh& mesh, std::string& bytes);
+// glTF: one mesh, one TRIANGLES primitive; binary a GLB, else a .gltf with
+// its buffer in a data: URI.
+void writeGltf(const Mesh& mesh, const AttributePlan& plan, bool binary, std::string& bytes);
+// Where each attribute goes in glTF (gltf_writer.cpp); planAttributes' rules.
+bool planGltf(const Mesh& mesh, const std::vector<bool>& refused, AttributePlan& plan, size_t& culprit,
+              std::string& why);
 
 }  // namespace wfc::detail

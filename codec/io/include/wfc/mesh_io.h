@@ -51,7 +51,7 @@
 
 namespace wfc {
 
-enum class MeshFileFormat { kPly, kObj, kOff, kStl };
+enum class MeshFileFormat { kPly, kObj, kOff, kStl, kGltf, kGlb };
 
 // The format named by a path's extension (case-insensitive), or false.
 WFC_API bool meshFileFormatFromPath(const std::string& path, MeshFileFormat& format);
@@ -75,6 +75,11 @@ enum class MeshNoticeKind : int {
   kPrecisionNarrowed = 11,          // coordinates that change when rounded to float32
   kAttributePrecisionNarrowed = 12, // attribute values (normals, colours, ...) that change when
                                     // rounded to float32: PLY doubles, text values
+  kMorphTargetsDropped = 13,        // glTF morph targets (the base shape is read)
+  kTexturesDropped = 14,            // glTF textures and images
+  kSkinsDropped = 15,               // glTF skins (JOINTS_n and WEIGHTS_n are kept as values)
+  kAnimationsDropped = 16,          // glTF animations
+  kMeshesNotInScene = 17,           // glTF meshes that the scene read does not draw
 };
 
 // Stable lower_snake_case name of a notice kind ("unknown_lines").
@@ -106,6 +111,9 @@ WFC_API Status readMesh(const std::string& bytes, MeshFileFormat format, const s
 // plus kIoError and kUnsupportedFileFormat.
 WFC_API Status readMeshFile(const std::string& path, Mesh& out, std::vector<MeshNotice>& notices);
 WFC_API Status readMeshFile(const std::string& path, Mesh& out);
+// As above, in the given format whatever the extension.
+WFC_API Status readMeshFile(const std::string& path, MeshFileFormat format, Mesh& out,
+                            std::vector<MeshNotice>& notices);
 
 // What the first bytes say a file is, when they are a format wfc knows of
 // ("a Draco stream", "a binary glTF file", "a PLY file", "a wfc stream",

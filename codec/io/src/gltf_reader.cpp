@@ -1,0 +1,1132 @@
+// glTF 2.0 (.gltf JSON and .glb binary) into one wfc::Mesh (wfc/mesh_io.h
+// says what is read and how). tinygltf parses the JSON and loads the
+// buffers; everything it does not check is checked here before it is used:
+//   - the GLB container (tinygltf 2.7 lets a BIN chunk run 8 bytes past the
+//     file's end), before tinygltf sees it;
+//   - the JSON's nesting depth (tinygltf copies "extras" and "extensions"
+//     recursively: a deep array would overflow the stack) and the types of
+//     the properties this reader uses (tinygltf silently takes a default for
+//     an optional property of the wrong type: "byteOffset": "12" would read
+//     from offset 0);
+//   - every index into accessors, bufferViews, buffers, nodes; every
+//     accessor against its bufferView and buffer; every vertex index.
+// Buffers come from the GLB's BIN chunk, from data: URIs, or from files in
+// the .gltf's own folder (never "..", never an absolute path), and only when
+// read from a file (readMeshFile): a glTF read from bytes has no folder.
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <sys/stat.h>
+
+#include <nlohmann/json.hpp>
+
+#include "file_errors.h"
+#include "gltf_library.h"
+#include "readers.h"
+
+namespace wfc::detail {
+namespace {
+
+// Ordered: a primitive's attributes are read in the order the file lists
+// them (tinygltf keeps them in a std::map, sorted by name).
+using Json = nlohmann::ordered_json;
+
+// [mesh][primitive]: the attribute semantics in the file's order.
+using AttributeOrder = std::vector<std::vector<std::vector<std::string>>>;
+
+// Deeper JSON is refused before tinygltf copies it recursively. glTF itself
+// nests 6 deep (meshes/primitives/targets/attributes); extras rarely more.
+constexpr int kMaxJsonDepth = 64;
+
+constexpr uint32_t kGlbMagic = 0x46546C67;      // "glTF"
+constexpr uint32_t kGlbChunkJson = 0x4E4F534A;  // "JSON"
+constexpr uint32_t kGlbChunkBin = 0x004E4942;   // "BIN\0"
+
+uint32_t readU32(const std::string& bytes, size_t at) {
+  uint32_t v = 0;
+  std::memcpy(&v, bytes.data() + at, 4);  // glTF is little-endian, as are wfc's targets
+  return v;
+}
+
+// ---- The GLB container (glTF 2.0 section 4.4), strictly. ----
+
+Status checkGlb(const std::string& bytes, const std::string& name, std::string& json) {
+  if (bytes.size() < 12) return malformed(name, "GLB header is 12 bytes, the file has " + std::to_string(bytes.size()));
+  if (readU32(bytes, 0) != kGlbMagic) return malformed(name, "not a GLB file (no 'glTF' magic)");
+  const uint32_t version = readU32(bytes, 4);
+  if (version != 2) return malformed(name, "GLB version " + std::to_string(version) + " (only glTF 2.0 is read)");
+  const uint32_t length = readU32(bytes, 8);
+  if (length != bytes.size())
+    return malformed(name, "GLB header says " + std::to_string(length) + " bytes, the file has " +
+                               std::to_string(bytes.size()) + (length > bytes.size() ? " (truncated)" : ""));
+  if (bytes.size() > std::numeric_limits<uint32_t>::max()) return malformed(name, "GLB larger than 4 GiB");
+  size_t at = 12;
+  int chunk = 0;
+  bool have_bin = false;
+  while (at < bytes.size()) {
+    if (bytes.size() - at < 8)
+      return malformed(name, "GLB chunk " + std::to_string(chunk) + " header runs past the end at byte " +
+                                 std::to_string(at));
+    const uint32_t chunk_length = readU32(bytes, at);
+    const uint32_t type = readU32(bytes, at + 4);
+    if (bytes.size() - at - 8 < chunk_length)
+      return malformed(name, "GLB chunk " + std::to_string(chunk) + " says " + std::to_string(chunk_length) +
+                                 " bytes at byte " + std::to_string(at) + ", " + std::to_string(bytes.size() - at - 8) +
+                                 " remain");
+    if (chunk_length % 4 != 0)
+      return malformed(name, "GLB chunk " + std::to_string(chunk) + " length " + std::to_string(chunk_length) +
+                                 " is not a multiple of 4");
+    if (chunk == 0) {
+      if (type != kGlbChunkJson) return malformed(name, "GLB's first chunk is not JSON");
+      json.assign(bytes, at + 8, chunk_length);
+    } else if (chunk == 1 && type == kGlbChunkBin) {
+      have_bin = true;
+    } else if (type == kGlbChunkJson || type == kGlbChunkBin) {
+      return malformed(name, "GLB chunk " + std::to_string(chunk) + " is a second JSON or BIN chunk");
+    }  // other chunk types are to be ignored (section 4.4.3.1)
+    at += 8 + size_t(chunk_length);
+    ++chunk;
+  }
+  (void)have_bin;
+  if (chunk == 0) return malformed(name, "GLB has no JSON chunk");
+  return Status::success();
+}
+
+// ---- The JSON, before tinygltf: depth and the types this reader relies on. ----
+
+struct JsonCheck {
+  const std::string& name;
+  std::string error;
+
+  bool fail(const std::string& where, const std::string& why) {
+    if (error.empty()) error = where + " " + why;
+    return false;
+  }
+  // An optional member of the given type; required members must be there.
+  enum Want { kIndex, kUnsigned, kPositive, kBool, kString, kObject, kArray, kNumber };
+  bool member(const Json& o, const char* key, Want want, const std::string& where, bool required = false) {
+    auto it = o.find(key);
+    if (it == o.end()) return required ? fail(where, std::string("has no '") + key + "'") : true;
+    const Json& v = *it;
+    const std::string at = where + "." + key;
+    switch (want) {
+      case kIndex:
+        if (!v.is_number_unsigned() || v.get<uint64_t>() > uint64_t(std::numeric_limits<int>::max()))
+          return fail(at, "is not an index (an integer 0 .. 2^31-1)");
+        return true;
+      case kUnsigned:
+      case kPositive:
+        if (!v.is_number_unsigned() || v.get<uint64_t>() > (uint64_t(1) << 53))
+          return fail(at, "is not a non-negative integer");
+        if (want == kPositive && v.get<uint64_t>() == 0) return fail(at, "is 0");
+        return true;
+      case kBool: return v.is_boolean() || fail(at, "is not true or false");
+      case kString: return v.is_string() || fail(at, "is not a string");
+      case kObject: return v.is_object() || fail(at, "is not an object");
+      case kArray: return v.is_array() || fail(at, "is not an array");
+      case kNumber: return v.is_number() || fail(at, "is not a number");
+    }
+    return true;
+  }
+  // An optional array of objects (each checked by f) or of one type.
+  template <typename F>
+  bool objects(const Json& o, const char* key, const std::string& where, F f) {
+    if (!member(o, key, kArray, where)) return false;
+    auto it = o.find(key);
+    if (it == o.end()) return true;
+    for (size_t i = 0; i < it->size(); ++i) {
+      const std::string at = where + (where.empty() ? "" : ".") + key + "[" + std::to_string(i) + "]";
+      if (!(*it)[i].is_object()) return fail(at, "is not an object");
+      if (!f((*it)[i], at)) return false;
+    }
+    return true;
+  }
+  bool numbers(const Json& o, const char* key, size_t n, const std::string& where) {
+    if (!member(o, key, kArray, where)) return false;
+    auto it = o.find(key);
+    if (it == o.end()) return true;
+    if (it->size() != n) return fail(where + "." + key, "does not have " + std::to_string(n) + " numbers");
+    for (const Json& v : *it)
+      if (!v.is_number()) return fail(where + "." + key, "holds a value that is not a number");
+    return true;
+  }
+  bool indices(const Json& o, const char* key, const std::string& where) {
+    if (!member(o, key, kArray, where)) return false;
+    auto it = o.find(key);
+    if (it == o.end()) return true;
+    for (const Json& v : *it)
+      if (!v.is_number_unsigned() || v.get<uint64_t>() > uint64_t(std::numeric_limits<int>::max()))
+        return fail(where + "." + key, "holds a value that is not an index");
+    return true;
+  }
+  bool attributeMap(const Json& o, const std::string& where) {
+    if (!o.is_object()) return fail(where, "is not an object");
+    for (auto it = o.begin(); it != o.end(); ++it)
+      if (!it->is_number_unsigned() || it->get<uint64_t>() > uint64_t(std::numeric_limits<int>::max()))
+        return fail(where + "." + it.key(), "is not an accessor index");
+    return true;
+  }
+
+  bool run(const Json& root) {
+    if (!root.is_object()) return fail("the JSON", "is not an object");
+    if (!member(root, "asset", kObject, "the glTF", true)) return false;
+    const Json& asset = root["asset"];
+    if (!member(asset, "version", kString, "asset", true)) return false;
+    const std::string version = asset["version"].get<std::string>();
+    if (version.size() < 2 || version.compare(0, 2, "2.") != 0)
+      return fail("asset.version", "is '" + version + "' (only glTF 2.x is read)");
+    if (!member(root, "scene", kIndex, "the glTF") || !member(root, "extensionsRequired", kArray, "the glTF") ||
+        !member(root, "extensionsUsed", kArray, "the glTF"))
+      return false;
+    if (root.contains("extensionsRequired"))
+      for (const Json& v : root["extensionsRequired"])
+        if (!v.is_string()) return fail("extensionsRequired", "holds a value that is not a string");
+    bool ok = objects(root, "buffers", "", [&](const Json& b, const std::string& at) {
+      return member(b, "byteLength", kUnsigned, at, true) && member(b, "uri", kString, at);
+    });
+    ok = ok && objects(root, "bufferViews", "", [&](const Json& v, const std::string& at) {
+      return member(v, "buffer", kIndex, at, true) && member(v, "byteOffset", kUnsigned, at) &&
+             member(v, "byteLength", kPositive, at, true) && member(v, "byteStride", kUnsigned, at);
+    });
+    ok = ok && objects(root, "accessors", "", [&](const Json& a, const std::string& at) {
+      if (!(member(a, "bufferView", kIndex, at) && member(a, "byteOffset", kUnsigned, at) &&
+            member(a, "componentType", kUnsigned, at, true) && member(a, "normalized", kBool, at) &&
+            member(a, "count", kPositive, at, true) && member(a, "type", kString, at, true) &&
+            member(a, "sparse", kObject, at)))
+        return false;
+      if (!a.contains("sparse")) return true;
+      const Json& s = a["sparse"];
+      const std::string sat = at + ".sparse";
+      if (!(member(s, "count", kPositive, sat, true) && member(s, "indices", kObject, sat, true) &&
+            member(s, "values", kObject, sat, true)))
+        return false;
+      return member(s["indices"], "bufferView", kIndex, sat + ".indices", true) &&
+             member(s["indices"], "byteOffset", kUnsigned, sat + ".indices") &&
+             member(s["indices"], "componentType", kUnsigned, sat + ".indices", true) &&
+             member(s["values"], "bufferView", kIndex, sat + ".values", true) &&
+             member(s["values"], "byteOffset", kUnsigned, sat + ".values");
+    });
+    ok = ok && objects(root, "meshes", "", [&](const Json& m, const std::string& at) {
+      if (!member(m, "primitives", kArray, at, true)) return false;
+      return objects(m, "primitives", at, [&](const Json& p, const std::string& pat) {
+        if (!(member(p, "attributes", kObject, pat, true) && attributeMap(p["attributes"], pat + ".attributes") &&
+              member(p, "indices", kIndex, pat) && member(p, "mode", kUnsigned, pat) &&
+              member(p, "material", kIndex, pat) && member(p, "extensions", kObject, pat) &&
+              member(p, "targets", kArray, pat)))
+          return false;
+        if (p.contains("targets"))
+          for (size_t t = 0; t < p["targets"].size(); ++t)
+            if (!attributeMap(p["targets"][t], pat + ".targets[" + std::to_string(t) + "]")) return false;
+        return true;
+      });
+    });
+    ok = ok && objects(root, "nodes", "", [&](const Json& n, const std::string& at) {
+      return member(n, "mesh", kIndex, at) && indices(n, "children", at) && numbers(n, "matrix", 16, at) &&
+             numbers(n, "translation", 3, at) && numbers(n, "rotation", 4, at) && numbers(n, "scale", 3, at);
+    });
+    ok = ok && objects(root, "scenes", "", [&](const Json& s, const std::string& at) { return indices(s, "nodes", at); });
+    return ok;
+  }
+};
+
+// Parses with a depth limit (nlohmann's parser is iterative, but tinygltf's
+// copy of extras is not), then checks the types.
+Status checkJson(const std::string& json, const std::string& name, Json& root, AttributeOrder& order) {
+  struct TooDeep {};
+  try {
+    root = Json::parse(json, [](int depth, Json::parse_event_t, Json&) {
+      if (depth > kMaxJsonDepth) throw TooDeep{};
+      return true;
+    });
+  } catch (const TooDeep&) {
+    return malformed(name, "glTF JSON nests deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+  } catch (const std::exception& e) {
+    return malformed(name, std::string("glTF JSON does not parse: ") + e.what());
+  }
+  JsonCheck check{name, {}};
+  if (!check.run(root)) return malformed(name, "glTF: " + check.error);
+  if (root.contains("meshes"))
+    for (const Json& m : root["meshes"]) {
+      order.emplace_back();
+      for (const Json& p : m["primitives"]) {
+        order.back().emplace_back();
+        for (auto it = p["attributes"].begin(); it != p["attributes"].end(); ++it) order.back().back().push_back(it.key());
+      }
+    }
+  return Status::success();
+}
+
+// ---- Files beside the .gltf, and nothing else. ----
+
+struct FileAccess {
+  std::string folder;  // with its trailing '/', or "" when read from bytes
+  bool allowed = false;
+  std::string refused;  // the first path refused, for the message
+};
+
+// A buffer URI (percent-decoded, as tinygltf passes it on) that names a file
+// inside the folder: relative, no "..", no empty or "." segments games.
+bool isInsideFolder(const std::string& relative) {
+  if (relative.empty() || relative[0] == '/' || relative[0] == '\\') return false;
+  if (relative.find(':') != std::string::npos) return false;  // "C:", "file:", other schemes
+  if (relative.find('\\') != std::string::npos) return false;
+  if (relative.find('\0') != std::string::npos) return false;
+  size_t start = 0;
+  while (start <= relative.size()) {
+    size_t end = relative.find('/', start);
+    if (end == std::string::npos) end = relative.size();
+    const std::string segment = relative.substr(start, end - start);
+    if (segment == ".." || segment.empty()) return false;
+    start = end + 1;
+  }
+  return true;
+}
+
+bool fileAllowed(const std::string& path, FileAccess* access) {
+  if (!access->allowed || path.compare(0, access->folder.size(), access->folder) != 0 ||
+      !isInsideFolder(path.substr(access->folder.size()))) {
+    if (access->refused.empty()) access->refused = path;
+    return false;
+  }
+  return true;
+}
+
+bool fileExists(const std::string& path, void* user) {
+  FileAccess* access = static_cast<FileAccess*>(user);
+  if (!fileAllowed(path, access)) return false;
+  struct stat info;
+  return stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode);
+}
+
+std::string expandFilePath(const std::string& path, void*) { return path; }
+
+bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+  FileAccess* access = static_cast<FileAccess*>(user);
+  if (!fileAllowed(path, access)) {
+    *err = "outside the glTF's folder";
+    return false;
+  }
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) {
+    *err = std::strerror(errno);
+    return false;
+  }
+  out->clear();
+  unsigned char buffer[1 << 16];
+  size_t got = 0;
+  while ((got = std::fread(buffer, 1, sizeof buffer, file)) > 0) out->insert(out->end(), buffer, buffer + got);
+  const bool failed = std::ferror(file) != 0;
+  std::fclose(file);
+  if (failed) *err = "read error";
+  return !failed;
+}
+
+bool writeWholeFile(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  *err = "wfc never writes through tinygltf";
+  return false;
+}
+
+bool noImageDecoding(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
+                     void*) {
+  return true;
+}
+
+std::string percentDecoded(const std::string& uri) {
+  std::string out;
+  for (size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+        std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+      out += char(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      out += uri[i];
+    }
+  }
+  return out;
+}
+
+// Buffer URIs are judged before tinygltf opens anything, so that the
+// message says why (tinygltf would say "File not found").
+Status checkBufferUris(const Json& root, const std::string& name, const FileAccess& access) {
+  if (!root.contains("buffers")) return Status::success();
+  for (size_t i = 0; i < root["buffers"].size(); ++i) {
+    const Json& b = root["buffers"][i];
+    if (!b.contains("uri")) continue;
+    const std::string uri = b["uri"].get<std::string>();
+    if (uri.compare(0, 5, "data:") == 0) continue;
+    const std::string which = "buffers[" + std::to_string(i) + "] uri '" + uri + "'";
+    if (!access.allowed)
+      return malformed(name, which + " names an external file, which a glTF read from bytes has no folder for "
+                                     "(read the file itself, or embed the buffer in a .glb or a data: URI)");
+    if (!isInsideFolder(percentDecoded(uri)))
+      return malformed(name, which + " is not a file in the glTF's own folder (absolute paths, '..' and other "
+                                     "schemes are refused)");
+  }
+  return Status::success();
+}
+
+// ---- Accessors, bounds-checked, into packed bytes. ----
+
+size_t componentSize(int type) {
+  switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
+  }
+  return 0;  // 5124 (INT) and 5130 (DOUBLE) are not glTF 2.0 accessor types
+}
+
+int componentsOf(int type) {
+  switch (type) {
+    case TINYGLTF_TYPE_SCALAR: return 1;
+    case TINYGLTF_TYPE_VEC2: return 2;
+    case TINYGLTF_TYPE_VEC3: return 3;
+    case TINYGLTF_TYPE_VEC4: return 4;
+  }
+  return 0;  // matrices: no vertex attribute of wfc's is one
+}
+
+struct Values {
+  int component_type = 0;
+  int components = 0;
+  bool normalized = false;
+  size_t count = 0;
+  std::vector<uint8_t> bytes;  // count * components * componentSize, packed
+
+  // Component c of element i as the number glTF means (section 3.11:
+  // normalized integers as c / max, signed ones clamped at -1).
+  double value(size_t i, int c) const {
+    const uint8_t* p = bytes.data() + (i * size_t(components) + size_t(c)) * componentSize(component_type);
+    switch (component_type) {
+      case TINYGLTF_COMPONENT_TYPE_BYTE: {
+        int8_t v;
+        std::memcpy(&v, p, 1);
+        return normalized ? std::max(v / 127.0, -1.0) : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? *p / 255.0 : *p;
+      case TINYGLTF_COMPONENT_TYPE_SHORT: {
+        int16_t v;
+        std::memcpy(&v, p, 2);
+        return normalized ? std::max(v / 32767.0, -1.0) : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        uint16_t v;
+        std::memcpy(&v, p, 2);
+        return normalized ? v / 65535.0 : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+        uint32_t v;
+        std::memcpy(&v, p, 4);
+        return v;
+      }
+      default: {
+        float v;
+        std::memcpy(&v, p, 4);
+        return v;
+      }
+    }
+  }
+  uint32_t index(size_t i) const { return uint32_t(value(i, 0)); }
+};
+
+class Reader {
+ public:
+  Reader(const tinygltf::Model& model, const std::string& name) : model_(model), name_(name) {
+    for (const tinygltf::Buffer& b : model.buffers) total_buffer_bytes_ += b.data.size();
+  }
+
+  Status bytesOf(int view_index, size_t offset, size_t element, size_t count, size_t stride, const std::string& what,
+                 const uint8_t*& base, size_t& step) {
+    if (view_index < 0 || size_t(view_index) >= model_.bufferViews.size())
+      return malformed(name_, what + ": bufferView " + std::to_string(view_index) + " does not exist");
+    const tinygltf::BufferView& view = model_.bufferViews[size_t(view_index)];
+    const std::string vwhat = what + ": bufferViews[" + std::to_string(view_index) + "]";
+    if (view.buffer < 0 || size_t(view.buffer) >= model_.buffers.size())
+      return malformed(name_, vwhat + " names buffer " + std::to_string(view.buffer) + ", which does not exist");
+    const tinygltf::Buffer& buffer = model_.buffers[size_t(view.buffer)];
+    if (view.byteOffset > buffer.data.size() || buffer.data.size() - view.byteOffset < view.byteLength)
+      return malformed(name_, vwhat + " (bytes " + std::to_string(view.byteOffset) + " + " +
+                                  std::to_string(view.byteLength) + ") runs past the end of buffer " +
+                                  std::to_string(view.buffer) + " (" + std::to_string(buffer.data.size()) + " bytes)");
+    step = stride ? stride : (view.byteStride ? view.byteStride : element);
+    if (step < element)
+      return malformed(name_, vwhat + " byteStride " + std::to_string(step) + " is less than the element's " +
+                                  std::to_string(element) + " bytes");
+    // offset + (count - 1) * step + element <= byteLength, without overflow.
+    if (offset > view.byteLength || view.byteLength - offset < element ||
+        (count - 1) > (view.byteLength - offset - element) / step)
+      return malformed(name_, what + ": " + std::to_string(count) + " elements of " + std::to_string(element) +
+                                  " bytes every " + std::to_string(step) + " from byte " + std::to_string(offset) +
+                                  " run past the end of bufferViews[" + std::to_string(view_index) + "] (" +
+                                  std::to_string(view.byteLength) + " bytes)");
+    base = buffer.data.data() + view.byteOffset + offset;
+    return Status::success();
+  }
+
+  Status read(int index, const std::string& what, Values& out) {
+    if (index < 0 || size_t(index) >= model_.accessors.size())
+      return malformed(name_, what + ": accessor " + std::to_string(index) + " does not exist");
+    const tinygltf::Accessor& a = model_.accessors[size_t(index)];
+    const std::string awhat = what + " (accessors[" + std::to_string(index) + "])";
+    out = Values();
+    out.component_type = a.componentType;
+    out.components = componentsOf(a.type);
+    out.normalized = a.normalized;
+    out.count = a.count;
+    const size_t size = componentSize(a.componentType);
+    if (size == 0) return malformed(name_, awhat + ": componentType " + std::to_string(a.componentType) + " is not glTF's");
+    if (out.components == 0) return malformed(name_, awhat + ": a matrix type, which no vertex attribute is");
+    const size_t element = size * size_t(out.components);
+    if (a.count == 0) return malformed(name_, awhat + ": count 0");
+    if (a.bufferView < 0) {
+      // Zeros (then sparse values): bytes the file does not hold, so bounded
+      // by the bytes it does hold.
+      if (a.count > total_buffer_bytes_ / element + 1)
+        return malformed(name_, awhat + ": " + std::to_string(a.count) + " zero-initialized elements, more than the " +
+                                    std::to_string(total_buffer_bytes_) + " buffer bytes of the file could ever fill");
+      out.bytes.assign(a.count * element, 0);
+    } else {
+      const uint8_t* base = nullptr;
+      size_t step = 0;
+      Status st = bytesOf(a.bufferView, a.byteOffset, element, a.count, 0, awhat, base, step);
+      if (!st.ok()) return st;
+      out.bytes.resize(a.count * element);
+      for (size_t i = 0; i < a.count; ++i) std::memcpy(out.bytes.data() + i * element, base + i * step, element);
+    }
+    if (a.sparse.isSparse) {
+      const size_t n = size_t(a.sparse.count);
+      if (a.sparse.count <= 0 || n > a.count)
+        return malformed(name_, awhat + ": sparse count " + std::to_string(a.sparse.count) + " is not 1.." +
+                                    std::to_string(a.count));
+      const int itype = a.sparse.indices.componentType;
+      const size_t isize = componentSize(itype);
+      if (itype != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && itype != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+          itype != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+        return malformed(name_, awhat + ": sparse indices are not unsigned integers");
+      const uint8_t* ibase = nullptr;
+      const uint8_t* vbase = nullptr;
+      size_t istep = 0, vstep = 0;
+      if (a.sparse.indices.byteOffset < 0 || a.sparse.values.byteOffset < 0)
+        return malformed(name_, awhat + ": sparse byteOffset out of range");
+      Status st = bytesOf(a.sparse.indices.bufferView, size_t(a.sparse.indices.byteOffset), isize, n, isize,
+                          awhat + " sparse indices", ibase, istep);
+      if (!st.ok()) return st;
+      st = bytesOf(a.sparse.values.bufferView, size_t(a.sparse.values.byteOffset), element, n, element,
+                   awhat + " sparse values", vbase, vstep);
+      if (!st.ok()) return st;
+      uint64_t previous = 0;
+      for (size_t k = 0; k < n; ++k) {
+        uint32_t target = 0;
+        if (isize == 1) target = ibase[k];
+        else if (isize == 2) {
+          uint16_t v;
+          std::memcpy(&v, ibase + 2 * k, 2);
+          target = v;
+        } else {
+          std::memcpy(&target, ibase + 4 * k, 4);
+        }
+        if (target >= a.count || (k > 0 && target <= previous))
+          return malformed(name_, awhat + ": sparse index " + std::to_string(target) + " (entry " + std::to_string(k) +
+                                      ") is out of range or not increasing");
+        previous = target;
+        std::memcpy(out.bytes.data() + size_t(target) * element, vbase + k * element, element);
+      }
+    }
+    return Status::success();
+  }
+
+ private:
+  const tinygltf::Model& model_;
+  const std::string& name_;
+  size_t total_buffer_bytes_ = 0;
+};
+
+// ---- Node transforms (column-major 4x4, as glTF stores them). ----
+
+using Matrix = std::array<double, 16>;
+
+Matrix identity() { return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; }
+
+Matrix multiply(const Matrix& a, const Matrix& b) {
+  Matrix r{};
+  for (int c = 0; c < 4; ++c)
+    for (int row = 0; row < 4; ++row) {
+      double s = 0;
+      for (int k = 0; k < 4; ++k) s += a[k * 4 + row] * b[c * 4 + k];
+      r[c * 4 + row] = s;
+    }
+  return r;
+}
+
+// T * R * S (section 5.25), or the node's matrix.
+Matrix localMatrix(const tinygltf::Node& node) {
+  if (node.matrix.size() == 16) {
+    Matrix m;
+    std::copy(node.matrix.begin(), node.matrix.end(), m.begin());
+    return m;
+  }
+  double t[3] = {0, 0, 0}, q[4] = {0, 0, 0, 1}, s[3] = {1, 1, 1};
+  if (node.translation.size() == 3) std::copy(node.translation.begin(), node.translation.end(), t);
+  if (node.rotation.size() == 4) std::copy(node.rotation.begin(), node.rotation.end(), q);
+  if (node.scale.size() == 3) std::copy(node.scale.begin(), node.scale.end(), s);
+  const double x = q[0], y = q[1], z = q[2], w = q[3];
+  const double r[9] = {1 - 2 * (y * y + z * z), 2 * (x * y + z * w),     2 * (x * z - y * w),
+                       2 * (x * y - z * w),     1 - 2 * (x * x + z * z), 2 * (y * z + x * w),
+                       2 * (x * z + y * w),     2 * (y * z - x * w),     1 - 2 * (x * x + y * y)};
+  Matrix m = identity();
+  for (int c = 0; c < 3; ++c)
+    for (int row = 0; row < 3; ++row) m[c * 4 + row] = r[c * 3 + row] * s[c];
+  m[12] = t[0];
+  m[13] = t[1];
+  m[14] = t[2];
+  return m;
+}
+
+double determinant3(const Matrix& m) {
+  return m[0] * (m[5] * m[10] - m[9] * m[6]) - m[4] * (m[1] * m[10] - m[9] * m[2]) +
+         m[8] * (m[1] * m[6] - m[5] * m[2]);
+}
+
+// The inverse transpose of the upper 3x3 (for normals), up to the
+// determinant's scale, which renormalising removes: the cofactor matrix.
+std::array<double, 9> cofactors(const Matrix& m) {
+  auto a = [&](int row, int col) { return m[col * 4 + row]; };
+  std::array<double, 9> c{};  // c[col * 3 + row]
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col) {
+      const int r0 = (row + 1) % 3, r1 = (row + 2) % 3, c0 = (col + 1) % 3, c1 = (col + 2) % 3;
+      c[col * 3 + row] = a(r0, c0) * a(r1, c1) - a(r0, c1) * a(r1, c0);
+    }
+  return c;
+}
+
+// ---- One primitive as drawn by one node. ----
+
+struct Instance {
+  int mesh = -1;
+  int primitive = -1;
+  int node = -1;  // -1: a mesh read without a scene
+  Matrix matrix = identity();
+  bool is_identity = true;
+};
+
+struct Candidate {  // one attribute of one primitive, converted
+  VertexAttribute attribute;
+  std::string semantic;
+};
+
+std::string where(const Instance& in) {
+  return "meshes[" + std::to_string(in.mesh) + "].primitives[" + std::to_string(in.primitive) + "]";
+}
+
+template <typename T>
+void put(std::vector<uint8_t>& out, T v) {
+  const size_t at = out.size();
+  out.resize(at + sizeof v);
+  std::memcpy(out.data() + at, &v, sizeof v);
+}
+
+void putFloat(std::vector<uint8_t>& out, double v) { put(out, float(v)); }
+
+AttributeType typeOf(int component_type) {
+  switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE: return AttributeType::kInt8;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return AttributeType::kUint8;
+    case TINYGLTF_COMPONENT_TYPE_SHORT: return AttributeType::kInt16;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return AttributeType::kUint16;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return AttributeType::kUint32;
+  }
+  return AttributeType::kFloat32;
+}
+
+// Values as float32: float bytes as they are, integers as glTF means them.
+std::vector<uint8_t> asFloats(const Values& v) {
+  if (v.component_type == TINYGLTF_COMPONENT_TYPE_FLOAT) return v.bytes;
+  std::vector<uint8_t> out;
+  out.reserve(v.count * size_t(v.components) * 4);
+  for (size_t i = 0; i < v.count; ++i)
+    for (int c = 0; c < v.components; ++c) putFloat(out, v.value(i, c));
+  return out;
+}
+
+bool startsWith(const std::string& s, const char* prefix) { return s.compare(0, std::strlen(prefix), prefix) == 0; }
+
+// The wfc attribute a glTF semantic becomes (mesh_io.h lists the rules).
+// False (with why) for one wfc has no place for.
+bool convertAttribute(const std::string& semantic, const Values& v, const std::map<std::string, int>& all,
+                      Candidate& out, std::string& why) {
+  VertexAttribute& a = out.attribute;
+  out.semantic = semantic;
+  a.components = uint32_t(v.components);
+  const bool float_type = v.component_type == TINYGLTF_COMPONENT_TYPE_FLOAT;
+  const bool unorm8_16 = v.normalized && (v.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                          v.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+  if (semantic == "NORMAL") {
+    if (v.components != 3) return (why = "NORMAL is not VEC3"), false;
+    a.name = "normal";
+    a.kind = AttributeKind::kNormal;
+    a.type = AttributeType::kFloat32;
+    a.data = asFloats(v);
+    return true;
+  }
+  const bool texcoord = startsWith(semantic, "TEXCOORD_");
+  const bool color = startsWith(semantic, "COLOR_");
+  if (texcoord || color) {
+    const std::string set = semantic.substr(texcoord ? 9 : 6);
+    const bool numbered = !set.empty() && set.size() < 6 && std::all_of(set.begin(), set.end(), ::isdigit) &&
+                          (set == "0" || set[0] != '0');
+    if (numbered) {
+      if (texcoord && v.components != 2) return (why = semantic + " is not VEC2"), false;
+      if (color && v.components != 3 && v.components != 4) return (why = semantic + " is not VEC3 or VEC4"), false;
+      a.name = std::string(texcoord ? "texcoord" : "color") + (set == "0" ? "" : set);
+      a.kind = texcoord ? AttributeKind::kTexCoord : AttributeKind::kColor;
+      // Normalized 8- and 16-bit values stay integers (as PLY colours do);
+      // any other integer (KHR_mesh_quantization) becomes the float it means.
+      if (float_type || !unorm8_16) {
+        a.type = AttributeType::kFloat32;
+        a.data = asFloats(v);
+      } else {
+        a.type = typeOf(v.component_type);
+        a.data = v.bytes;
+      }
+      return true;
+    }
+  }
+  a.kind = AttributeKind::kGeneric;
+  a.name = semantic;
+  // "_NAME" (an application's own attribute) is read as NAME, which the
+  // writer turns back into "_NAME", unless the primitive has NAME too.
+  if (semantic.size() > 1 && semantic[0] == '_' && all.count(semantic.substr(1)) == 0) a.name = semantic.substr(1);
+  if (a.name.size() > 255) return (why = "its name is longer than the 255 bytes a wfc attribute name holds"), false;
+  if (semantic == "TANGENT") {
+    // A direction: read as float32 whatever its quantization, so that a
+    // node transform can turn it (see transformTangents).
+    if (v.components != 4) return (why = "TANGENT is not VEC4"), false;
+    a.type = AttributeType::kFloat32;
+    a.data = asFloats(v);
+    return true;
+  }
+  a.type = typeOf(v.component_type);
+  a.data = v.bytes;
+  return true;
+}
+
+bool isIdentity(const Matrix& m) { return m == identity(); }
+
+struct Notes {
+  std::vector<MeshNotice> list;
+  void add(MeshNoticeKind kind, uint64_t count, const std::string& message) {
+    if (count == 0) return;
+    for (MeshNotice& n : list)
+      if (n.kind == kind) {
+        n.count += count;
+        n.message += "; " + message;
+        return;
+      }
+    MeshNotice n;
+    n.kind = kind;
+    n.count = count;
+    n.message = message;
+    list.push_back(std::move(n));
+  }
+};
+
+std::string plural(uint64_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+MeshNoticeKind droppedKind(AttributeKind kind) {
+  switch (kind) {
+    case AttributeKind::kNormal: return MeshNoticeKind::kNormalsDropped;
+    case AttributeKind::kTexCoord: return MeshNoticeKind::kTextureCoordinatesDropped;
+    case AttributeKind::kColor: return MeshNoticeKind::kColorsDropped;
+    case AttributeKind::kGeneric: break;
+  }
+  return MeshNoticeKind::kPropertiesDropped;
+}
+
+Status buildMesh(const tinygltf::Model& model, const AttributeOrder& order, const std::string& name, Mesh& out,
+                 std::vector<MeshNotice>& notices) {
+  Notes notes;
+  for (const std::string& ext : model.extensionsRequired)
+    if (ext == "EXT_meshopt_compression" || ext == "KHR_meshopt_compression")
+      return Status::failure(Error::kUnsupportedFileFormat,
+                             name + ": the glTF requires " + ext +
+                                 " (meshoptimizer-compressed buffers), which wfc does not decode: decompress it first "
+                                 "(e.g. gltfpack -noq, or gltf-transform copy)");
+
+  // The instances: the default scene's (or the first scene's, as three.js
+  // does) node trees, else every mesh once without a transform.
+  std::vector<Instance> instances;
+  std::vector<bool> mesh_used(model.meshes.size(), false);
+  auto addMesh = [&](int mesh, int node, const Matrix& m) -> Status {
+    if (mesh < 0) return Status::success();
+    if (size_t(mesh) >= model.meshes.size())
+      return malformed(name, "nodes[" + std::to_string(node) + "].mesh " + std::to_string(mesh) + " does not exist");
+    mesh_used[size_t(mesh)] = true;
+    for (size_t p = 0; p < model.meshes[size_t(mesh)].primitives.size(); ++p) {
+      Instance in;
+      in.mesh = mesh;
+      in.primitive = int(p);
+      in.node = node;
+      in.matrix = m;
+      in.is_identity = isIdentity(m);
+      instances.push_back(in);
+    }
+    return Status::success();
+  };
+  if (!model.scenes.empty()) {
+    const int scene = model.defaultScene >= 0 ? model.defaultScene : 0;
+    if (size_t(scene) >= model.scenes.size())
+      return malformed(name, "scene " + std::to_string(scene) + " does not exist");
+    std::vector<bool> visited(model.nodes.size(), false);
+    std::vector<std::pair<int, Matrix>> stack;  // explicit: node chains may be deep
+    const std::vector<int>& roots = model.scenes[size_t(scene)].nodes;
+    for (auto r = roots.rbegin(); r != roots.rend(); ++r) stack.push_back({*r, identity()});
+    while (!stack.empty()) {
+      auto [node, parent] = stack.back();
+      stack.pop_back();
+      if (node < 0 || size_t(node) >= model.nodes.size())
+        return malformed(name, "node " + std::to_string(node) + " does not exist");
+      if (visited[size_t(node)])
+        return malformed(name, "nodes[" + std::to_string(node) +
+                                   "] is reached twice from the scene (nodes must form trees, section 3.5.2)");
+      visited[size_t(node)] = true;
+      const tinygltf::Node& n = model.nodes[size_t(node)];
+      const Matrix world = multiply(parent, localMatrix(n));
+      Status st = addMesh(n.mesh, node, world);
+      if (!st.ok()) return st;
+      for (auto c = n.children.rbegin(); c != n.children.rend(); ++c) stack.push_back({*c, world});
+    }
+  } else {
+    for (size_t m = 0; m < model.meshes.size(); ++m) {
+      Status st = addMesh(int(m), -1, identity());
+      if (!st.ok()) return st;
+    }
+  }
+
+  Reader reader(model, name);
+  // Triangle primitives, and what the others are.
+  std::vector<Instance> triangles;
+  uint64_t line_primitives = 0, point_primitives = 0, targets = 0, target_primitives = 0;
+  for (const Instance& in : instances) {
+    const tinygltf::Primitive& p = model.meshes[size_t(in.mesh)].primitives[size_t(in.primitive)];
+    if (p.extensions.count("KHR_draco_mesh_compression"))
+      return Status::failure(Error::kUnsupportedFileFormat,
+                             name + ": " + where(in) +
+                                 " is Draco-compressed (KHR_draco_mesh_compression), which wfc does not decode: "
+                                 "decompress it first (e.g. gltf-transform copy, or draco_decoder)");
+    const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
+    if (mode > TINYGLTF_MODE_TRIANGLE_FAN)
+      return malformed(name, where(in) + ".mode " + std::to_string(mode) + " is no glTF primitive mode");
+    if (mode == TINYGLTF_MODE_POINTS) ++point_primitives;
+    else if (mode < TINYGLTF_MODE_TRIANGLES) ++line_primitives;
+    else triangles.push_back(in);
+    if (!p.targets.empty() && mode >= TINYGLTF_MODE_TRIANGLES) {
+      targets += p.targets.size();
+      ++target_primitives;
+    }
+  }
+  if (triangles.empty() && (line_primitives || point_primitives))
+    return malformed(name, "the glTF's scene holds " + plural(line_primitives, "line primitive", "line primitives") +
+                               " and " + plural(point_primitives, "point primitive", "point primitives") +
+                               " but no triangles, and wfc codes triangle meshes");
+
+  // Each primitive's attributes, converted; the set every one of them has
+  // (same name, kind, type and components) is kept.
+  struct Converted {
+    Values positions;
+    std::vector<Candidate> attributes;
+  };
+  std::vector<Converted> converted(triangles.size());
+  // Primitives drawn by one node from the same accessors share their
+  // vertices (a multi-material mesh's primitives usually do).
+  std::map<std::pair<int, std::map<std::string, int>>, size_t> shared;
+  std::vector<long> same_as(triangles.size(), -1);
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    const Instance& in = triangles[t];
+    const tinygltf::Primitive& p = model.meshes[size_t(in.mesh)].primitives[size_t(in.primitive)];
+    auto key = std::make_pair(in.node, p.attributes);
+    auto found = shared.find(key);
+    if (found != shared.end() && in.node >= 0) {
+      same_as[t] = long(found->second);
+      continue;
+    }
+    shared[key] = t;
+    auto pos = p.attributes.find("POSITION");
+    if (pos == p.attributes.end()) return malformed(name, where(in) + " has no POSITION");
+    Status st = reader.read(pos->second, where(in) + " POSITION", converted[t].positions);
+    if (!st.ok()) return st;
+    if (converted[t].positions.components != 3) return malformed(name, where(in) + " POSITION is not VEC3");
+    const bool ordered = size_t(in.mesh) < order.size() && size_t(in.primitive) < order[size_t(in.mesh)].size() &&
+                         order[size_t(in.mesh)][size_t(in.primitive)].size() == p.attributes.size();
+    std::vector<std::string> semantics;
+    if (ordered) semantics = order[size_t(in.mesh)][size_t(in.primitive)];
+    else
+      for (const auto& entry : p.attributes) semantics.push_back(entry.first);
+    for (const std::string& semantic : semantics) {
+      if (semantic == "POSITION" || p.attributes.count(semantic) == 0) continue;
+      const int accessor = p.attributes.at(semantic);
+      Values v;
+      st = reader.read(accessor, where(in) + " " + semantic, v);
+      if (!st.ok()) return st;
+      if (v.count != converted[t].positions.count)
+        return malformed(name, where(in) + " " + semantic + " has " + std::to_string(v.count) + " values for " +
+                                   std::to_string(converted[t].positions.count) + " positions");
+      Candidate c;
+      std::string why;
+      if (!convertAttribute(semantic, v, p.attributes, c, why)) {
+        notes.add(MeshNoticeKind::kPropertiesDropped, v.count,
+                  plural(v.count, "value", "values") + " of " + semantic + " (" + where(in) + ") not read: " + why);
+        continue;
+      }
+      converted[t].attributes.push_back(std::move(c));
+    }
+  }
+  // The kept set: each of the first primitive's attributes that every other
+  // primitive has alike.
+  std::vector<Candidate> kept;
+  if (!triangles.empty()) {
+    for (const Candidate& c : converted[0].attributes) {
+      bool everywhere = true;
+      for (size_t t = 1; t < triangles.size() && everywhere; ++t) {
+        if (same_as[t] >= 0) continue;
+        bool found = false;
+        for (const Candidate& o : converted[t].attributes)
+          found = found || (o.attribute.name == c.attribute.name && o.attribute.kind == c.attribute.kind &&
+                            o.attribute.type == c.attribute.type && o.attribute.components == c.attribute.components);
+        everywhere = found;
+      }
+      if (everywhere) kept.push_back(c);
+    }
+  }
+  auto isKept = [&](const Candidate& c) {
+    for (const Candidate& k : kept)
+      if (k.attribute.name == c.attribute.name) return true;
+    return false;
+  };
+  for (size_t t = 0; t < triangles.size(); ++t)
+    for (const Candidate& c : converted[t].attributes)
+      if (!isKept(c)) {
+        const uint64_t n = c.attribute.valueCount();
+        notes.add(droppedKind(c.attribute.kind), n,
+                  plural(n, "value", "values") + " of " + c.semantic + " (" + where(triangles[t]) +
+                      ") dropped: not every triangle primitive has it as " + attributeTypeName(c.attribute.type) +
+                      " x" + std::to_string(c.attribute.components));
+      }
+
+  // The merged mesh.
+  Mesh mesh;
+  for (const Candidate& k : kept) {
+    VertexAttribute a = k.attribute;
+    a.data.clear();
+    mesh.attributes.push_back(std::move(a));
+  }
+  std::vector<size_t> base(triangles.size(), 0);
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    if (same_as[t] >= 0) {
+      base[t] = base[size_t(same_as[t])];
+      continue;
+    }
+    const Instance& in = triangles[t];
+    const Values& pos = converted[t].positions;
+    base[t] = mesh.vertexCount();
+    if (pos.count > std::numeric_limits<uint32_t>::max() - mesh.vertexCount())
+      return Status::failure(Error::kUnrepresentable, name + ": more than 2^32 - 1 vertices in the merged scene");
+    const std::vector<uint8_t> floats = asFloats(pos);
+    const size_t first = mesh.positions.size();
+    mesh.positions.resize(first + pos.count * 3);
+    std::memcpy(mesh.positions.data() + first, floats.data(), floats.size());
+    if (!in.is_identity) {
+      const Matrix& m = in.matrix;
+      for (size_t i = first; i < mesh.positions.size(); i += 3) {
+        const double x = mesh.positions[i], y = mesh.positions[i + 1], z = mesh.positions[i + 2];
+        for (int r = 0; r < 3; ++r) mesh.positions[i + size_t(r)] = float(m[r] * x + m[4 + r] * y + m[8 + r] * z + m[12 + r]);
+      }
+    }
+    for (size_t i = first; i < mesh.positions.size(); ++i)
+      if (!std::isfinite(mesh.positions[i]))
+        return invalidMesh(name, where(in) + " POSITION " + std::to_string((i - first) / 3) +
+                                     " has a NaN or infinite coordinate" + (in.is_identity ? "" : " (after its node's transform)"));
+    for (size_t k = 0; k < kept.size(); ++k) {
+      for (const Candidate& c : converted[t].attributes) {
+        if (c.attribute.name != kept[k].attribute.name) continue;
+        std::vector<uint8_t> data = c.attribute.data;
+        const bool direction = c.attribute.kind == AttributeKind::kNormal || c.semantic == "TANGENT";
+        if (!in.is_identity && direction) {
+          // Normals by the inverse transpose, tangents by the matrix (their
+          // handedness flips with a mirroring one); both renormalised, a zero
+          // vector left zero.
+          const std::array<double, 9> n = cofactors(in.matrix);
+          const Matrix& m = in.matrix;
+          const bool tangent = c.semantic == "TANGENT";
+          const size_t stride = tangent ? 4 : 3;
+          for (size_t i = 0; i + stride <= data.size() / 4; i += stride) {
+            float v[4];
+            std::memcpy(v, data.data() + i * 4, stride * 4);
+            double r[3];
+            for (int row = 0; row < 3; ++row)
+              r[row] = tangent ? m[row] * v[0] + m[4 + row] * v[1] + m[8 + row] * v[2]
+                               : n[row] * v[0] + n[3 + row] * v[1] + n[6 + row] * v[2];
+            const double length = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+            if (length > 0 && std::isfinite(length))
+              for (int row = 0; row < 3; ++row) v[row] = float(r[row] / length);
+            if (tangent && determinant3(m) < 0) v[3] = -v[3];
+            std::memcpy(data.data() + i * 4, v, stride * 4);
+          }
+        }
+        std::vector<uint8_t>& into = mesh.attributes[k].data;
+        into.insert(into.end(), data.begin(), data.end());
+      }
+    }
+  }
+
+  // Faces.
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    const Instance& in = triangles[t];
+    const tinygltf::Primitive& p = model.meshes[size_t(in.mesh)].primitives[size_t(in.primitive)];
+    const size_t vertices = converted[same_as[t] >= 0 ? size_t(same_as[t]) : t].positions.count;
+    Values idx;
+    size_t n = vertices;
+    if (p.indices >= 0) {
+      Status st = reader.read(p.indices, where(in) + " indices", idx);
+      if (!st.ok()) return st;
+      if (idx.components != 1 || idx.component_type == TINYGLTF_COMPONENT_TYPE_FLOAT ||
+          idx.component_type == TINYGLTF_COMPONENT_TYPE_BYTE || idx.component_type == TINYGLTF_COMPONENT_TYPE_SHORT)
+        return malformed(name, where(in) + " indices are not SCALAR unsigned byte, short or int");
+      n = idx.count;
+    }
+    std::vector<uint32_t> corner(n);
+    for (size_t i = 0; i < n; ++i) {
+      corner[i] = p.indices >= 0 ? idx.index(i) : uint32_t(i);
+      if (corner[i] >= vertices)
+        return invalidMesh(name, where(in) + " index " + std::to_string(corner[i]) + " (at " + std::to_string(i) +
+                                     ") is out of range for " + std::to_string(vertices) + " vertices");
+    }
+    const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
+    const bool flip = !in.is_identity && determinant3(in.matrix) < 0;
+    auto face = [&](uint32_t a, uint32_t b, uint32_t c) {
+      const uint32_t o = uint32_t(base[t]);
+      mesh.triangles.push_back(o + a);
+      mesh.triangles.push_back(o + (flip ? c : b));
+      mesh.triangles.push_back(o + (flip ? b : c));
+    };
+    // Section 3.7.2.1's triangle lists, strips and fans.
+    if (mode == TINYGLTF_MODE_TRIANGLES) {
+      if (n % 3 != 0)
+        return malformed(name, where(in) + " has " + std::to_string(n) + " corners, not a multiple of 3 (TRIANGLES)");
+      for (size_t i = 0; i + 2 < n; i += 3) face(corner[i], corner[i + 1], corner[i + 2]);
+    } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+      for (size_t i = 0; i + 2 < n; ++i)
+        face(corner[i], corner[i + 1 + i % 2], corner[i + 2 - i % 2]);
+    } else {
+      for (size_t i = 1; i + 1 < n; ++i) face(corner[i], corner[i + 1], corner[0]);
+    }
+    if (mesh.triangles.size() / 3 > std::numeric_limits<uint32_t>::max())
+      return Status::failure(Error::kUnrepresentable, name + ": more than 2^32 - 1 triangles in the merged scene");
+  }
+
+  // What a wfc::Mesh has no place for.
+  if (line_primitives)
+    notes.add(MeshNoticeKind::kLinesDropped, line_primitives,
+              plural(line_primitives, "line primitive", "line primitives") + " of the scene dropped");
+  if (point_primitives)
+    notes.add(MeshNoticeKind::kPointsDropped, point_primitives,
+              plural(point_primitives, "point primitive", "point primitives") + " of the scene dropped");
+  if (targets)
+    notes.add(MeshNoticeKind::kMorphTargetsDropped, targets,
+              plural(targets, "morph target", "morph targets") + " (on " +
+                  plural(target_primitives, "primitive", "primitives") + ") dropped: the base shape is read");
+  if (!model.materials.empty())
+    notes.add(MeshNoticeKind::kMaterialsDropped, model.materials.size(),
+              plural(model.materials.size(), "material", "materials") + " dropped");
+  const uint64_t textures = model.textures.size() + model.images.size();
+  if (textures)
+    notes.add(MeshNoticeKind::kTexturesDropped, textures,
+              plural(model.textures.size(), "texture", "textures") + " and " +
+                  plural(model.images.size(), "image", "images") + " dropped (texture coordinates are kept)");
+  if (!model.skins.empty())
+    notes.add(MeshNoticeKind::kSkinsDropped, model.skins.size(),
+              plural(model.skins.size(), "skin", "skins") + " dropped (JOINTS_n and WEIGHTS_n are kept as values)");
+  if (!model.animations.empty())
+    notes.add(MeshNoticeKind::kAnimationsDropped, model.animations.size(),
+              plural(model.animations.size(), "animation", "animations") + " dropped");
+  const uint64_t unused = uint64_t(std::count(mesh_used.begin(), mesh_used.end(), false));
+  if (unused)
+    notes.add(MeshNoticeKind::kMeshesNotInScene, unused,
+              plural(unused, "mesh", "meshes") + " that the scene does not draw not read");
+  out = std::move(mesh);
+  notices = std::move(notes.list);
+  return Status::success();
+}
+
+}  // namespace
+
+Status readGltf(const std::string& bytes, bool binary, const std::string& name, const std::string* folder, Mesh& out,
+                std::vector<MeshNotice>& notices) {
+  try {
+    std::string json;
+    if (binary) {
+      Status st = checkGlb(bytes, name, json);
+      if (!st.ok()) return st;
+    } else {
+      json = bytes;
+    }
+    if (json.size() > std::numeric_limits<unsigned int>::max()) return malformed(name, "glTF JSON larger than 4 GiB");
+    Json root;
+    AttributeOrder order;
+    Status st = checkJson(json, name, root, order);
+    if (!st.ok()) return st;
+    FileAccess access;
+    if (folder) {
+      access.allowed = true;
+      access.folder = folder->empty() ? "./" : *folder + (folder->back() == '/' ? "" : "/");
+    }
+    st = checkBufferUris(root, name, access);
+    if (!st.ok()) return st;
+
+    tinygltf::TinyGLTF loader;
+    tinygltf::FsCallbacks fs{&fileExists, &expandFilePath, &readWholeFile, &writeWholeFile, &access};
+    loader.SetFsCallbacks(fs);
+    loader.SetImageLoader(&noImageDecoding, nullptr);
+    tinygltf::Model model;
+    std::string err, warn;
+    // The base directory tinygltf joins buffer URIs to, without the slash
+    // (it adds one).
+    const std::string base = access.allowed ? access.folder.substr(0, access.folder.size() - 1) : std::string();
+    const bool ok =
+        binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                             unsigned(bytes.size()), base)
+               : loader.LoadASCIIFromString(&model, &err, &warn, json.data(), unsigned(json.size()), base);
+    if (!ok) {
+      while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
+      for (char& c : err)
+        if (c == '\n') c = ';';
+      if (!access.refused.empty())
+        return malformed(name, "glTF buffer '" + access.refused + "' is outside the glTF's folder");
+      return malformed(name, "glTF: " + (err.empty() ? std::string("tinygltf refused it") : err));
+    }
+    return buildMesh(model, order, name, out, notices);
+  } catch (const std::bad_alloc&) {
+    return malformed(name, "glTF: out of memory while reading it");
+  } catch (const std::exception& e) {
+    return malformed(name, std::string("glTF: ") + e.what());
+  } catch (...) {
+    return malformed(name, "glTF: unreadable");
+  }
+}
+
+}  // namespace wfc::detail

@@ -1,0 +1,342 @@
+// Writing glTF 2.0: one scene, one node, one mesh, one TRIANGLES primitive
+// with uint16 indices when every index fits (below 65535, glTF's primitive
+// restart value) and uint32 otherwise, POSITION with min and max, and each
+// attribute planGltf places. Every attribute has a bufferView of its own
+// whose byteStride is the element size rounded up to 4 bytes (section
+// 3.6.2.4: vertex elements are 4-byte aligned); the BIN data is a whole
+// number of 4-byte words. Written by hand rather than through tinygltf so
+// that the layout is this file's, and checked by Khronos' glTF validator
+// (tests/cli_gltf.sh).
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "readers.h"
+
+namespace wfc::detail {
+namespace {
+
+constexpr int kUnsignedByte = 5121;
+constexpr int kUnsignedShort = 5123;
+constexpr int kUnsignedInt = 5125;
+constexpr int kFloat = 5126;
+
+int componentTypeOf(AttributeType type) {
+  switch (type) {
+    case AttributeType::kFloat32: return kFloat;
+    case AttributeType::kInt8: return 5120;
+    case AttributeType::kUint8: return kUnsignedByte;
+    case AttributeType::kInt16: return 5122;
+    case AttributeType::kUint16: return kUnsignedShort;
+    case AttributeType::kInt32:
+    case AttributeType::kUint32: break;
+  }
+  return 0;  // glTF has no 32-bit integer vertex attributes
+}
+
+const char* accessorType(uint32_t components) {
+  switch (components) {
+    case 1: return "SCALAR";
+    case 2: return "VEC2";
+    case 3: return "VEC3";
+  }
+  return "VEC4";
+}
+
+void appendNumber(std::string& out, double v) {
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
+  out.append(buffer, r.ptr);
+}
+
+void appendInteger(std::string& out, uint64_t v) {
+  char buffer[24];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
+  out.append(buffer, r.ptr);
+}
+
+// A JSON string (RFC 8259 section 7): quotes, backslashes and control
+// characters escaped; other bytes as they are (names are UTF-8 or opaque).
+void appendJsonString(std::string& out, const std::string& s) {
+  out += '"';
+  for (unsigned char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += char(c);
+    } else if (c < 0x20) {
+      static const char kHex[] = "0123456789abcdef";
+      out += "\\u00";
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    } else {
+      out += char(c);
+    }
+  }
+  out += '"';
+}
+
+size_t align4(size_t n) { return (n + 3) & ~size_t(3); }
+
+std::string base64(const std::string& bytes) {
+  static const char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const uint32_t v = uint32_t(uint8_t(bytes[i])) << 16 | uint32_t(uint8_t(bytes[i + 1])) << 8 | uint8_t(bytes[i + 2]);
+    out += kAlphabet[v >> 18];
+    out += kAlphabet[(v >> 12) & 63];
+    out += kAlphabet[(v >> 6) & 63];
+    out += kAlphabet[v & 63];
+  }
+  if (i < bytes.size()) {
+    uint32_t v = uint32_t(uint8_t(bytes[i])) << 16;
+    if (i + 1 < bytes.size()) v |= uint32_t(uint8_t(bytes[i + 1])) << 8;
+    out += kAlphabet[v >> 18];
+    out += kAlphabet[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? kAlphabet[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+// glTF's validator refuses a NORMAL that is not a unit vector (its
+// tolerance: 0.0005 on the length).
+bool allUnit(const VertexAttribute& a, size_t& bad) {
+  const size_t n = a.data.size() / 12;
+  for (size_t i = 0; i < n; ++i) {
+    float v[3];
+    std::memcpy(v, a.data.data() + 12 * i, 12);
+    const double length = std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]);
+    if (!(std::fabs(length - 1) <= 0.0005)) {
+      bad = i;
+      return false;
+    }
+  }
+  return true;
+}
+
+// glTF float accessors hold finite values only (the validator's
+// ACCESSOR_INVALID_FLOAT), where wfc keeps NaN and infinity as they are.
+bool allFinite(const VertexAttribute& a, size_t& bad) {
+  if (a.type != AttributeType::kFloat32) return true;
+  const size_t n = a.data.size() / 4;
+  for (size_t i = 0; i < n; ++i) {
+    float v;
+    std::memcpy(&v, a.data.data() + 4 * i, 4);
+    if (!std::isfinite(v)) {
+      bad = i / a.components;
+      return false;
+    }
+  }
+  return true;
+}
+
+bool refuse(std::string& why, const std::string& reason) {
+  why = reason;
+  return false;
+}
+
+}  // namespace
+
+// The mapping (wfc/mesh_io.h, writeMesh): a normal -> NORMAL, texture sets
+// -> TEXCOORD_0, _1, ... in the mesh's order, colours -> COLOR_0, ...,
+// generic values -> "_" + name (glTF's application-specific attributes),
+// which the reader reads back under the name.
+bool planGltf(const Mesh& mesh, const std::vector<bool>& refused, AttributePlan& plan, size_t& culprit,
+              std::string& why) {
+  plan.written.clear();
+  plan.gltf_names.clear();
+  int texcoords = 0, colors = 0;
+  bool normal = false;
+  for (size_t i = 0; i < mesh.attributes.size(); ++i) {
+    if (refused[i]) continue;
+    const VertexAttribute& a = mesh.attributes[i];
+    culprit = i;
+    std::string semantic;
+    size_t bad = 0;
+    if (!allFinite(a, bad))
+      return refuse(why, "glTF float values are finite, and value " + std::to_string(bad) + " is NaN or infinite");
+    switch (a.kind) {
+      case AttributeKind::kNormal: {
+        if (normal) return refuse(why, "glTF has one NORMAL per primitive");
+        if (!allUnit(a, bad))
+          return refuse(why, "glTF NORMALs are unit vectors, and normal " + std::to_string(bad) + " is not");
+        normal = true;
+        semantic = "NORMAL";
+        break;
+      }
+      case AttributeKind::kTexCoord:
+        if (a.components != 2 || (a.type != AttributeType::kFloat32 && a.type != AttributeType::kUint8 &&
+                                  a.type != AttributeType::kUint16))
+          return refuse(why, "glTF texture coordinates are 2 components of float32, uint8 or uint16");
+        semantic = "TEXCOORD_" + std::to_string(texcoords++);
+        break;
+      case AttributeKind::kColor:
+        if (a.components < 3 || (a.type != AttributeType::kFloat32 && a.type != AttributeType::kUint8 &&
+                                 a.type != AttributeType::kUint16))
+          return refuse(why, "glTF colours are 3 or 4 components of float32, uint8 or uint16");
+        semantic = "COLOR_" + std::to_string(colors++);
+        break;
+      case AttributeKind::kGeneric:
+        if (componentTypeOf(a.type) == 0)
+          return refuse(why, "glTF vertex attributes hold no 32-bit integers (only indices do)");
+        semantic = "_" + a.name;
+        for (const std::string& taken : plan.gltf_names)
+          if (taken == semantic) return refuse(why, "another attribute is written as '" + semantic + "'");
+        break;
+    }
+    plan.written.push_back(i);
+    plan.gltf_names.push_back(semantic);
+  }
+  return true;
+}
+
+void writeGltf(const Mesh& mesh, const AttributePlan& plan, bool binary, std::string& bytes) {
+  bytes.clear();
+  const size_t vertices = mesh.vertexCount();
+  std::string bin;
+  std::string views, accessors, attributes;
+  int view_count = 0;
+  auto addView = [&](size_t offset, size_t length, size_t stride, int target) {
+    if (view_count++) views += ',';
+    views += "{\"buffer\":0,\"byteOffset\":";
+    appendInteger(views, offset);
+    views += ",\"byteLength\":";
+    appendInteger(views, length);
+    if (stride) {
+      views += ",\"byteStride\":";
+      appendInteger(views, stride);
+    }
+    views += ",\"target\":";
+    appendInteger(views, uint64_t(target));
+    views += '}';
+    return view_count - 1;
+  };
+  int accessor_count = 0;
+  auto addAccessor = [&](int view, int component_type, bool normalized, size_t count, const char* type,
+                         const std::string& extra) {
+    if (accessor_count++) accessors += ',';
+    accessors += "{\"bufferView\":";
+    appendInteger(accessors, uint64_t(view));
+    accessors += ",\"componentType\":";
+    appendInteger(accessors, uint64_t(component_type));
+    if (normalized) accessors += ",\"normalized\":true";
+    accessors += ",\"count\":";
+    appendInteger(accessors, count);
+    accessors += ",\"type\":\"";
+    accessors += type;
+    accessors += '"';
+    accessors += extra;
+    accessors += '}';
+    return accessor_count - 1;
+  };
+
+  std::string primitive;
+  if (vertices > 0 && !mesh.triangles.empty()) {
+    // Indices.
+    const bool narrow = vertices <= 65535;  // so no index is 65535, the restart value
+    const size_t index_bytes = mesh.triangles.size() * (narrow ? 2 : 4);
+    for (uint32_t v : mesh.triangles) {
+      if (narrow) {
+        const uint16_t s = uint16_t(v);
+        bin.append(reinterpret_cast<const char*>(&s), 2);
+      } else {
+        bin.append(reinterpret_cast<const char*>(&v), 4);
+      }
+    }
+    bin.resize(align4(bin.size()), '\0');
+    const int index_view = addView(0, index_bytes, 0, 34963);
+    const int index_accessor = addAccessor(index_view, narrow ? kUnsignedShort : kUnsignedInt, false,
+                                           mesh.triangles.size(), "SCALAR", "");
+    // Positions, with the min and max glTF requires (as the doubles the
+    // float32 values are, so that they compare equal).
+    float lo[3], hi[3];
+    for (int c = 0; c < 3; ++c) lo[c] = hi[c] = mesh.positions[size_t(c)];
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+      lo[i % 3] = std::min(lo[i % 3], mesh.positions[i]);
+      hi[i % 3] = std::max(hi[i % 3], mesh.positions[i]);
+    }
+    std::string bounds = ",\"min\":[";
+    for (int c = 0; c < 3; ++c) {
+      if (c) bounds += ',';
+      appendNumber(bounds, double(lo[c]));
+    }
+    bounds += "],\"max\":[";
+    for (int c = 0; c < 3; ++c) {
+      if (c) bounds += ',';
+      appendNumber(bounds, double(hi[c]));
+    }
+    bounds += ']';
+    const size_t position_offset = bin.size();
+    bin.append(reinterpret_cast<const char*>(mesh.positions.data()), mesh.positions.size() * 4);
+    const int position_view = addView(position_offset, mesh.positions.size() * 4, 0, 34962);
+    const int position_accessor = addAccessor(position_view, kFloat, false, vertices, "VEC3", bounds);
+    attributes = "\"POSITION\":";
+    appendInteger(attributes, uint64_t(position_accessor));
+    // Attributes, each element padded to 4 bytes.
+    for (size_t k = 0; k < plan.written.size(); ++k) {
+      const VertexAttribute& a = mesh.attributes[plan.written[k]];
+      const size_t element = a.components * attributeTypeSize(a.type);
+      const size_t stride = align4(element);
+      const size_t offset = bin.size();
+      for (size_t v = 0; v < vertices; ++v) {
+        bin.append(reinterpret_cast<const char*>(a.data.data() + v * element), element);
+        bin.append(stride - element, '\0');
+      }
+      const int view = addView(offset, stride * vertices, stride == element ? 0 : stride, 34962);
+      // Integer colours and texture coordinates are normalized (their glTF
+      // meaning); generic integers are the integers they are.
+      const bool normalized = a.type != AttributeType::kFloat32 && a.kind != AttributeKind::kGeneric;
+      const int accessor = addAccessor(view, componentTypeOf(a.type), normalized, vertices,
+                                       accessorType(a.components), "");
+      attributes += ',';
+      appendJsonString(attributes, plan.gltf_names[k]);
+      attributes += ':';
+      appendInteger(attributes, uint64_t(accessor));
+    }
+    primitive = "{\"attributes\":{" + attributes + "},\"indices\":";
+    appendInteger(primitive, uint64_t(index_accessor));
+    primitive += ",\"mode\":4}";
+  }
+
+  std::string json = "{\"asset\":{\"version\":\"2.0\",\"generator\":\"wfc\"},\"scene\":0,";
+  if (primitive.empty()) {
+    // An empty mesh: a scene that draws nothing.
+    json += "\"scenes\":[{}]}";
+  } else {
+    json += "\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0}],\"meshes\":[{\"primitives\":[" + primitive +
+            "]}],\"accessors\":[" + accessors + "],\"bufferViews\":[" + views + "],\"buffers\":[{\"byteLength\":";
+    appendInteger(json, bin.size());
+    if (!binary) json += ",\"uri\":\"data:application/octet-stream;base64," + base64(bin) + "\"";
+    json += "}]}";
+  }
+  if (!binary) {
+    bytes = std::move(json);
+    bytes += '\n';
+    return;
+  }
+  // GLB (section 4.4): header, the JSON chunk padded with spaces, the BIN
+  // chunk (already a whole number of words).
+  json.resize(align4(json.size()), ' ');
+  auto put32 = [&](uint32_t v) { bytes.append(reinterpret_cast<const char*>(&v), 4); };
+  const size_t total = 12 + 8 + json.size() + (bin.empty() ? 0 : 8 + bin.size());
+  bytes.reserve(total);
+  put32(0x46546C67);
+  put32(2);
+  put32(uint32_t(total));
+  put32(uint32_t(json.size()));
+  put32(0x4E4F534A);
+  bytes += json;
+  if (!bin.empty()) {
+    put32(uint32_t(bin.size()));
+    put32(0x004E4942);
+    bytes += bin;
+  }
+}
+
+}  // namespace wfc::detail
