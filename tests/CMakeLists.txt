@@ -71,6 +71,13 @@ add_test(NAME cli_bad_inputs
 add_test(NAME cli_usage
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage.sh $<TARGET_FILE:wfc_cli> ${PROJECT_SOURCE_DIR})
 
+# glTF out of the CLI against Khronos' glTF-Validator (zero errors and
+# warnings; installs nodejs/npm and the validator's lockfile when missing),
+# and glTF back in: compare, stdin and stdout, --strict, Draco refused.
+add_test(NAME cli_gltf
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_gltf.sh $<TARGET_FILE:wfc_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_gltf PROPERTIES TIMEOUT 600)
+
 # A downstream project against an installed tree (find_package(wfc CONFIG)),
 # configured with OpenMesh disabled: it must round-trip a mesh through
 # wfc::wfc alone, and nothing it links may name OpenMesh.
