@@ -9,7 +9,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 # What gets built. The codec library (wfc::wfc), the mesh-file library
-# (wfc::io) and the CLI need the C++ standard library only; the tests need
+# (wfc::io) and the CLI need the C++ standard library only (wfc::io also the
+# headers of tinygltf and nlohmann JSON, compiled in, to read glTF); the tests need
 # GoogleTest and OpenMesh (an independent reader to compare ours with); the
 # benchmark needs Draco, zstd and OpenMesh (its peers and subdivision) and
 # optionally meshoptimizer.

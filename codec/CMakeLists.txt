@@ -1,7 +1,8 @@
 # The codec library wfc::wfc (src/, by stage: common -> prepare ->
 # reconstruction -> streams -> container, with encoder.cpp and decoder.cpp
 # on top), the mesh-file library wfc::io (io/) and the wfc CLI (cli/).
-# Nothing here depends on anything but the C++ standard library.
+# Nothing here links anything but the C++ standard library (wfc::io
+# compiles in tinygltf's header-only glTF parser: see below).
 include(GNUInstallDirs)
 
 set(wfc_codec_sources

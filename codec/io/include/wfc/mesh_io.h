@@ -1,7 +1,10 @@
 // Mesh files in and out (the wfc::io library): PLY (ASCII and binary, faces
-// as lists or tristrips), OBJ, OFF, STL (ASCII and binary). Readers and
-// writers of our own, strict on untrusted input: every count is checked
-// against the bytes before anything is allocated.
+// as lists or tristrips), OBJ, OFF, STL (ASCII and binary), glTF 2.0 (.gltf
+// and .glb). Readers and writers of our own, strict on untrusted input:
+// every count is checked against the bytes before anything is allocated.
+// glTF's JSON and buffers are parsed by tinygltf (never its image
+// decoding), with the container, the JSON's depth and types, and every
+// accessor, view, buffer and index checked by wfc before use.
 //
 // Loading keeps every face the file has, including non-manifold ones that
 // halfedge mesh types refuse, faces with a repeated vertex and duplicate
@@ -31,6 +34,43 @@
 //        is an integer 0..255, else float32), STOFF texture coordinates,
 //        when every vertex has them.
 // Non-finite attribute values are kept (the codec stores them as they are).
+//
+//   glTF one wfc::Mesh of every triangle primitive (TRIANGLES, and
+//        TRIANGLE_STRIP and TRIANGLE_FAN as section 3.7.2.1 turns them into
+//        triangles, degenerate ones kept) of every mesh the scene draws:
+//        the "scene" property's, else the first scene (as three.js does),
+//        else every mesh once; a mesh drawn by n nodes is there n times.
+//        Node transforms are applied (T * R * S or the matrix, parents
+//        first, in double, rounded to float32 once): positions by the
+//        matrix, NORMAL by its inverse transpose and TANGENT by the matrix,
+//        both renormalised; a mirroring transform reverses the winding so
+//        the front face stays in front. Without a transform the floats are
+//        the file's, bit for bit. Primitives of one node that share their
+//        accessors share their vertices; otherwise each primitive brings
+//        its own (no welding). Without indices the vertices are taken in
+//        order. Attributes: NORMAL -> "normal" float32 x3; TEXCOORD_0,
+//        TEXCOORD_n -> "texcoord", "texcoordN"; COLOR_0, COLOR_n -> "color",
+//        "colorN" (VEC3 or VEC4); a float or normalized uint8/uint16
+//        texture coordinate or colour keeps its type, any other integer
+//        (KHR_mesh_quantization) becomes the float32 it means; TANGENT ->
+//        generic "TANGENT" float32 x4; JOINTS_n, WEIGHTS_n and any other
+//        name -> generic by that name in the accessor's component type
+//        ("_NAME", an application's own, reads as NAME). POSITION of any
+//        quantized type becomes float32 (normalized: c / max, clamped at
+//        -1). Sparse accessors are applied; an accessor without bufferView
+//        is zeros, up to as many elements as the file's buffers have bytes.
+//        An attribute is kept when every triangle primitive has it with
+//        the same type and components; otherwise it is dropped, named.
+//        Buffers: the GLB BIN chunk, data: URIs, or files in the .gltf's
+//        own folder (or below) when read by readMeshFile; absolute paths,
+//        "..", other URI schemes, and any external file when reading from
+//        bytes are kMalformedFile. Refused: Draco-compressed primitives
+//        (KHR_draco_mesh_compression) and required EXT_meshopt_compression,
+//        as kUnsupportedFileFormat saying so; a scene of only lines or
+//        points. Lines and points beside triangles, morph targets (the base
+//        shape is read), materials, textures and images (never opened),
+//        skins, animations and meshes the scene does not draw are notices.
+//        Cameras, lights and extras carry no mesh data and are ignored.
 //
 // Nothing is dropped in silence: what a file holds that a wfc::Mesh has no
 // place for (per-corner texture coordinates and normals (seams), per-face
@@ -97,7 +137,9 @@ struct MeshNotice {
   std::string message;
 };
 
-// Parse mesh bytes of the given format. name is used in error messages.
+// Parse mesh bytes of the given format. name is used in error messages. A
+// glTF read from bytes has no folder: its buffers must be in the GLB or in
+// data: URIs.
 // Errors: kMalformedFile (broken or lying file, or bytes that are not the
 // format), kInvalidMesh (index out of range, NaN or infinite coordinate,
 // polygon with fewer than three corners). notices (replaced) gets one entry
@@ -120,8 +162,9 @@ WFC_API Status readMeshFile(const std::string& path, MeshFileFormat format, Mesh
 // "binary data"...), or "" when they say nothing known. For messages.
 WFC_API std::string describeFileContent(const std::string& bytes);
 
-// "<path>: '.gltf' is glTF, which wfc does not read (supported: .ply .obj
-// .off .stl)" and the like, for a path meshFileFormatFromPath refuses.
+// "<path>: '.drc' is a Draco stream, which wfc does not read (supported:
+// .ply .obj .off .stl .gltf .glb)" and the like, for a path
+// meshFileFormatFromPath refuses.
 WFC_API std::string unsupportedExtensionMessage(const std::string& path);
 
 struct MeshWriteOptions {
@@ -133,8 +176,8 @@ struct MeshWriteOptions {
   bool drop_unrepresentable_attributes = false;
 };
 
-// Serialize a mesh (binary PLY and STL, ASCII OBJ and OFF; ASCII PLY and STL
-// with options.ascii) into bytes. Text values are the shortest decimals that
+// Serialize a mesh (binary PLY and STL, ASCII OBJ and OFF, glTF; ASCII PLY
+// and STL with options.ascii) into bytes. Text values are the shortest decimals that
 // read back to the same float32 (NaN as "nan", without its payload).
 //
 // Attributes are written where the format has a place its reader reads
@@ -155,9 +198,23 @@ struct MeshWriteOptions {
 //   OFF  [ST][C][N]OFF: normal, a colour of 3 or 4 uint8 or float32, one
 //        texture set of 2 float32.
 //   STL  none.
+//   glTF one scene, node, mesh and TRIANGLES primitive (uint16 indices
+//        when there are at most 65535 vertices, uint32 otherwise), POSITION
+//        with min and max; a normal -> NORMAL (only when every one is a
+//        unit vector, within 0.0005, as glTF requires); texture sets of 2
+//        float32, uint8 or uint16 -> TEXCOORD_0, _1, ... (integers as
+//        normalized); colours of 3 or 4 float32, uint8, uint16 -> COLOR_0,
+//        _1, ... (integers normalized); generic values of float32, int8,
+//        uint8, int16, uint16 -> "_NAME" (read back as NAME). No float may be
+//        NaN or infinite. Every element is padded to 4 bytes (byteStride),
+//        as glTF requires; .glb is a GLB, .gltf holds its buffer in a data:
+//        URI. A mesh with vertices but no triangles is kUnrepresentable.
+//        Khronos' glTF-Validator reports no error and no warning
+//        (tests/cli_gltf.sh).
 // Any other attribute (generic values in OBJ or OFF, an alpha in OBJ, a
 // second normal, colour or (OBJ, OFF) texture set, a PLY name that another
-// attribute or reading rule takes) is kUnrepresentable, naming it (and
+// attribute or reading rule takes, glTF's 32-bit integers, non-unit normals
+// and non-finite floats) is kUnrepresentable, naming it (and
 // saying when PLY holds it): nothing is lost in silence. With
 // options.drop_unrepresentable_attributes it is left out instead, and the
 // overload with notices lists each one left out.
