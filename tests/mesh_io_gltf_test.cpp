@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -620,6 +621,48 @@ TEST(GltfBroken, everyTruncationOfAGlbIsAnError) {
     const Status st = wfc::readMesh(prefix, MeshFileFormat::kGlb, "t", mesh);
     EXPECT_EQ(st.code, Error::kMalformedFile) << n << ": " << st.message;
   }
+}
+
+// A file with most of what the reader handles, each byte replaced in turn:
+// an error or a valid mesh, never a crash (run under ASan in CI).
+TEST(GltfBroken, everyByteReplacedIsAnErrorOrAValidMesh) {
+  Gltf g;
+  const int v = g.view(floats({0, 0, 0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 1, 0, 0, 0, 1, 1, 1, 0, 0, 0, 1}), 24);
+  const int p = g.accessor(v, kFloat, 4, "VEC3");
+  const int n = g.accessor(v, kFloat, 4, "VEC3", ",\"byteOffset\":12");
+  const int si = g.view(bytesOf<uint16_t>({1, 0}));
+  const int sv = g.view(floats({2, 2, 2}));
+  const int sp = g.accessor(g.view(floats({0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0})), kFloat, 4, "VEC3",
+                            ",\"sparse\":{\"count\":1,\"indices\":{\"bufferView\":" + std::to_string(si) +
+                                ",\"componentType\":5123},\"values\":{\"bufferView\":" + std::to_string(sv) + "}}");
+  const int c = g.data(bytesOf<uint8_t>({1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16}), kUbyte, 4, "VEC4",
+                       ",\"normalized\":true");
+  const int idx = g.data(bytesOf<uint8_t>({0, 1, 2, 3}), kUbyte, 4, "SCALAR");
+  g.mesh({primitive(p, idx, 5, ",\"NORMAL\":" + std::to_string(n) + ",\"COLOR_0\":" + std::to_string(c)),
+          primitive(sp, -1, 6)});
+  const int child = g.node("\"mesh\":0,\"scale\":[1,2,-1]", false);
+  g.node("\"rotation\":[0,0.6,0,0.8],\"children\":[" + std::to_string(child) + "]");
+  const std::string good = g.glb();
+  ASSERT_TRUE(wfc::readMesh(good, MeshFileFormat::kGlb, "t", *std::make_unique<Mesh>()).ok());
+  size_t accepted = 0;
+  for (size_t i = 0; i < good.size(); ++i)
+    for (char replacement : {'\0', '\xff', '9', '"', '{', '-'}) {
+      if (good[i] == replacement) continue;
+      std::string bad = good;
+      bad[i] = replacement;
+      Mesh mesh;
+      const Status st = wfc::readMesh(bad, MeshFileFormat::kGlb, "t", mesh);
+      if (!st.ok()) {
+        EXPECT_FALSE(st.message.empty());
+        continue;
+      }
+      ++accepted;
+      for (uint32_t t : mesh.triangles) ASSERT_LT(t, mesh.vertexCount()) << "byte " << i;
+      for (float x : mesh.positions) ASSERT_TRUE(std::isfinite(x)) << "byte " << i;
+      for (const VertexAttribute& a : mesh.attributes)
+        ASSERT_EQ(a.data.size(), mesh.vertexCount() * a.components * wfc::attributeTypeSize(a.type)) << "byte " << i;
+    }
+  EXPECT_GT(accepted, 0u);  // some bytes (values in the buffer) change nothing the reader refuses
 }
 
 TEST(GltfBroken, externalBuffersFromBytesAreAClearError) {
