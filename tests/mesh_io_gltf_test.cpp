@@ -665,6 +665,40 @@ TEST(GltfBroken, everyByteReplacedIsAnErrorOrAValidMesh) {
   EXPECT_GT(accepted, 0u);  // some bytes (values in the buffer) change nothing the reader refuses
 }
 
+TEST(GltfBroken, dataUrisThatLie) {
+  const Gltf g = oneTriangle();
+  std::string json = g.dataUriJson();
+  const size_t at = json.find(";base64,") + 8;
+  std::string bad = json;
+  bad[at + 3] = '*';
+  expectError(bad, Error::kMalformedFile, "not base64", MeshFileFormat::kGltf);
+  bad = json;
+  bad.replace(bad.find("\"byteLength\":42"), 15, "\"byteLength\":48");
+  expectError(bad, Error::kMalformedFile, "byteLength says 48", MeshFileFormat::kGltf);
+  // A second buffer without a uri is no BIN chunk, in a GLB or not.
+  Gltf two = oneTriangle();
+  two.extra = "";
+  std::string glb_json = two.json();
+  glb_json.replace(glb_json.find("}]", glb_json.find("\"buffers\"")), 2, "},{\"byteLength\":4}]");
+  expectError(glb_json, Error::kMalformedFile, "buffers[0] has no uri", MeshFileFormat::kGltf);
+}
+
+TEST(GltfRead, severalDataUriBuffers) {
+  // Positions in buffer 1 (tinygltf decodes it), indices in buffer 0 (decoded by wfc).
+  const std::string positions = Gltf::base64(kTriangle);
+  const std::string indices = Gltf::base64(bytesOf<uint16_t>({0, 1, 2, 0}));
+  const std::string json =
+      "{\"asset\":{\"version\":\"2.0\"},\"buffers\":[{\"byteLength\":8,\"uri\":\"data:application/octet-stream;base64," +
+      indices + "\"},{\"byteLength\":36,\"uri\":\"data:application/octet-stream;base64," + positions +
+      "\"}],\"bufferViews\":[{\"buffer\":0,\"byteLength\":6},{\"buffer\":1,\"byteLength\":36}],"
+      "\"accessors\":[{\"bufferView\":0,\"componentType\":5123,\"count\":3,\"type\":\"SCALAR\"},"
+      "{\"bufferView\":1,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\"}],"
+      "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":1},\"indices\":0}]}]}";
+  const Mesh out = readOk(json, MeshFileFormat::kGltf);
+  EXPECT_EQ(out.positions, (std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}));
+  EXPECT_EQ(out.triangles, (std::vector<uint32_t>{0, 1, 2}));
+}
+
 TEST(GltfBroken, externalBuffersFromBytesAreAClearError) {
   const Gltf g = oneTriangle();
   expectError(g.json("mesh.bin"), Error::kMalformedFile, "a glTF read from bytes has no folder",

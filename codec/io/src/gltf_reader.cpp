@@ -357,11 +357,17 @@ std::string percentDecoded(const std::string& uri) {
 
 // Buffer URIs are judged before tinygltf opens anything, so that the
 // message says why (tinygltf would say "File not found").
-Status checkBufferUris(const Json& root, const std::string& name, const FileAccess& access) {
+Status checkBufferUris(const Json& root, bool binary, const std::string& name, const FileAccess& access) {
   if (!root.contains("buffers")) return Status::success();
   for (size_t i = 0; i < root["buffers"].size(); ++i) {
     const Json& b = root["buffers"][i];
-    if (!b.contains("uri")) continue;
+    // Only a GLB's first buffer may be its BIN chunk (tinygltf would give
+    // the BIN chunk to every buffer without a uri).
+    if (!b.contains("uri")) {
+      if (binary && i == 0) continue;
+      return malformed(name, "buffers[" + std::to_string(i) + "] has no uri" +
+                                 (binary ? " (only the first buffer of a GLB is its BIN chunk)" : ""));
+    }
     const std::string uri = b["uri"].get<std::string>();
     if (uri.compare(0, 5, "data:") == 0) continue;
     const std::string which = "buffers[" + std::to_string(i) + "] uri '" + uri + "'";
@@ -372,6 +378,86 @@ Status checkBufferUris(const Json& root, const std::string& name, const FileAcce
       return malformed(name, which + " is not a file in the glTF's own folder (absolute paths, '..' and other "
                                      "schemes are refused)");
   }
+  return Status::success();
+}
+
+// ---- A .gltf's first buffer as a data: URI, decoded here. ----
+
+// tinygltf would parse the JSON a second time with the base64 text in it
+// and decode it with a search per character: for the 37 MB .gltf that wfc
+// writes of a million triangles that is 10 times the GLB's reading time.
+// So the .gltf's buffer 0, when it is a data: URI, is decoded here and the
+// file handed to tinygltf as the GLB it is equivalent to (buffer 0 without
+// a uri is the BIN chunk, section 4.4.3.3). Other buffers are left to it.
+bool base64Decode(const std::string& text, size_t from, std::string& out, size_t& bad) {
+  static const auto kValue = [] {
+    std::array<int8_t, 256> v{};
+    v.fill(-1);
+    const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    for (int i = 0; i < 64; ++i) v[uint8_t(alphabet[i])] = int8_t(i);
+    return v;
+  }();
+  size_t end = text.size();
+  // Padding: at most two '=' at the very end.
+  for (int k = 0; k < 2 && end > from && text[end - 1] == '='; ++k) --end;
+  out.clear();
+  out.reserve((end - from) / 4 * 3 + 3);
+  uint32_t acc = 0;
+  int bits = 0;
+  for (size_t i = from; i < end; ++i) {
+    const int v = kValue[uint8_t(text[i])];
+    if (v < 0) {
+      bad = i - from;
+      return false;
+    }
+    acc = (acc << 6) | uint32_t(v);
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      out += char((acc >> bits) & 0xFF);
+    }
+  }
+  return true;
+}
+
+// True (bytes replaced by a GLB) when buffer 0 was a data: URI decoded here.
+Status embedFirstDataUri(Json& root, const std::string& name, std::string& glb, bool& done) {
+  done = false;
+  if (!root.contains("buffers") || root["buffers"].empty()) return Status::success();
+  Json& b = root["buffers"][0];
+  if (!b.contains("uri")) return Status::success();
+  const std::string& uri = b["uri"].get_ref<const std::string&>();
+  size_t from = 0;
+  for (const char* prefix : {"data:application/octet-stream;base64,", "data:application/gltf-buffer;base64,"})
+    if (uri.compare(0, std::strlen(prefix), prefix) == 0) from = std::strlen(prefix);
+  if (from == 0) return Status::success();
+  std::string data;
+  size_t bad = 0;
+  if (!base64Decode(uri, from, data, bad))
+    return malformed(name, "buffers[0] data: URI is not base64 (character " + std::to_string(bad) + ")");
+  const uint64_t length = b["byteLength"].get<uint64_t>();
+  if (data.size() != length)
+    return malformed(name, "buffers[0] data: URI holds " + std::to_string(data.size()) + " bytes, byteLength says " +
+                               std::to_string(length));
+  b.erase("uri");
+  std::string json = root.dump();
+  while (json.size() % 4) json += ' ';
+  while (data.size() % 4) data += '\0';
+  const uint64_t total = 12 + 8 + uint64_t(json.size()) + 8 + uint64_t(data.size());
+  if (total > std::numeric_limits<uint32_t>::max()) return malformed(name, "glTF larger than 4 GiB");
+  glb.clear();
+  glb.reserve(size_t(total));
+  auto put32 = [&](uint32_t v) { glb.append(reinterpret_cast<const char*>(&v), 4); };
+  put32(kGlbMagic);
+  put32(2);
+  put32(uint32_t(total));
+  put32(uint32_t(json.size()));
+  put32(kGlbChunkJson);
+  glb += json;
+  put32(uint32_t(data.size()));
+  put32(kGlbChunkBin);
+  glb += data;
+  done = true;
   return Status::success();
 }
 
@@ -1095,8 +1181,19 @@ Status readGltf(const std::string& bytes, bool binary, const std::string& name, 
       access.allowed = true;
       access.folder = folder->empty() ? "./" : *folder + (folder->back() == '/' ? "" : "/");
     }
-    st = checkBufferUris(root, name, access);
+    st = checkBufferUris(root, binary, name, access);
     if (!st.ok()) return st;
+    std::string embedded;
+    if (!binary) {
+      // tinygltf's base64 decoder counts in int.
+      if (json.size() > size_t(std::numeric_limits<int>::max()))
+        return malformed(name, "glTF JSON larger than 2 GiB");
+      bool done = false;
+      st = embedFirstDataUri(root, name, embedded, done);
+      if (!st.ok()) return st;
+      binary = done;
+    }
+    const std::string& input = embedded.empty() ? bytes : embedded;
 
     tinygltf::TinyGLTF loader;
     tinygltf::FsCallbacks fs{&fileExists, &expandFilePath, &readWholeFile, &writeWholeFile, &access};
@@ -1108,8 +1205,8 @@ Status readGltf(const std::string& bytes, bool binary, const std::string& name, 
     // (it adds one).
     const std::string base = access.allowed ? access.folder.substr(0, access.folder.size() - 1) : std::string();
     const bool ok =
-        binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                             unsigned(bytes.size()), base)
+        binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(input.data()),
+                                             unsigned(input.size()), base)
                : loader.LoadASCIIFromString(&model, &err, &warn, json.data(), unsigned(json.size()), base);
     if (!ok) {
       while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
