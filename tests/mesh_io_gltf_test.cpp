@@ -273,6 +273,21 @@ TEST(GltfRead, stripsAlternateWindingAndFansTurnAroundTheFirstVertex) {
   EXPECT_EQ(out.triangles, (std::vector<uint32_t>{0, 1, 2, 1, 3, 2, 2, 3, 4, 1, 3, 0, 3, 2, 0}));
 }
 
+TEST(GltfRead, indicesOfEveryUnsignedType) {
+  Gltf g;
+  const int p = g.data(kTriangle, kFloat, 3, "VEC3");
+  const int i8 = g.data(bytesOf<uint8_t>({2, 1, 0}), kUbyte, 3, "SCALAR");
+  const int i32 = g.data(bytesOf<uint32_t>({1, 2, 0}), kUint, 3, "SCALAR");
+  g.mesh({primitive(p, i8), primitive(p, i32)});
+  EXPECT_EQ(readOk(g.glb()).triangles, (std::vector<uint32_t>{2, 1, 0, 4, 5, 3}));
+  // Float indices are no indices.
+  Gltf h;
+  const int q = h.data(kTriangle, kFloat, 3, "VEC3");
+  const int f = h.data(floats({0, 1, 2}), kFloat, 3, "SCALAR");
+  h.mesh({primitive(q, f)});
+  expectError(h.glb(), Error::kMalformedFile, "indices are not SCALAR unsigned");
+}
+
 TEST(GltfRead, meshesWithoutAScene) {
   Gltf g;
   const int a = g.data(kTriangle, kFloat, 3, "VEC3");

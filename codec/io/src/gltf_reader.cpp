@@ -937,6 +937,23 @@ Status buildMesh(const tinygltf::Model& model, const AttributeOrder& order, cons
     Values positions;
     std::vector<Candidate> attributes;
   };
+  // The merged size, from the accessors' counts, before anything is
+  // converted: instancing multiplies a file's vertices, so this is the
+  // check that bounds the work.
+  {
+    uint64_t vertices = 0;
+    std::map<std::pair<int, std::map<std::string, int>>, bool> seen;
+    for (const Instance& in : triangles) {
+      const tinygltf::Primitive& p = model.meshes[size_t(in.mesh)].primitives[size_t(in.primitive)];
+      if (in.node >= 0 && !seen.emplace(std::make_pair(in.node, p.attributes), true).second) continue;
+      auto pos = p.attributes.find("POSITION");
+      if (pos != p.attributes.end() && pos->second >= 0 && size_t(pos->second) < model.accessors.size())
+        vertices += model.accessors[size_t(pos->second)].count;
+    }
+    if (vertices > std::numeric_limits<uint32_t>::max())
+      return Status::failure(Error::kUnrepresentable, name + ": the scene draws " + std::to_string(vertices) +
+                                                          " vertices, more than a wfc::Mesh holds (2^32 - 1)");
+  }
   std::vector<Converted> converted(triangles.size());
   // Primitives drawn by one node from the same accessors share their
   // vertices (a multi-material mesh's primitives usually do).
