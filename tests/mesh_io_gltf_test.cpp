@@ -423,6 +423,23 @@ TEST(GltfRead, attributesByTheirGltfNames) {
   EXPECT_EQ(out.attributes[5].kind, AttributeKind::kTexCoord);
 }
 
+TEST(GltfRead, attributeNamesStayUnique) {
+  // "_normal" would read as "normal", which NORMAL is: it keeps its glTF name.
+  Gltf g;
+  const int p = g.data(kTriangle, kFloat, 3, "VEC3");
+  const int n = g.data(floats({0, 0, 1, 0, 0, 1, 0, 0, 1}), kFloat, 3, "VEC3");
+  const int x = g.data(bytesOf<uint8_t>({1, 2, 3, 0}), kUbyte, 3, "SCALAR");
+  g.mesh({primitive(p, -1, -1, ",\"NORMAL\":" + std::to_string(n) + ",\"_normal\":" + std::to_string(x) +
+                                   ",\"_texcoord\":" + std::to_string(x))});
+  const Mesh out = readOk(g.glb());
+  ASSERT_EQ(out.attributes.size(), 3u);
+  EXPECT_EQ(out.attributes[0].name, "normal");
+  EXPECT_EQ(out.attributes[1].name, "_normal");
+  EXPECT_EQ(out.attributes[1].data.size(), 3u);
+  EXPECT_EQ(out.attributes[2].name, "texcoord");
+  EXPECT_EQ(out.attributes[2].kind, AttributeKind::kGeneric);
+}
+
 TEST(GltfRead, primitivesWithDifferentAttributesKeepOnlyWhatAllHave) {
   Gltf g;
   const int p = g.data(kTriangle, kFloat, 3, "VEC3");

@@ -996,6 +996,20 @@ Status buildMesh(const tinygltf::Model& model, const AttributeOrder& order, cons
                   plural(v.count, "value", "values") + " of " + semantic + " (" + where(in) + ") not read: " + why);
         continue;
       }
+      // Names are unique in a wfc::Mesh: "_normal" (read as "normal") beside
+      // NORMAL keeps its glTF name; a name still taken is dropped.
+      auto taken = [&](const std::string& n) {
+        for (const Candidate& o : converted[t].attributes)
+          if (o.attribute.name == n) return true;
+        return false;
+      };
+      if (taken(c.attribute.name)) c.attribute.name = semantic;
+      if (taken(c.attribute.name)) {
+        notes.add(MeshNoticeKind::kPropertiesDropped, v.count,
+                  plural(v.count, "value", "values") + " of " + semantic + " (" + where(in) +
+                      ") not read: another attribute has its name");
+        continue;
+      }
       converted[t].attributes.push_back(std::move(c));
     }
   }
