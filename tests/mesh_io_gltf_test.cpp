@@ -482,6 +482,21 @@ TEST(GltfRead, morphTargetsMaterialsSkinsAndAnimationsAreNoticed) {
   EXPECT_EQ(textures->count, 2u);  // one texture, one image (never opened)
 }
 
+TEST(GltfRead, gpuInstancingIsNoticedNotExpanded) {
+  Gltf g;
+  const int p = g.data(kTriangle, kFloat, 3, "VEC3");
+  const int t = g.data(floats({0, 0, 0, 5, 0, 0}), kFloat, 2, "VEC3");
+  g.mesh({primitive(p)});
+  g.node("\"mesh\":0,\"extensions\":{\"EXT_mesh_gpu_instancing\":{\"attributes\":{\"TRANSLATION\":" +
+         std::to_string(t) + "}}}");
+  g.extra = ",\"extensionsUsed\":[\"EXT_mesh_gpu_instancing\"]";
+  std::vector<MeshNotice> notices;
+  EXPECT_EQ(readOk(g.glb(), MeshFileFormat::kGlb, notices).vertexCount(), 3u);
+  const MeshNotice* n = findNotice(notices, MeshNoticeKind::kPropertiesDropped);
+  ASSERT_NE(n, nullptr);
+  EXPECT_NE(n->message.find("EXT_mesh_gpu_instancing"), std::string::npos) << n->message;
+}
+
 TEST(GltfRead, linesAndPointsAreSkippedBesideTrianglesAndRefusedAlone) {
   Gltf g;
   const int p = g.data(kTriangle, kFloat, 3, "VEC3");

@@ -858,6 +858,7 @@ Status buildMesh(const tinygltf::Model& model, const AttributeOrder& order, cons
   // does) node trees, else every mesh once without a transform.
   std::vector<Instance> instances;
   std::vector<bool> mesh_used(model.meshes.size(), false);
+  uint64_t gpu_instanced = 0;
   auto addMesh = [&](int mesh, int node, const Matrix& m) -> Status {
     if (mesh < 0) return Status::success();
     if (size_t(mesh) >= model.meshes.size())
@@ -892,6 +893,7 @@ Status buildMesh(const tinygltf::Model& model, const AttributeOrder& order, cons
                                    "] is reached twice from the scene (nodes must form trees, section 3.5.2)");
       visited[size_t(node)] = true;
       const tinygltf::Node& n = model.nodes[size_t(node)];
+      if (n.mesh >= 0 && n.extensions.count("EXT_mesh_gpu_instancing")) ++gpu_instanced;
       const Matrix world = multiply(parent, localMatrix(n));
       Status st = addMesh(n.mesh, node, world);
       if (!st.ok()) return st;
@@ -1181,6 +1183,10 @@ Status buildMesh(const tinygltf::Model& model, const AttributeOrder& order, cons
   if (!model.animations.empty())
     notes.add(MeshNoticeKind::kAnimationsDropped, model.animations.size(),
               plural(model.animations.size(), "animation", "animations") + " dropped");
+  if (gpu_instanced)
+    notes.add(MeshNoticeKind::kPropertiesDropped, gpu_instanced,
+              plural(gpu_instanced, "node's", "nodes'") +
+                  " EXT_mesh_gpu_instancing instances not expanded: each such mesh is read once, at its node");
   const uint64_t unused = uint64_t(std::count(mesh_used.begin(), mesh_used.end(), false));
   if (unused)
     notes.add(MeshNoticeKind::kMeshesNotInScene, unused,

@@ -69,7 +69,8 @@
 //        as kUnsupportedFileFormat saying so; a scene of only lines or
 //        points. Lines and points beside triangles, morph targets (the base
 //        shape is read), materials, textures and images (never opened),
-//        skins, animations and meshes the scene does not draw are notices.
+//        skins, animations, meshes the scene does not draw and
+//        EXT_mesh_gpu_instancing instances (not expanded) are notices.
 //        Cameras, lights and extras carry no mesh data and are ignored.
 //
 // Nothing is dropped in silence: what a file holds that a wfc::Mesh has no
