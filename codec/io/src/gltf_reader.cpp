@@ -271,7 +271,6 @@ Status checkJson(const std::string& json, const std::string& name, Json& root, A
 struct FileAccess {
   std::string folder;  // with its trailing '/', or "" when read from bytes
   bool allowed = false;
-  std::string refused;  // the first path refused, for the message
 };
 
 // A buffer URI (percent-decoded, as tinygltf passes it on) that names a file
@@ -292,13 +291,11 @@ bool isInsideFolder(const std::string& relative) {
   return true;
 }
 
+// checkBufferUris has refused every URI outside the folder already; this
+// also refuses tinygltf's second guess, the URI in the current directory.
 bool fileAllowed(const std::string& path, FileAccess* access) {
-  if (!access->allowed || path.compare(0, access->folder.size(), access->folder) != 0 ||
-      !isInsideFolder(path.substr(access->folder.size()))) {
-    if (access->refused.empty()) access->refused = path;
-    return false;
-  }
-  return true;
+  return access->allowed && path.compare(0, access->folder.size(), access->folder) == 0 &&
+         isInsideFolder(path.substr(access->folder.size()));
 }
 
 bool fileExists(const std::string& path, void* user) {
@@ -1240,7 +1237,9 @@ Status readGltf(const std::string& bytes, bool binary, const std::string& name, 
     std::string err, warn;
     // The base directory tinygltf joins buffer URIs to, without the slash
     // (it adds one).
-    const std::string base = access.allowed ? access.folder.substr(0, access.folder.size() - 1) : std::string();
+    const std::string base = !access.allowed      ? std::string()
+                             : access.folder == "/" ? access.folder
+                                                    : access.folder.substr(0, access.folder.size() - 1);
     const bool ok =
         binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(input.data()),
                                              unsigned(input.size()), base)
@@ -1249,8 +1248,6 @@ Status readGltf(const std::string& bytes, bool binary, const std::string& name, 
       while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
       for (char& c : err)
         if (c == '\n') c = ';';
-      if (!access.refused.empty())
-        return malformed(name, "glTF buffer '" + access.refused + "' is outside the glTF's folder");
       return malformed(name, "glTF: " + (err.empty() ? std::string("tinygltf refused it") : err));
     }
     return buildMesh(model, order, name, out, notices);
