@@ -140,8 +140,8 @@ const std::map<std::string, std::string> kCommandHelp = {
      "                      with limit_exceeded before it is decoded\n"
      "  --quiet             no progress (shown on a terminal for a million faces)\n"
      "An attribute the output format cannot hold (generic values in OBJ or OFF,\n"
-     "anything in STL, 32-bit integers or non-unit normals in glTF) is left out with\n"
-     "a warning naming it; PLY holds all.\n"},
+     "anything in STL; in glTF 32-bit integers, NaN values, non-unit normals) is\n"
+     "left out with a warning naming it; PLY holds all.\n"},
     {"info",
      "usage: wfc info -i IN.wfc [--json]\n"
      "Print a stream's header: version, flags, counts, grid, bytes and bits per\n"

@@ -72,7 +72,6 @@ Status checkGlb(const std::string& bytes, const std::string& name, std::string& 
   if (bytes.size() > std::numeric_limits<uint32_t>::max()) return malformed(name, "GLB larger than 4 GiB");
   size_t at = 12;
   int chunk = 0;
-  bool have_bin = false;
   while (at < bytes.size()) {
     if (bytes.size() - at < 8)
       return malformed(name, "GLB chunk " + std::to_string(chunk) + " header runs past the end at byte " +
@@ -90,14 +89,13 @@ Status checkGlb(const std::string& bytes, const std::string& name, std::string& 
       if (type != kGlbChunkJson) return malformed(name, "GLB's first chunk is not JSON");
       json.assign(bytes, at + 8, chunk_length);
     } else if (chunk == 1 && type == kGlbChunkBin) {
-      have_bin = true;
+      // tinygltf takes the BIN chunk from here (this check makes its own safe)
     } else if (type == kGlbChunkJson || type == kGlbChunkBin) {
       return malformed(name, "GLB chunk " + std::to_string(chunk) + " is a second JSON or BIN chunk");
     }  // other chunk types are to be ignored (section 4.4.3.1)
     at += 8 + size_t(chunk_length);
     ++chunk;
   }
-  (void)have_bin;
   if (chunk == 0) return malformed(name, "GLB has no JSON chunk");
   return Status::success();
 }
@@ -274,7 +272,7 @@ struct FileAccess {
 };
 
 // A buffer URI (percent-decoded, as tinygltf passes it on) that names a file
-// inside the folder: relative, no "..", no empty or "." segments games.
+// inside the folder: relative, no ".." and no empty segment, no scheme.
 bool isInsideFolder(const std::string& relative) {
   if (relative.empty() || relative[0] == '/' || relative[0] == '\\') return false;
   if (relative.find(':') != std::string::npos) return false;  // "C:", "file:", other schemes
