@@ -88,6 +88,7 @@ if(WFC_BUILD_IO)
     io/src/stl_reader.cpp
     io/src/mesh_writers.cpp
     io/src/gltf_library.cpp
+    io/src/gltf_checks.cpp
     io/src/gltf_reader.cpp
     io/src/gltf_writer.cpp
     io/src/mesh_file.cpp
