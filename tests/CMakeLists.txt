@@ -37,7 +37,8 @@ target_link_libraries(wfc_stream_tests PRIVATE wfc_internal wfc_test_support GTe
 
 # openmesh_reference_test reads PLY headers as the reader does (white-box),
 # so it compiles those two sources of wfc::io itself.
-add_executable(wfc_io_tests mesh_io_test.cpp mesh_io_attributes_test.cpp openmesh_reference_test.cpp
+add_executable(wfc_io_tests mesh_io_test.cpp mesh_io_attributes_test.cpp mesh_io_gltf_test.cpp
+                            openmesh_reference_test.cpp
                             ${PROJECT_SOURCE_DIR}/codec/io/src/ply_header.cpp
                             ${PROJECT_SOURCE_DIR}/codec/io/src/text_cursor.cpp)
 target_include_directories(wfc_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/codec/io/src)
@@ -70,6 +71,13 @@ add_test(NAME cli_bad_inputs
 # codes, stdin and stdout, warnings and --strict, messages, progress.
 add_test(NAME cli_usage
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage.sh $<TARGET_FILE:wfc_cli> ${PROJECT_SOURCE_DIR})
+
+# glTF out of the CLI against Khronos' glTF-Validator (zero errors and
+# warnings; installs nodejs/npm and the validator's lockfile when missing),
+# and glTF back in: compare, stdin and stdout, --strict, Draco refused.
+add_test(NAME cli_gltf
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_gltf.sh $<TARGET_FILE:wfc_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_gltf PROPERTIES TIMEOUT 600)
 
 # A downstream project against an installed tree (find_package(wfc CONFIG)),
 # configured with OpenMesh disabled: it must round-trip a mesh through
