@@ -90,8 +90,11 @@ if(WFC_BUILD_IO)
     io/src/mesh_writers.cpp
     io/src/gltf_library.cpp
     io/src/gltf_checks.cpp
+    io/src/gltf_document.cpp
     io/src/gltf_reader.cpp
+    io/src/gltf_container.cpp
     io/src/gltf_writer.cpp
+    io/src/gltf_compress.cpp
     io/src/mesh_file.cpp
   )
   add_library(wfc::io ALIAS wfc_io)
@@ -139,7 +142,7 @@ install(TARGETS ${wfc_install_targets} EXPORT wfcTargets
 install(FILES include/wfc/wfc.h include/wfc/export.h include/wfc/verify.h include/wfc/default_mesh.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/wfc)
 if(WFC_BUILD_IO)
-  install(FILES io/include/wfc/mesh_io.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/wfc)
+  install(FILES io/include/wfc/mesh_io.h io/include/wfc/gltf_compression.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/wfc)
 endif()
 set(wfc_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/wfc)
 install(EXPORT wfcTargets NAMESPACE wfc:: DESTINATION ${wfc_cmake_dir})

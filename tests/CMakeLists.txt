@@ -37,7 +37,7 @@ target_link_libraries(wfc_stream_tests PRIVATE wfc_internal wfc_test_support GTe
 
 # openmesh_reference_test reads PLY headers as the reader does (white-box),
 # so it compiles those two sources of wfc::io itself.
-add_executable(wfc_io_tests mesh_io_test.cpp mesh_io_attributes_test.cpp mesh_io_gltf_test.cpp
+add_executable(wfc_io_tests mesh_io_test.cpp mesh_io_attributes_test.cpp mesh_io_gltf_test.cpp gltf_compress_test.cpp
                             openmesh_reference_test.cpp
                             ${PROJECT_SOURCE_DIR}/codec/io/src/ply_header.cpp
                             ${PROJECT_SOURCE_DIR}/codec/io/src/text_cursor.cpp)

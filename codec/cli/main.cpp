@@ -19,6 +19,7 @@
 
 #include "file_io.h"
 #include "wfc/default_mesh.h"
+#include "wfc/gltf_compression.h"
 #include "wfc/mesh_io.h"
 #include "wfc/verify.h"
 #include "wfc/wfc.h"
@@ -47,6 +48,8 @@ const char* kCommands =
     "          [--format EXT] [--strict] [--json]\n"
     "  compare -i ORIGINAL -d DECODED [-q BITS | --lossless | --grid X,Y,Z,STEP] [-qn BITS]\n"
     "          [-qt BITS] [-qc BITS] [-qg BITS] [--keep-order] [--format EXT]\n"
+    "  gltf    -i IN.glb|IN.gltf -o OUT.glb|OUT.gltf [-q BITS] [-qn BITS] [-qt BITS] [-qc BITS]\n"
+    "          [-qg BITS] [--level N] [--lossless] [--fallback] [--verify] [--quiet]\n"
     "  demo    [-q BITS] [--level N]\n";
 
 // The exit codes, the library's from wfc::Error itself so that a new error
@@ -189,6 +192,26 @@ const std::map<std::string, std::string> kCommandHelp = {
      "  --keep-order        it was encoded with --keep-order\n"
      "  --format EXT        the format (ply, obj, off, stl, gltf, glb) of the input\n"
      "                      read from stdin; required there\n"},
+    {"gltf",
+     "usage: wfc gltf -i IN.glb|IN.gltf -o OUT.glb|OUT.gltf [-q BITS] [-qn BITS] [-qt BITS] [-qc BITS]\n"
+     "                [-qg BITS] [--level N] [--lossless] [--fallback] [--verify] [--quiet]\n"
+     "Rewrite a glTF with its triangle primitives compressed as wfc streams (the\n"
+     "WFC_mesh_compression extension, format-spec/gltf-extension.md), as\n"
+     "draco_transcoder does with Draco: nodes, materials, textures, skins,\n"
+     "animations and other primitives are kept as they are. A primitive that is not\n"
+     "triangles, uses sparse accessors or shares an accessor is left as it is, and\n"
+     "the summary says why; one with morph targets keeps its vertex order.\n"
+     "  -i IN               .glb, or .gltf (buffers in data: URIs or beside it)\n"
+     "  -o OUT              .glb, or .gltf (its one buffer in a data: URI); written\n"
+     "                      atomically; external images keep their URIs\n"
+     "  -q -qn -qt -qc -qg  quantization as for encode (defaults 14, 8, 10, 8, 8)\n"
+     "  --level N           compression effort 0..10 (default 7), as for encode\n"
+     "  --lossless          float32 positions and attributes bit for bit\n"
+     "  --fallback          keep the uncompressed data too, so that readers without\n"
+     "                      the extension still read the file (no bytes saved)\n"
+     "  --verify            decode every stream and check it against its primitive\n"
+     "  --quiet             no summary\n"
+     "Readers: web/src/GLTFWfcExtension.js (three.js GLTFLoader).\n"},
     {"demo",
      "usage: wfc demo [-q BITS] [--level N]\n"
      "Encode the built-in default mesh (a trefoil knot tube), decode it, verify the\n"
@@ -655,6 +678,63 @@ int runEncode(int argc, char** argv) {
   return 0;
 }
 
+// A glTF path's kind by its extension: true for .glb, false for .gltf.
+bool gltfPathIsBinary(const std::string& path, bool& binary) {
+  MeshFileFormat format;
+  if (!meshFileFormatFromPath(path, format)) return false;
+  if (format != MeshFileFormat::kGltf && format != MeshFileFormat::kGlb) return false;
+  binary = format == MeshFileFormat::kGlb;
+  return true;
+}
+
+int runGltf(int argc, char** argv) {
+  Args args = parseArgs(argc, argv, 2, {"-i", "-o", "-q", "-qn", "-qt", "-qc", "-qg", "--level"},
+                        {"--lossless", "--fallback", "--verify", "--quiet"});
+  if (!args.error.empty()) return usageError("gltf", args.error);
+  if (!args.has("-i") || !args.has("-o")) return usageError("gltf", "gltf needs -i and -o");
+  GltfCompressOptions options;
+  std::string why;
+  if (!parseEncodeOptions(args, options.encode, why)) return usageError("gltf", why);
+  options.fallback = args.flag("--fallback");
+  options.verify = args.flag("--verify");
+  const std::string in = args.get("-i"), out = args.get("-o");
+  bool binary_in = false;
+  if (!gltfPathIsBinary(in, binary_in))
+    return usageError("gltf", "-i takes a .glb or .gltf file (a mesh file of another kind: wfc encode)");
+  if (!gltfPathIsBinary(out, options.binary)) return usageError("gltf", "-o takes a .glb or .gltf file");
+  Status st = checkOutputIsNotInput(in, out);
+  if (!st.ok()) return fail(st);
+  std::string bytes;
+  st = readAll(in, bytes);
+  if (!st.ok()) return fail(st);
+  const size_t slash = in.find_last_of('/');
+  const std::string folder = slash == std::string::npos ? std::string() : in.substr(0, slash + 1);
+  std::string file;
+  GltfCompressReport report;
+  st = compressGltf(bytes, binary_in, in, &folder, options, file, report);
+  if (!st.ok()) return fail(st);
+  st = writeAtomically(out, file);
+  if (!st.ok()) return fail(st);
+  if (!args.flag("--quiet")) {
+    size_t compressed = 0;
+    for (const GltfPrimitiveReport& r : report.primitives) {
+      if (r.compressed) {
+        ++compressed;
+        std::fprintf(stderr, "wfc: mesh %u primitive %u: %llu vertices, %llu triangles, accessors %llu -> stream %llu bytes\n",
+                     r.mesh, r.primitive, (unsigned long long)r.vertices, (unsigned long long)r.triangles,
+                     (unsigned long long)r.accessor_bytes, (unsigned long long)r.stream_bytes);
+      } else {
+        std::fprintf(stderr, "wfc: mesh %u primitive %u: left as it is: %s\n", r.mesh, r.primitive, r.why_not.c_str());
+      }
+    }
+    std::fprintf(stderr, "wfc: %s %llu bytes -> %s %llu bytes (%.3fx), %zu of %zu primitives compressed\n", in.c_str(),
+                 (unsigned long long)report.input_bytes, out.c_str(), (unsigned long long)report.output_bytes,
+                 report.input_bytes ? double(report.output_bytes) / double(report.input_bytes) : 0.0, compressed,
+                 report.primitives.size());
+  }
+  return 0;
+}
+
 int runDecode(int argc, char** argv) {
   Args args = parseArgs(argc, argv, 2, {"-i", "-o", "--format", "--max-memory"}, {"--ascii", "--quiet"});
   if (!args.error.empty()) return usageError("decode", args.error);
@@ -909,5 +989,6 @@ int main(int argc, char** argv) {
   if (command == "info") return runInfo(argc, argv);
   if (command == "check") return runCheck(argc, argv);
   if (command == "compare") return runCompare(argc, argv);
+  if (command == "gltf") return runGltf(argc, argv);
   return runDemo(argc, argv);
 }

@@ -14,6 +14,7 @@
 #include <sys/stat.h>
 
 #include "file_errors.h"
+#include "gltf_container.h"
 
 namespace wfc::detail::gltf {
 namespace {
@@ -420,22 +421,9 @@ Status embedFirstDataUri(Json& root, const std::string& name, std::string& glb, 
                                std::to_string(length));
   b.erase("uri");
   std::string json = root.dump();
-  while (json.size() % 4) json += ' ';
-  while (data.size() % 4) data += '\0';
-  const uint64_t total = 12 + 8 + uint64_t(json.size()) + 8 + uint64_t(data.size());
-  if (total > std::numeric_limits<uint32_t>::max()) return malformed(name, "glTF larger than 4 GiB");
-  glb.clear();
-  glb.reserve(size_t(total));
-  auto put32 = [&](uint32_t v) { glb.append(reinterpret_cast<const char*>(&v), 4); };
-  put32(kGlbMagic);
-  put32(2);
-  put32(uint32_t(total));
-  put32(uint32_t(json.size()));
-  put32(kGlbChunkJson);
-  glb += json;
-  put32(uint32_t(data.size()));
-  put32(kGlbChunkBin);
-  glb += data;
+  if (12 + 8 + uint64_t(json.size()) + 8 + uint64_t(data.size()) + 6 > std::numeric_limits<uint32_t>::max())
+    return malformed(name, "glTF larger than 4 GiB");
+  glb = glbContainer(std::move(json), std::move(data));
   done = true;
   return Status::success();
 }

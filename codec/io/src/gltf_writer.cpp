@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "gltf_container.h"
 #include "readers.h"
 
 namespace wfc::detail {
@@ -81,28 +82,6 @@ void appendJsonString(std::string& out, const std::string& s) {
 
 size_t align4(size_t n) { return (n + 3) & ~size_t(3); }
 
-std::string base64(const std::string& bytes) {
-  static const char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  size_t i = 0;
-  for (; i + 2 < bytes.size(); i += 3) {
-    const uint32_t v = uint32_t(uint8_t(bytes[i])) << 16 | uint32_t(uint8_t(bytes[i + 1])) << 8 | uint8_t(bytes[i + 2]);
-    out += kAlphabet[v >> 18];
-    out += kAlphabet[(v >> 12) & 63];
-    out += kAlphabet[(v >> 6) & 63];
-    out += kAlphabet[v & 63];
-  }
-  if (i < bytes.size()) {
-    uint32_t v = uint32_t(uint8_t(bytes[i])) << 16;
-    if (i + 1 < bytes.size()) v |= uint32_t(uint8_t(bytes[i + 1])) << 8;
-    out += kAlphabet[v >> 18];
-    out += kAlphabet[(v >> 12) & 63];
-    out += i + 1 < bytes.size() ? kAlphabet[(v >> 6) & 63] : '=';
-    out += '=';
-  }
-  return out;
-}
 
 // glTF's validator refuses a NORMAL that is not a unit vector (its
 // tolerance: 0.0005 on the length).
@@ -320,23 +299,7 @@ void writeGltf(const Mesh& mesh, const AttributePlan& plan, bool binary, std::st
     bytes += '\n';
     return;
   }
-  // GLB (section 4.4): header, the JSON chunk padded with spaces, the BIN
-  // chunk (already a whole number of words).
-  json.resize(align4(json.size()), ' ');
-  auto put32 = [&](uint32_t v) { bytes.append(reinterpret_cast<const char*>(&v), 4); };
-  const size_t total = 12 + 8 + json.size() + (bin.empty() ? 0 : 8 + bin.size());
-  bytes.reserve(total);
-  put32(0x46546C67);
-  put32(2);
-  put32(uint32_t(total));
-  put32(uint32_t(json.size()));
-  put32(0x4E4F534A);
-  bytes += json;
-  if (!bin.empty()) {
-    put32(uint32_t(bin.size()));
-    put32(0x004E4942);
-    bytes += bin;
-  }
+  bytes = glbContainer(std::move(json), bin);
 }
 
 }  // namespace wfc::detail
