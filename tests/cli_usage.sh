@@ -225,8 +225,12 @@ want_rc 0 "OBJ with one vt and vn per vertex, --strict"
 printf 'v 0 0 0\nvt 0 0\nvn 0 0 1\nv 1 0 0\nv 0 1 0\nvt 1 1\nvn 1 0 0\nf 1/1/1 2/1/1 3/1/1\nf 1/2/2 3/1/1 2/1/1\n' >seams.obj
 run encode -i seams.obj -o out.wfc --quiet
 want_rc 0 "OBJ with seams, --quiet"
-want_err '^wfc: warning: seams\.obj: 2 texture coordinates.*line 2.*seams.*line 9.*\(texture_coordinates_dropped\)$' "OBJ vt seams"
-want_err '^wfc: warning: seams\.obj: 2 normals.*line 3.*per-corner normals.*line 9.*\(normals_dropped\)$' "OBJ vn creases"
+want_err '^wfc: warning: seams\.obj: 1 vertex added at seams and creases.*line 9 \(vertex 1: vt 1 and vt 2\).*3 v lines give 4 vertices \(vertices_split\)$' "OBJ seams split"
+run decode -i out.wfc -o seams-back.obj
+run compare -i seams.obj -d seams-back.obj
+want_rc 0 "OBJ with seams: the split mesh, its vt and vn included, round-trips"
+run encode -i seams.obj -o out.wfc --quiet --strict
+want_rc 26 "OBJ with seams, --strict (the vertex count is not the file's)"
 printf 'v 123456.789012 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >precise.obj
 run encode -i precise.obj -o out.wfc --lossless
 want_rc 0 "--lossless of a coordinate float32 cannot hold"

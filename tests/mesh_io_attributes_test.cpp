@@ -479,37 +479,68 @@ TEST(MeshIoAttributes, objThirdTextureCoordinateCountsWhenAnyIsNotZero) {
   EXPECT_EQ(valuesOf<float>(*uv), (std::vector<float>{0, 0, 0, 1, 0, 0.5f, 0, 1, 0}));
 }
 
-TEST(MeshIoAttributes, objSeamsKeepDroppingTextureCoordinatesAndNormalsAndSayWhy) {
-  // Vertex 2 takes vt 2 on line 10 and vt 4 on line 11: a seam; the normals
-  // agree and are kept. Then the normals disagree instead (vertex 3).
-  const std::string obj =
+TEST(MeshIoAttributes, objSeamsSplitVerticesSoThatTextureCoordinatesAndNormalsAreKept) {
+  // Vertex 2 takes vt 2 on line 10 and vt 4 on line 11: a seam. The v keeps
+  // its index for vt 2; (v 2, vt 4) becomes vertex 5, a copy of it.
+  const std::string seam =
       "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"          // 1-4
       "vt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\n"              // 5-8
       "vn 0 0 1\n"                                    // 9
       "f 1/1/1 2/2/1 3/3/1\nf 3/3/1 2/4/1 4/1/1\n";  // 10, 11
   std::vector<MeshNotice> notices;
-  Mesh mesh = load(obj, MeshFileFormat::kObj, notices);
-  ASSERT_EQ(mesh.attributes.size(), 1u) << namesOf(mesh);
-  EXPECT_NE(expectAttribute(mesh, "normal", AttributeKind::kNormal, AttributeType::kFloat32, 3), nullptr);
-  const MeshNotice* texture = findNotice(notices, MeshNoticeKind::kTextureCoordinatesDropped);
-  ASSERT_NE(texture, nullptr) << kindsOf(notices);
-  EXPECT_EQ(texture->count, 4u) << texture->message;
-  EXPECT_EQ(texture->first_line, 5u) << texture->message;
-  EXPECT_NE(texture->message.find("per-corner texture coordinates (seams) are not carried yet; first at line 11"),
-            std::string::npos)
-      << texture->message;
-  EXPECT_EQ(notices.size(), 1u) << kindsOf(notices);
+  Mesh mesh = load(seam, MeshFileFormat::kObj, notices);
+  ASSERT_EQ(mesh.vertexCount(), 5u);
+  EXPECT_EQ(mesh.positions, (std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 1, 0, 0}));
+  EXPECT_EQ(mesh.triangles, (std::vector<uint32_t>{0, 1, 2, 2, 4, 3}));
+  const VertexAttribute* uv = expectAttribute(mesh, "texcoord", AttributeKind::kTexCoord, AttributeType::kFloat32, 2);
+  ASSERT_NE(uv, nullptr);
+  EXPECT_EQ(valuesOf<float>(*uv), (std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1, 1}));
+  const VertexAttribute* normal = expectAttribute(mesh, "normal", AttributeKind::kNormal, AttributeType::kFloat32, 3);
+  ASSERT_NE(normal, nullptr);
+  EXPECT_EQ(valuesOf<float>(*normal), (std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1}));
+  EXPECT_EQ(findNotice(notices, MeshNoticeKind::kTextureCoordinatesDropped), nullptr) << kindsOf(notices);
+  const MeshNotice* split = findNotice(notices, MeshNoticeKind::kVerticesSplit);
+  ASSERT_NE(split, nullptr) << kindsOf(notices);
+  EXPECT_EQ(split->count, 1u);
+  EXPECT_NE(split->message.find("first at line 11 (vertex 2: vt 2 and vt 4)"), std::string::npos) << split->message;
+  EXPECT_NE(split->message.find("4 v lines give 5 vertices"), std::string::npos) << split->message;
 
-  const std::string normals =
-      "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvn 0 1 0\nf 1//1 2//1 3//1\nf 3//2 2//1 1//1\n";
-  mesh = load(normals, MeshFileFormat::kObj, notices);
-  EXPECT_TRUE(mesh.attributes.empty()) << namesOf(mesh);
-  const MeshNotice* dropped = findNotice(notices, MeshNoticeKind::kNormalsDropped);
-  ASSERT_NE(dropped, nullptr) << kindsOf(notices);
-  EXPECT_EQ(dropped->count, 2u);
-  EXPECT_EQ(dropped->first_line, 4u);
-  EXPECT_NE(dropped->message.find("per-corner normals"), std::string::npos) << dropped->message;
-  EXPECT_NE(dropped->message.find("line 7"), std::string::npos) << dropped->message;
+  // A crease: the second face names vn 2 at every corner, so all three of
+  // its corners become new vertices; vertex 4, named by no face, keeps its
+  // index and its colour; colours follow their v into the copies.
+  const std::string crease =
+      "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nv 5 5 5 0.5 0.5 0.5\n"
+      "vn 0 0 1\nvn 0 0 -1\n"
+      "f 1//1 2//1 3//1\nf 1//2 3//2 2//2\n";
+  mesh = load(crease, MeshFileFormat::kObj, notices);
+  ASSERT_EQ(mesh.vertexCount(), 7u);
+  EXPECT_EQ(mesh.triangles, (std::vector<uint32_t>{0, 1, 2, 4, 5, 6}));
+  EXPECT_EQ(std::vector<float>(mesh.positions.begin() + 9, mesh.positions.end()),
+            (std::vector<float>{5, 5, 5, 0, 0, 0, 0, 1, 0, 1, 0, 0}));
+  normal = expectAttribute(mesh, "normal", AttributeKind::kNormal, AttributeType::kFloat32, 3);
+  ASSERT_NE(normal, nullptr);
+  EXPECT_EQ(valuesOf<float>(*normal),
+            (std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 0, 0, 0, -1, 0, 0, -1, 0, 0, -1}));
+  const VertexAttribute* color = expectAttribute(mesh, "color", AttributeKind::kColor, AttributeType::kFloat32, 3);
+  ASSERT_NE(color, nullptr);
+  EXPECT_EQ(valuesOf<float>(*color),
+            (std::vector<float>{1, 0, 0, 0, 1, 0, 0, 0, 1, 0.5f, 0.5f, 0.5f, 1, 0, 0, 0, 0, 1, 0, 1, 0}));
+  const MeshNotice* creased = findNotice(notices, MeshNoticeKind::kVerticesSplit);
+  ASSERT_NE(creased, nullptr) << kindsOf(notices);
+  EXPECT_EQ(creased->count, 3u);
+  EXPECT_NE(creased->message.find("vn 1 and vn 2"), std::string::npos) << creased->message;
+
+  // What wfc writes of a split mesh reads back as the same mesh, seam-free.
+  std::string written;
+  std::vector<MeshNotice> dropped;
+  ASSERT_TRUE(wfc::writeMesh(load(seam, MeshFileFormat::kObj), MeshFileFormat::kObj, wfc::MeshWriteOptions{}, written,
+                             dropped)
+                  .ok());
+  std::vector<MeshNotice> again;
+  const Mesh back = load(written, MeshFileFormat::kObj, again);
+  EXPECT_TRUE(again.empty()) << kindsOf(again);
+  EXPECT_EQ(back.positions, load(seam, MeshFileFormat::kObj).positions);
+  EXPECT_EQ(back.triangles, load(seam, MeshFileFormat::kObj).triangles);
 }
 
 TEST(MeshIoAttributes, objVertexColoursBecomeAColorWhenEveryVertexHasThem) {
@@ -558,10 +589,11 @@ TEST(MeshIoAttributes, objTextValuesThatChangeInFloat32AreNamed) {
   ASSERT_EQ(notices.size(), 1u) << kindsOf(notices);
   EXPECT_EQ(notices[0].kind, MeshNoticeKind::kAttributePrecisionNarrowed);
   EXPECT_EQ(notices[0].first_line, 4u);
-  // Values dropped with a seam are not named as narrowed.
+  // Values at a seam are kept (the vertex is split), so named as narrowed too.
   load("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0.123456789012 0\nvt 0 0\nf 1/1 2/2 3/2\nf 1/2 2/2 3/2\n",
        MeshFileFormat::kObj, notices);
-  EXPECT_EQ(findNotice(notices, MeshNoticeKind::kAttributePrecisionNarrowed), nullptr) << kindsOf(notices);
+  EXPECT_NE(findNotice(notices, MeshNoticeKind::kAttributePrecisionNarrowed), nullptr) << kindsOf(notices);
+  EXPECT_NE(findNotice(notices, MeshNoticeKind::kVerticesSplit), nullptr) << kindsOf(notices);
 }
 
 // ---------------------------------------------------------------------------

@@ -953,7 +953,8 @@ TEST(MeshIo, meshNoticeNamesAreStable) {
       {MeshNoticeKind::kTexturesDropped, "textures_dropped"},
       {MeshNoticeKind::kSkinsDropped, "skins_dropped"},
       {MeshNoticeKind::kAnimationsDropped, "animations_dropped"},
-      {MeshNoticeKind::kMeshesNotInScene, "meshes_not_in_scene"}};
+      {MeshNoticeKind::kMeshesNotInScene, "meshes_not_in_scene"},
+      {MeshNoticeKind::kVerticesSplit, "vertices_split"}};
   for (size_t i = 0; i < names.size(); ++i) {
     EXPECT_EQ(int(names[i].first), int(i));
     EXPECT_STREQ(wfc::meshNoticeName(names[i].first), names[i].second);

@@ -191,8 +191,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const wfc::MeshNotice& n = notices[i];
     if (n.count == 0) fail("a notice with a count of 0", n.message);
     if (n.message.empty()) fail("a notice without a message", wfc::meshNoticeName(n.kind));
-    if (int(n.kind) < 0 || n.kind > wfc::MeshNoticeKind::kAttributePrecisionNarrowed)
-      fail("a notice of unknown kind", n.message);
+    // A kind meshNoticeName does not know is one mesh_io.h does not list.
+    if (std::string(wfc::meshNoticeName(n.kind)) == "unknown_notice") fail("a notice of unknown kind", n.message);
     for (size_t j = 0; j < i; ++j)
       if (notices[j].kind == n.kind) fail("two notices of one kind", wfc::meshNoticeName(n.kind));
   }

@@ -152,6 +152,7 @@ const char* meshNoticeName(MeshNoticeKind kind) {
     case MeshNoticeKind::kSkinsDropped: return "skins_dropped";
     case MeshNoticeKind::kAnimationsDropped: return "animations_dropped";
     case MeshNoticeKind::kMeshesNotInScene: return "meshes_not_in_scene";
+    case MeshNoticeKind::kVerticesSplit: return "vertices_split";
   }
   return "unknown_notice";
 }

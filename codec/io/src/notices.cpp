@@ -39,6 +39,7 @@ Wording wordingOf(MeshNoticeKind kind) {
     case MeshNoticeKind::kSkinsDropped: return {"skin", "skins", "dropped"};
     case MeshNoticeKind::kAnimationsDropped: return {"animation", "animations", "dropped"};
     case MeshNoticeKind::kMeshesNotInScene: return {"mesh not in the scene", "meshes not in the scene", "skipped"};
+    case MeshNoticeKind::kVerticesSplit: return {"vertex", "vertices", "added at seams and creases"};
   }
   return {"item", "items", "dropped"};
 }

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "file_errors.h"
@@ -132,6 +133,62 @@ class CornerPairing {
   int64_t conflict_vertex_ = 0, conflict_first_ = 0, conflict_second_ = 0;
 };
 
+constexpr uint32_t kNoIndex = UINT32_MAX;  // a corner that names no vt (or vn)
+
+// Seams: the corners of one v name different vt or vn (texture seams,
+// normal creases). Then every (v, vt, vn) the corners name is a vertex, as
+// glTF stores them: a v keeps its index for the first pair its corners name
+// (a file without seams reads as before), every other pair becomes a vertex
+// after the file's, a copy of its position. source: the v each vertex
+// copies; vt_of, vn_of: what its corners name (kNoIndex: none);
+// referenced: whether a corner names v at all.
+struct SplitVertices {
+  std::vector<uint32_t> source, vt_of, vn_of;
+  std::vector<uint8_t> referenced;
+};
+
+bool splitSeams(Mesh& mesh, const std::vector<uint32_t>& corner_vt, const std::vector<uint32_t>& corner_vn,
+                SplitVertices& split) {
+  const size_t n = mesh.vertexCount();
+  split.source.resize(n);
+  for (size_t i = 0; i < n; ++i) split.source[i] = uint32_t(i);
+  split.vt_of.assign(n, kNoIndex);
+  split.vn_of.assign(n, kNoIndex);
+  split.referenced.assign(n, 0);
+  struct Key {
+    uint32_t v, vt, vn;
+    bool operator==(const Key& o) const { return v == o.v && vt == o.vt && vn == o.vn; }
+  };
+  struct KeyHash {
+    size_t operator()(const Key& k) const {
+      return std::hash<uint64_t>()((uint64_t(k.v) << 32 | k.vt) * 0x9E3779B97F4A7C15ull ^ k.vn);
+    }
+  };
+  std::unordered_map<Key, uint32_t, KeyHash> copies;
+  for (size_t c = 0; c < mesh.triangles.size(); ++c) {
+    const uint32_t v = mesh.triangles[c], vt = corner_vt[c], vn = corner_vn[c];
+    if (!split.referenced[v]) {
+      split.referenced[v] = 1;
+      split.vt_of[v] = vt;
+      split.vn_of[v] = vn;
+      continue;
+    }
+    if (split.vt_of[v] == vt && split.vn_of[v] == vn) continue;
+    auto found = copies.emplace(Key{v, vt, vn}, uint32_t(split.source.size()));
+    if (found.second) {
+      if (split.source.size() >= size_t(kNoIndex)) return false;
+      split.source.push_back(v);
+      split.vt_of.push_back(vt);
+      split.vn_of.push_back(vn);
+    }
+    mesh.triangles[c] = found.first->second;
+  }
+  mesh.positions.resize(3 * split.source.size());
+  for (size_t i = n; i < split.source.size(); ++i)
+    for (int d = 0; d < 3; ++d) mesh.positions[3 * i + size_t(d)] = mesh.positions[3 * size_t(split.source[i]) + size_t(d)];
+  return true;
+}
+
 // A value of a vt, vn or vertex colour, its narrowing counted (tag: what).
 bool readValue(std::string_view token, uint64_t line, const char* tag, float& value, NoticeSet& narrowed) {
   bool changed = false;
@@ -184,6 +241,9 @@ Status readObj(const std::string& bytes, const std::string& name, Mesh& out, std
   uint64_t colored_vertices = 0;
   NoticeSet texcoords_narrowed, normals_narrowed, colors_narrowed;
   CornerPairing texcoord_pairing, normal_pairing;
+  // The vt and vn each triangle corner names (kNoIndex: none), parallel to
+  // the builder's triangles, for the seams (splitSeams).
+  std::vector<uint32_t> corner_vt, corner_vn, polygon_vt, polygon_vn;
   while (p < end) {
     // One logical line: physical lines joined where they end in a backslash.
     logical.clear();
@@ -255,6 +315,8 @@ Status readObj(const std::string& bytes, const std::string& name, Mesh& out, std
     } else if (keyword == "f") {
       ++statements;
       corners.clear();
+      polygon_vt.clear();
+      polygon_vn.clear();
       std::string_view token;
       while (words.next(token, false)) {
         // v, v/vt, v//vn or v/vt/vn.
@@ -275,14 +337,18 @@ Status readObj(const std::string& bytes, const std::string& name, Mesh& out, std
         value = value < 0 ? int64_t(builder.vertexCount()) + value : value - 1;
         if (value < 0) return invalidMesh(name, where() + ": relative face index " + std::string(index) + " before the first vertex");
         corners.push_back(value);
+        polygon_vt.push_back(kNoIndex);
+        polygon_vn.push_back(kNoIndex);
         const struct {
           std::string_view text;
           size_t so_far;
           const char* what;
           CornerPairing& pairing;
+          uint32_t& recorded;
         } named[] = {{count >= 1 ? parts[1] : std::string_view(), texcoords.size() / 3, "texture coordinate",
-                      texcoord_pairing},
-                     {count >= 2 ? parts[2] : std::string_view(), normals.size() / 3, "normal", normal_pairing}};
+                      texcoord_pairing, polygon_vt.back()},
+                     {count >= 2 ? parts[2] : std::string_view(), normals.size() / 3, "normal", normal_pairing,
+                      polygon_vn.back()}};
         for (const auto& n : named) {
           if (n.text.empty()) continue;
           int64_t attribute_index = 0;
@@ -292,11 +358,19 @@ Status readObj(const std::string& bytes, const std::string& name, Mesh& out, std
             return status;
           }
           n.pairing.add(value, attribute_index, first_line, builder.vertexCount());
+          // An index past 2^32 - 2 is out of range anyway (checked below).
+          n.recorded = uint32_t(std::min<int64_t>(attribute_index, kNoIndex - 1));
         }
       }
       if (!builder.addPolygon(corners.data(), corners.size(), "line", first_line)) {
         return invalidMesh(name, builder.problem());
       }
+      // The corners of the builder's fan (v0, vi, vi+1).
+      for (size_t i = 1; i + 1 < corners.size(); ++i)
+        for (size_t c : {size_t(0), i, i + 1}) {
+          corner_vt.push_back(polygon_vt[c]);
+          corner_vn.push_back(polygon_vn[c]);
+        }
     } else if (keyword == "vt" || keyword == "vn") {
       ++statements;
       const bool vt = keyword == "vt";
@@ -360,14 +434,12 @@ Status readObj(const std::string& bytes, const std::string& name, Mesh& out, std
     MeshNoticeKind dropped;
     const char* keyword;
     const char* what;
-    const char* per_corner;
     VertexAttribute attribute;
   } lists[] = {
       {normals, normal_pairing, normals_narrowed, MeshNoticeKind::kNormalsDropped, "vn", "normal",
-       "per-corner normals (creases) are not carried yet",
        VertexAttribute{"normal", AttributeKind::kNormal, AttributeType::kFloat32, 3, {}}},
       {texcoords, texcoord_pairing, texcoords_narrowed, MeshNoticeKind::kTextureCoordinatesDropped, "vt",
-       "texture coordinate", "per-corner texture coordinates (seams) are not carried yet",
+       "texture coordinate",
        VertexAttribute{"texcoord", AttributeKind::kTexCoord, AttributeType::kFloat32, third_texcoord ? 3u : 2u, {}}},
   };
   for (const auto& list : lists) {
@@ -377,24 +449,47 @@ Status readObj(const std::string& bytes, const std::string& name, Mesh& out, std
                                    std::to_string(list.pairing.largest() + 1) + " out of range (" +
                                    std::to_string(count) + " " + list.keyword + ")");
   }
+  bool seams = false;
+  for (const auto& list : lists) {
+    list.pairing.finish(vertices);
+    seams = seams || (!list.values.empty() && list.pairing.any() && !list.pairing.agrees());
+  }
+  SplitVertices split;
+  if (seams) {
+    if (!splitSeams(out, corner_vt, corner_vn, split))
+      return invalidMesh(name, "more vertices than a wfc::Mesh holds once split at seams (2^32 - 1)");
+    const uint64_t added = split.source.size() - vertices;
+    if (added > 0) {
+      noticed.add(MeshNoticeKind::kVerticesSplit, added, 0, {}, {});
+      const bool vt_seam = !texcoord_pairing.agrees();
+      noticed.setReason(MeshNoticeKind::kVerticesSplit,
+                        "the corners of one v name different vt or vn (" +
+                            (vt_seam ? texcoord_pairing.conflict("vt") : normal_pairing.conflict("vn")) +
+                            "): each (v, vt, vn) is a vertex, " + std::to_string(vertices) + " v lines give " +
+                            std::to_string(split.source.size()) + " vertices");
+    }
+  }
+  const size_t final_vertices = out.vertexCount();
   for (const auto& list : lists) {
     const size_t count = list.values.size() / 3;
     if (count == 0) continue;
-    list.pairing.finish(vertices);
-    if (!list.pairing.agrees()) {
-      noticed.setReason(list.dropped, std::string(list.per_corner) + "; " + list.pairing.conflict(list.keyword));
-      continue;
-    }
     if (!list.pairing.any() && count != vertices) {
       noticed.setReason(list.dropped, "no face corner names one, and there are " + std::to_string(count) + " " +
                                           list.keyword + " for " + std::to_string(vertices) + " v");
       continue;
     }
+    const std::vector<uint32_t>& named = list.dropped == MeshNoticeKind::kNormalsDropped ? split.vn_of : split.vt_of;
     VertexAttribute attribute = list.attribute;
     const uint32_t k = attribute.components;
-    std::vector<float> values(vertices * k, 0.0f);
-    for (size_t i = 0; i < vertices; ++i) {
-      const int64_t index = list.pairing.indexOf(i, count);
+    std::vector<float> values(final_vertices * k, 0.0f);
+    for (size_t i = 0; i < final_vertices; ++i) {
+      // Split: what the vertex's corners name (0s for none); a v no corner
+      // names, and every vertex without seams, as CornerPairing says.
+      int64_t index = -1;
+      if (seams && (i >= vertices || split.referenced[i]))
+        index = named[i] == kNoIndex ? -1 : int64_t(named[i]);
+      else
+        index = list.pairing.indexOf(i, count);
       if (index >= 0) std::copy_n(&list.values[3 * size_t(index)], k, &values[k * i]);
     }
     attribute.data.resize(values.size() * 4);
@@ -407,6 +502,8 @@ Status readObj(const std::string& bytes, const std::string& name, Mesh& out, std
   // v x y z r g b: when every v line has them.
   if (colored_vertices > 0 && colored_vertices == vertices) {
     VertexAttribute color{"color", AttributeKind::kColor, AttributeType::kFloat32, 3, {}};
+    for (size_t i = vertices; i < final_vertices; ++i)  // split vertices: their v's colour
+      for (int c = 0; c < 3; ++c) colors.push_back(colors[3 * size_t(split.source[i]) + size_t(c)]);
     color.data.resize(colors.size() * 4);
     std::memcpy(color.data.data(), colors.data(), color.data.size());
     out.attributes.push_back(std::move(color));

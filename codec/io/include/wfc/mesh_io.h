@@ -26,8 +26,14 @@
 //        one attribute. A set that does not fit (nx ny nz declared int, mixed
 //        colour types) is generic per property.
 //   OBJ  vn (float32 x3) and vt (float32 x2, x3 when a third value is not
-//        0) when every face corner of a vertex names the same one; a vertex
-//        no corner pairs takes vt/vn i when the file pairs every vertex i
+//        0), per vertex. Where the corners of one v name different vt or vn
+//        (texture seams, normal creases) the vertex is split, as glTF stores
+//        it: each (v, vt, vn) the corners name is a vertex; v keeps its index
+//        for the first pair its corners name, every other pair is a vertex
+//        after the file's, a copy of v's position and colour (notice
+//        kVerticesSplit, so --strict refuses it: the vertex count is not the
+//        file's). A corner naming no vt (vn) gives its vertex 0s; a vertex
+//        no corner names takes vt/vn i when the file pairs every vertex i
 //        with its i-th (or no face names any and the counts are equal), 0s
 //        otherwise. "v x y z r g b" (float32 x3) when every v line has it.
 //   OFF  NOFF normals, COFF colours (3 or 4 values; uint8 when every value
@@ -74,8 +80,7 @@
 //        Cameras, lights and extras carry no mesh data and are ignored.
 //
 // Nothing is dropped in silence: what a file holds that a wfc::Mesh has no
-// place for (per-corner texture coordinates and normals (seams), per-face
-// values, vertex lists and other elements, values not every vertex has,
+// place for (per-face values, vertex lists and other elements, values not every vertex has,
 // groups, materials, lines, points), lines a reader skipped, and
 // coordinates and attribute values that change when rounded to float32
 // come back as MeshNotices, one per kind, with a count, the first line and
@@ -121,6 +126,9 @@ enum class MeshNoticeKind : int {
   kSkinsDropped = 15,               // glTF skins (JOINTS_n and WEIGHTS_n are kept as values)
   kAnimationsDropped = 16,          // glTF animations
   kMeshesNotInScene = 17,           // glTF meshes that the scene read does not draw
+  kVerticesSplit = 18,              // OBJ vertices added where the corners of one v name different
+                                    // vt or vn (texture seams, normal creases): one vertex per
+                                    // (v, vt, vn) its corners name, as glTF stores them
 };
 
 // Stable lower_snake_case name of a notice kind ("unknown_lines").
