@@ -272,7 +272,8 @@ TEST(GltfCompress, SharedAndSparseAccessorsAreLeftWithTheirReasons) {
 
 TEST(GltfCompress, CompressedAndBrokenFilesAreRefused) {
   Scene s;
-  s.g.extra += ",\"extensionsUsed\":[\"KHR_draco_mesh_compression\"]";
+  s.g.extra +=
+      ",\"extensionsUsed\":[\"KHR_draco_mesh_compression\"],\"extensionsRequired\":[\"KHR_draco_mesh_compression\"]";
   std::string out = "untouched";
   wfc::GltfCompressReport report;
   wfc::Status st = wfc::compressGltf(s.g.glb(), true, "d.glb", nullptr, wfc::GltfCompressOptions{}, out, report);

@@ -307,8 +307,9 @@ TEST(GltfRead, attributesByTheirGltfNames) {
                         ",\"_TEMPERATURE\":" + std::to_string(custom) + ",\"TEXCOORD_1\":" + std::to_string(uv1))});
   const Mesh out = readOk(g.glb());
   ASSERT_EQ(out.attributes.size(), 6u);
-  // In the file's order.
-  const char* names[] = {"color", "JOINTS_0", "WEIGHTS_0", "TANGENT", "TEMPERATURE", "texcoord1"};
+  // In the file's order. A lone TEXCOORD_1 is the primitive's first set
+  // (glTF numbers sets without gaps): "texcoord", as the writer numbers it.
+  const char* names[] = {"color", "JOINTS_0", "WEIGHTS_0", "TANGENT", "TEMPERATURE", "texcoord"};
   for (size_t i = 0; i < 6; ++i) EXPECT_EQ(out.attributes[i].name, names[i]);
   const VertexAttribute& color = out.attributes[0];
   EXPECT_EQ(color.kind, AttributeKind::kColor);
@@ -864,6 +865,35 @@ TEST(GltfWrite, attributeNamesAreEscapedInTheJson) {
   std::string bytes;
   ASSERT_TRUE(wfc::writeMesh(mesh, MeshFileFormat::kGltf, bytes).ok());
   expectSameMesh(mesh, readOk(bytes, MeshFileFormat::kGltf));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(GltfWrite, textureSetsKeepTheirNumbersWhateverTheMeshOrder) {
+  // "texcoord1" before "texcoord": written as TEXCOORD_1 and TEXCOORD_0, so
+  // each reads back under its own name with its own values.
+  Mesh m;
+  m.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  m.triangles = {0, 1, 2};
+  auto texcoords = [](const char* name, float base) {
+    VertexAttribute a{name, AttributeKind::kTexCoord, AttributeType::kFloat32, 2, {}};
+    const std::string bytes = floats({base, base, base + 1, base, base, base + 1});
+    a.data.assign(bytes.begin(), bytes.end());
+    return a;
+  };
+  m.attributes = {texcoords("texcoord1", 10), texcoords("texcoord", 0)};
+  std::string bytes;
+  ASSERT_TRUE(wfc::writeMesh(m, MeshFileFormat::kGlb, wfc::MeshWriteOptions{}, bytes).ok());
+  EXPECT_NE(bytes.find("\"TEXCOORD_1\""), std::string::npos);
+  const Mesh back = readOk(bytes);
+  ASSERT_EQ(back.attributes.size(), 2u);
+  for (const VertexAttribute& b : back.attributes) {
+    const VertexAttribute& a = b.name == "texcoord1" ? m.attributes[0] : m.attributes[1];
+    EXPECT_EQ(b.name, a.name);
+    EXPECT_EQ(b.data, a.data) << b.name;
+  }
 }
 
 }  // namespace

@@ -1,11 +1,12 @@
 // libFuzzer target: one mesh-file reader on arbitrary bytes. Compiled once
 // per format (WFC_FUZZ_READ_FORMAT is a wfc::MeshFileFormat enumerator:
-// fuzz_read_ply, fuzz_read_obj, fuzz_read_off, fuzz_read_stl), so that each
-// reader has a corpus and a coverage map of its own.
+// fuzz_read_ply, fuzz_read_obj, fuzz_read_off, fuzz_read_stl, fuzz_read_glb),
+// so that each reader has a corpus and a coverage map of its own.
 //
 // The reader's contract (wfc/mesh_io.h), each rule checked:
-//   an error     is kMalformedFile or kInvalidMesh, with a message, an empty
-//                mesh and no notices;
+//   an error     is kMalformedFile or kInvalidMesh (glTF also
+//                kUnsupportedFileFormat and kUnrepresentable), with a
+//                message, an empty mesh and no notices;
 //   a success    is a valid mesh (indices in range, finite positions, each
 //                attribute's bytes = vertices x components x type size) and
 //                every notice has a count and a message, one per kind;
@@ -28,7 +29,7 @@
 #include "wfc/wfc.h"
 
 #ifndef WFC_FUZZ_READ_FORMAT
-#error "define WFC_FUZZ_READ_FORMAT as kPly, kObj, kOff or kStl"
+#error "define WFC_FUZZ_READ_FORMAT as kPly, kObj, kOff, kStl or kGlb"
 #endif
 
 namespace {
@@ -178,7 +179,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::vector<wfc::MeshNotice> notices(1);
   wfc::Status st = wfc::readMesh(bytes, kFormat, "fuzz", mesh, notices);
   if (!st.ok()) {
-    if (st.code != wfc::Error::kMalformedFile && st.code != wfc::Error::kInvalidMesh)
+    // glTF also refuses files compressed by another codec (kUnsupportedFileFormat)
+    // and scenes of more vertices than a wfc::Mesh holds (kUnrepresentable).
+    const bool gltf_refusal = kFormat == wfc::MeshFileFormat::kGlb && (st.code == wfc::Error::kUnsupportedFileFormat ||
+                                                                       st.code == wfc::Error::kUnrepresentable);
+    if (st.code != wfc::Error::kMalformedFile && st.code != wfc::Error::kInvalidMesh && !gltf_refusal)
       fail("an error that is neither kMalformedFile nor kInvalidMesh", st.message);
     if (st.message.empty()) fail("an error without a message");
     if (!mesh.positions.empty() || !mesh.triangles.empty() || !mesh.attributes.empty())

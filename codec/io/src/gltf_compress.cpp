@@ -252,24 +252,6 @@ void addExtensionName(Json& root, const char* list) {
   names.push_back(kExtension);
 }
 
-// Refused: streams another codec must decode first.
-Status checkNotCompressed(const Json& root, const std::string& name) {
-  for (const char* list : {"extensionsUsed", "extensionsRequired"}) {
-    if (!root.contains(list)) continue;
-    for (const Json& n : root[list]) {
-      if (!n.is_string()) continue;
-      const std::string ext = n.get<std::string>();
-      const char* what = ext == "KHR_draco_mesh_compression"                                     ? "Draco-compressed"
-                         : ext == "EXT_meshopt_compression" || ext == "KHR_meshopt_compression" ? "meshopt-compressed"
-                         : ext == kExtension                                                     ? "already wfc-compressed"
-                                                                                                 : nullptr;
-      if (what)
-        return Status::failure(Error::kUnsupportedFileFormat, name + ": the glTF is " + std::string(what) + " (" + ext +
-                                                                  "): decompress it first");
-    }
-  }
-  return Status::success();
-}
 
 }  // namespace
 
@@ -282,8 +264,6 @@ Status compressGltf(const std::string& bytes, bool binary, const std::string& na
   if (!st.ok()) return st;
   try {
     Json& root = doc.root;
-    st = checkNotCompressed(root, name);
-    if (!st.ok()) return st;
     const std::vector<uint32_t> uses = accessorUses(root);
 
     std::vector<Plan> plans;

@@ -7,6 +7,30 @@
 #include "file_errors.h"
 
 namespace wfc::detail::gltf {
+namespace {
+
+// A file whose meshes another decoder must read first (extensionsRequired),
+// said before tinygltf fails on their accessors without data.
+Status checkNotRequiredCompressed(const Json& root, const std::string& name) {
+  if (!root.contains("extensionsRequired")) return Status::success();
+  for (const Json& n : root["extensionsRequired"]) {
+    const std::string ext = n.get<std::string>();
+    std::string what;
+    if (ext == "KHR_draco_mesh_compression")
+      what = "Draco-compressed (KHR_draco_mesh_compression), which wfc does not decode: decompress it first "
+             "(e.g. gltf-transform copy, or draco_transcoder's decoder)";
+    else if (ext == "EXT_meshopt_compression" || ext == "KHR_meshopt_compression")
+      what = "meshoptimizer-compressed (" + ext + "), which wfc does not decode: decompress it first (e.g. gltfpack "
+             "-noq, or gltf-transform copy)";
+    else if (ext == "WFC_mesh_compression")
+      what = "wfc-compressed (WFC_mesh_compression): its primitives are wfc streams, which three.js reads with "
+             "web/src/GLTFWfcExtension.js; wfc's mesh reader does not read its own extension back yet";
+    if (!what.empty()) return Status::failure(Error::kUnsupportedFileFormat, name + ": the glTF is " + what);
+  }
+  return Status::success();
+}
+
+}  // namespace
 
 Status loadDocument(const std::string& bytes, bool binary, const std::string& name, const std::string* folder,
                     Document& doc) {
@@ -21,6 +45,8 @@ Status loadDocument(const std::string& bytes, bool binary, const std::string& na
     if (json.size() > std::numeric_limits<unsigned int>::max()) return malformed(name, "glTF JSON larger than 4 GiB");
     Json& root = doc.root;
     Status st = checkJson(json, name, root, doc.order);
+    if (!st.ok()) return st;
+    st = checkNotRequiredCompressed(root, name);
     if (!st.ok()) return st;
     FileAccess access;
     if (folder) {

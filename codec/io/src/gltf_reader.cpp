@@ -166,7 +166,20 @@ bool convertAttribute(const std::string& semantic, const Values& v, const std::m
     if (numbered) {
       if (texcoord && v.components != 2) return (why = semantic + " is not VEC2"), false;
       if (color && v.components != 3 && v.components != 4) return (why = semantic + " is not VEC3 or VEC4"), false;
-      a.name = std::string(texcoord ? "texcoord" : "color") + (set == "0" ? "" : set);
+      // Named by the set's rank among the primitive's sets of its kind
+      // (glTF numbers them 0, 1, ... without gaps; a file with gaps is read
+      // as if it had none), as the writer numbers them from the names.
+      const char* prefix = texcoord ? "TEXCOORD_" : "COLOR_";
+      const long number = std::stol(set);
+      int rank = 0;
+      for (const auto& other : all) {
+        if (!startsWith(other.first, prefix)) continue;
+        const std::string other_set = other.first.substr(std::strlen(prefix));
+        if (!other_set.empty() && other_set.size() < 6 && std::all_of(other_set.begin(), other_set.end(), ::isdigit) &&
+            (other_set == "0" || other_set[0] != '0') && std::stol(other_set) < number)
+          ++rank;
+      }
+      a.name = std::string(texcoord ? "texcoord" : "color") + (rank == 0 ? "" : std::to_string(rank));
       a.kind = texcoord ? AttributeKind::kTexCoord : AttributeKind::kColor;
       // Normalized 8- and 16-bit values stay integers (as PLY colours do);
       // any other integer (KHR_mesh_quantization) becomes the float it means.
@@ -236,12 +249,8 @@ MeshNoticeKind droppedKind(AttributeKind kind) {
 Status buildMesh(const tinygltf::Model& model, const AttributeOrder& order, const std::string& name, Mesh& out,
                  std::vector<MeshNotice>& notices) {
   Notes notes;
-  for (const std::string& ext : model.extensionsRequired)
-    if (ext == "EXT_meshopt_compression" || ext == "KHR_meshopt_compression")
-      return Status::failure(Error::kUnsupportedFileFormat,
-                             name + ": the glTF requires " + ext +
-                                 " (meshoptimizer-compressed buffers), which wfc does not decode: decompress it first "
-                                 "(e.g. gltfpack -noq, or gltf-transform copy)");
+  // (Files that require another codec's extension are refused before
+  // tinygltf reads them: gltf_document.cpp.)
 
   // The instances: the default scene's (or the first scene's, as three.js
   // does) node trees, else every mesh once without a transform.

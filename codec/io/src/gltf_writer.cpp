@@ -10,6 +10,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <limits>
 #include <string>
@@ -123,14 +125,40 @@ bool refuse(std::string& why, const std::string& reason) {
 }  // namespace
 
 // The mapping (wfc/mesh_io.h, writeMesh): a normal -> NORMAL, texture sets
-// -> TEXCOORD_0, _1, ... in the mesh's order, colours -> COLOR_0, ...,
+// -> TEXCOORD_0, _1, ... by their names' set numbers, colours -> COLOR_0, ...,
 // generic values -> "_" + name (glTF's application-specific attributes),
 // which the reader reads back under the name.
+// The set number a texture set or colour takes: its name's ("texcoord" 0,
+// "texcoord2" 2: as the reader names glTF's sets), or, for names that say
+// none, the next after them, in the mesh's order.
+static int setNumber(const std::string& name, const char* base) {
+  const size_t n = std::strlen(base);
+  if (name.compare(0, n, base) != 0) return -1;
+  const std::string rest = name.substr(n);
+  if (rest.empty()) return 0;
+  if (rest.size() > 4 || rest[0] == '0' || !std::all_of(rest.begin(), rest.end(), ::isdigit)) return -1;
+  return std::stoi(rest);
+}
+
 bool planGltf(const Mesh& mesh, const std::vector<bool>& refused, AttributePlan& plan, size_t& culprit,
               std::string& why) {
   plan.written.clear();
   plan.gltf_names.clear();
-  int texcoords = 0, colors = 0;
+  // TEXCOORD_n and COLOR_n by set number, numbered 0, 1, ... without gaps
+  // (glTF 3.7.2.1): the named sets first in their numbers' order, then the
+  // others in the mesh's order.
+  std::vector<int> set_of(mesh.attributes.size(), -1);
+  for (AttributeKind kind : {AttributeKind::kTexCoord, AttributeKind::kColor}) {
+    const char* base = kind == AttributeKind::kTexCoord ? "texcoord" : "color";
+    std::vector<std::pair<long, size_t>> order;  // (named number or a large one + position, attribute)
+    for (size_t i = 0; i < mesh.attributes.size(); ++i) {
+      if (refused[i] || mesh.attributes[i].kind != kind) continue;
+      const int named = setNumber(mesh.attributes[i].name, base);
+      order.emplace_back(named >= 0 ? long(named) : 100000 + long(i), i);
+    }
+    std::sort(order.begin(), order.end());
+    for (size_t r = 0; r < order.size(); ++r) set_of[order[r].second] = int(r);
+  }
   bool normal = false;
   for (size_t i = 0; i < mesh.attributes.size(); ++i) {
     if (refused[i]) continue;
@@ -153,13 +181,13 @@ bool planGltf(const Mesh& mesh, const std::vector<bool>& refused, AttributePlan&
         if (a.components != 2 || (a.type != AttributeType::kFloat32 && a.type != AttributeType::kUint8 &&
                                   a.type != AttributeType::kUint16))
           return refuse(why, "glTF texture coordinates are 2 components of float32, uint8 or uint16");
-        semantic = "TEXCOORD_" + std::to_string(texcoords++);
+        semantic = "TEXCOORD_" + std::to_string(set_of[i]);
         break;
       case AttributeKind::kColor:
         if (a.components < 3 || (a.type != AttributeType::kFloat32 && a.type != AttributeType::kUint8 &&
                                  a.type != AttributeType::kUint16))
           return refuse(why, "glTF colours are 3 or 4 components of float32, uint8 or uint16");
-        semantic = "COLOR_" + std::to_string(colors++);
+        semantic = "COLOR_" + std::to_string(set_of[i]);
         break;
       case AttributeKind::kGeneric:
         if (componentTypeOf(a.type) == 0)
