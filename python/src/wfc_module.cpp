@@ -32,6 +32,7 @@
 #include <utility>
 #include <vector>
 
+#include "wfc/gltf_compression.h"
 #include "wfc/mesh_io.h"
 #include "wfc/verify.h"
 #include "wfc/wfc.h"
@@ -472,6 +473,33 @@ nb::tuple writeMesh(const AnyArray& vertices, const AnyArray& faces, const std::
   return nb::make_tuple(nb::bytes(bytes.data(), bytes.size()), messages);
 }
 
+// wfc::compressGltf: (bytes, [(mesh, primitive, compressed, vertices,
+// triangles, accessor_bytes, stream_bytes, why_not)]). folder: where a
+// .gltf's buffer files may be ("" for bytes alone).
+nb::tuple compressGltf(const Bytes& data, bool binary, const std::string& name, const std::string& folder,
+                       bool has_folder, int quantization_bits, int level, bool lossless, const AttributeBits& bits,
+                       bool fallback, bool verify, bool binary_out) {
+  wfc::GltfCompressOptions options;
+  options.encode = encodeOptions(quantization_bits, level, false, lossless, false, 0, 0, 0, 0, "propagate", bits);
+  options.fallback = fallback;
+  options.verify = verify;
+  options.binary = binary_out;
+  std::string out;
+  wfc::GltfCompressReport report;
+  wfc::Status st;
+  {
+    nb::gil_scoped_release release;
+    const std::string bytes(reinterpret_cast<const char*>(data.data()), data.shape(0));
+    st = wfc::compressGltf(bytes, binary, name, has_folder ? &folder : nullptr, options, out, report);
+  }
+  throwIfFailed(st);
+  nb::list primitives;
+  for (const wfc::GltfPrimitiveReport& r : report.primitives)
+    primitives.append(nb::make_tuple(r.mesh, r.primitive, r.compressed, r.vertices, r.triangles, r.accessor_bytes,
+                                     r.stream_bytes, r.why_not));
+  return nb::make_tuple(nb::bytes(out.data(), out.size()), primitives);
+}
+
 // (code, name) of every wfc::Error but kOk, in code order: the Python side
 // checks that it has a class for each.
 std::vector<std::pair<int, std::string>> errorNames() {
@@ -507,5 +535,6 @@ NB_MODULE(_wfc, m) {
   m.def("verify", &verify);
   m.def("read_mesh_file", &readMeshFile);
   m.def("write_mesh", &writeMesh);
+  m.def("compress_gltf", &compressGltf);
   m.def("error_names", &errorNames);
 }

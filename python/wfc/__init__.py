@@ -65,6 +65,7 @@ except Exception:  # running from a source tree without metadata
 __all__ = [
     "Mesh", "Attribute", "DecodeLimits", "StreamInfo", "StreamSize", "AttributeInfo", "CheckReport",
     "encode", "decode", "info", "check", "verify", "load", "save", "from_trimesh", "to_trimesh",
+    "compress_gltf", "GltfPrimitive",
     "MESH_FORMATS", "ATTRIBUTE_KINDS", "ERROR_CLASSES", "WfcError", "InvalidArgument", "InvalidMesh", "Unrepresentable",
     "Truncated", "BadMagic", "UnsupportedVersion", "ReservedBitsSet", "ChecksumMismatch", "CorruptStream",
     "TrailingBytes", "LimitExceeded", "DecompressionFailed", "IoError", "UnsupportedFileFormat",
@@ -77,7 +78,7 @@ PathLike = Union[str, "os.PathLike[str]"]
 Grid = Tuple[float, float, float, float]
 
 #: Mesh file extensions that load() and save() read and write besides ".wfc".
-MESH_FORMATS = ("ply", "obj", "off", "stl")
+MESH_FORMATS = ("ply", "obj", "off", "stl", "gltf", "glb")
 
 #: What an attribute is (wfc::AttributeKind, in its order): the kind chooses the coding and the
 #: bits (normals on an octahedral grid, the others on a grid of their own).
@@ -549,8 +550,9 @@ def _extension(path: PathLike) -> str:
 
 
 def load(path: PathLike, *, limits: Union[None, DecodeLimits, Mapping[str, int]] = None) -> Mesh:
-    """Read a mesh file (.ply .obj .off .stl, with wfc's own strict readers: polygons
-    fan-triangulated, every face and vertex kept, STL corners welded when bitwise equal, the
+    """Read a mesh file (.ply .obj .off .stl .gltf .glb, with wfc's own strict readers: polygons
+    fan-triangulated, every face and vertex kept, STL corners welded when bitwise equal, a glTF
+    scene's triangle primitives merged with their node transforms applied, the
     vertex attributes the reader gives in ``mesh.attributes``) or decode a .wfc stream
     (``limits`` as for :func:`decode`)."""
     if _extension(path) == "wfc":
@@ -587,13 +589,71 @@ def _write_atomically(path: PathLike, data: bytes) -> None:
         raise IoError(f"{path}: write failed: {e.strerror or e}") from e
 
 
+class GltfPrimitive(NamedTuple):
+    """One primitive of a glTF as ``compress_gltf`` left it (the CLI's ``wfc gltf`` summary)."""
+
+    mesh: int
+    primitive: int
+    compressed: bool
+    vertices: int
+    triangles: int
+    accessor_bytes: int  # what its accessors held in the input
+    stream_bytes: int  # its wfc stream, when compressed
+    why_not: str  # why it was left as it was
+
+
+def compress_gltf(
+    data: Union[BytesLike, PathLike],
+    *,
+    output: str = "glb",
+    quantization_bits: int = 14,
+    level: int = 7,
+    lossless: bool = False,
+    normal_bits: Optional[int] = None,
+    texcoord_bits: Optional[int] = None,
+    color_bits: Optional[int] = None,
+    generic_bits: Optional[int] = None,
+    fallback: bool = False,
+    verify: bool = False,
+) -> Tuple[bytes, List[GltfPrimitive]]:
+    """A glTF with its triangle primitives as wfc streams (the WFC_mesh_compression extension,
+    format-spec/gltf-extension.md): the same bytes as the CLI's ``wfc gltf`` for the same file
+    and options. Nodes, materials, textures, skins, animations and other primitives are kept.
+
+    data: a .glb or .gltf file's path (a .gltf's buffers may be files beside it), or its bytes
+        (a GLB when they start with ``glTF``, else .gltf JSON whose buffers are data: URIs).
+    output: "glb", or "gltf" (JSON with its one buffer as a data: URI).
+    quantization_bits, level, lossless, *_bits: as for ``encode``.
+    fallback: keep the uncompressed data too (readers without the extension still read it).
+    verify: decode every stream and check it against its primitive.
+    Returns the file's bytes and, per primitive, what was done (``GltfPrimitive``).
+    """
+    if output not in ("glb", "gltf"):
+        raise InvalidArgument(f"output must be 'glb' or 'gltf', got {output!r}")
+    if isinstance(data, (str, os.PathLike)):
+        path = os.fspath(data)
+        raw = _bytes(_read_bytes(path))
+        folder = os.path.dirname(path)
+        folder = folder + "/" if folder else ""
+        name, has_folder = path, True
+    else:
+        raw = _bytes(data)
+        name, folder, has_folder = "glTF bytes", "", False
+    binary = bytes(raw[:4]) == b"glTF"
+    q, lossless, _ = _options(quantization_bits, lossless, None)
+    bits = _attribute_bits(lossless, normal_bits, texcoord_bits, color_bits, generic_bits)
+    out, primitives = _wfc.compress_gltf(raw, binary, name, folder, has_folder, q, int(level), lossless, bits,
+                                         bool(fallback), bool(verify), output == "glb")
+    return out, [GltfPrimitive(*p) for p in primitives]
+
+
 def _is_trimesh(mesh: Any) -> bool:
     return type(mesh).__module__.split(".")[0] == "trimesh"
 
 
 def save(path: PathLike, mesh: Any, *, drop_unrepresentable: bool = False, **encode_options: Any) -> None:
     """Write ``mesh`` (a Mesh, a trimesh.Trimesh, anything with ``vertices`` and ``faces``) to a
-    mesh file (binary PLY and STL, ASCII OBJ and OFF, exact for float32), or encode it into a
+    mesh file (binary PLY and STL, ASCII OBJ and OFF, GLB, .gltf, exact for float32), or encode it into a
     .wfc stream with ``encode_options`` (the keyword arguments of :func:`encode`). The
     attributes of a Mesh go with it, with their kinds (those of a trimesh as
     :func:`from_trimesh` takes them); ``attributes=`` among the options replaces them. An
