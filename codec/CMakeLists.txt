@@ -91,6 +91,7 @@ if(WFC_BUILD_IO)
     io/src/gltf_library.cpp
     io/src/gltf_checks.cpp
     io/src/gltf_document.cpp
+    io/src/gltf_wfc_primitives.cpp
     io/src/gltf_reader.cpp
     io/src/gltf_container.cpp
     io/src/gltf_writer.cpp

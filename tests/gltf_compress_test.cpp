@@ -18,6 +18,7 @@
 
 #include "support/gltf_builder.h"
 #include "wfc/gltf_compression.h"
+#include "wfc/mesh_io.h"
 #include "wfc/wfc.h"
 
 namespace {
@@ -301,6 +302,52 @@ TEST(GltfCompress, AGltfOutputHoldsItsBufferInADataUri) {
   const Json j = Json::parse(out);
   ASSERT_EQ(j["buffers"].size(), 1u);
   EXPECT_EQ(j["buffers"][0]["uri"].get<std::string>().rfind("data:application/octet-stream;base64,", 0), 0u);
+}
+
+}  // namespace
+
+namespace {
+
+// A mesh's triangles as the values of their corners (position and every
+// attribute's bytes), rotated to the smallest corner and sorted: the same
+// mesh whatever its vertex order.
+std::vector<std::string> cornerTriangles(const wfc::Mesh& m) {
+  auto corner = [&](uint32_t v) {
+    std::string c(reinterpret_cast<const char*>(&m.positions[3 * size_t(v)]), 12);
+    for (const wfc::VertexAttribute& a : m.attributes) {
+      const size_t size = a.data.size() / m.vertexCount();
+      c += a.name + std::string(reinterpret_cast<const char*>(a.data.data()) + size * v, size);
+    }
+    return c;
+  };
+  std::vector<std::string> out;
+  for (size_t t = 0; t + 2 < m.triangles.size(); t += 3) {
+    std::string c[3] = {corner(m.triangles[t]), corner(m.triangles[t + 1]), corner(m.triangles[t + 2])};
+    const int first = int(std::min_element(c, c + 3) - c);
+    out.push_back(c[first] + "|" + c[(first + 1) % 3] + "|" + c[(first + 2) % 3]);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(GltfCompress, WfcsOwnReaderReadsTheStreamsBack) {
+  Scene s;
+  wfc::GltfCompressReport report;
+  const std::string compressed = compressOk(s.g.glb(), lossless(), report);
+  wfc::Mesh original, back;
+  ASSERT_TRUE(wfc::readMesh(s.g.glb(), wfc::MeshFileFormat::kGlb, "in.glb", original).ok());
+  const wfc::Status st = wfc::readMesh(compressed, wfc::MeshFileFormat::kGlb, "out.glb", back);
+  ASSERT_TRUE(st.ok()) << st.message;
+  EXPECT_EQ(back.vertexCount(), original.vertexCount());
+  EXPECT_EQ(cornerTriangles(back), cornerTriangles(original));
+
+  // A damaged stream is the stream's error, naming the primitive.
+  std::string broken = compressed;
+  broken[broken.size() - 6] = char(broken[broken.size() - 6] ^ 0x10);
+  wfc::Mesh none;
+  const wfc::Status bad = wfc::readMesh(broken, wfc::MeshFileFormat::kGlb, "bad.glb", none);
+  EXPECT_EQ(bad.code, wfc::Error::kChecksumMismatch) << bad.message;
+  EXPECT_NE(bad.message.find("meshes[0].primitives[0] (WFC_mesh_compression)"), std::string::npos) << bad.message;
 }
 
 }  // namespace

@@ -260,7 +260,7 @@ Status compressGltf(const std::string& bytes, bool binary, const std::string& na
   report = GltfCompressReport{};
   report.input_bytes = bytes.size();
   detail::gltf::Document doc;
-  Status st = detail::gltf::loadDocument(bytes, binary, name, folder, doc);
+  Status st = detail::gltf::loadDocument(bytes, binary, name, folder, /*wfc_primitives=*/false, doc);
   if (!st.ok()) return st;
   try {
     Json& root = doc.root;

@@ -1,17 +1,19 @@
 // tinygltf's loading of a checked glTF (gltf_document.h).
 #include "gltf_document.h"
 
+#include <cstring>
 #include <limits>
 #include <string>
 
 #include "file_errors.h"
+#include "gltf_container.h"
 
 namespace wfc::detail::gltf {
 namespace {
 
 // A file whose meshes another decoder must read first (extensionsRequired),
 // said before tinygltf fails on their accessors without data.
-Status checkNotRequiredCompressed(const Json& root, const std::string& name) {
+Status checkNotRequiredCompressed(const Json& root, const std::string& name, bool wfc_primitives) {
   if (!root.contains("extensionsRequired")) return Status::success();
   for (const Json& n : root["extensionsRequired"]) {
     const std::string ext = n.get<std::string>();
@@ -22,18 +24,54 @@ Status checkNotRequiredCompressed(const Json& root, const std::string& name) {
     else if (ext == "EXT_meshopt_compression" || ext == "KHR_meshopt_compression")
       what = "meshoptimizer-compressed (" + ext + "), which wfc does not decode: decompress it first (e.g. gltfpack "
              "-noq, or gltf-transform copy)";
-    else if (ext == "WFC_mesh_compression")
-      what = "wfc-compressed (WFC_mesh_compression): its primitives are wfc streams, which three.js reads with "
-             "web/src/GLTFWfcExtension.js; wfc's mesh reader does not read its own extension back yet";
+    else if (ext == "WFC_mesh_compression" && !wfc_primitives)
+      what = "already wfc-compressed (WFC_mesh_compression)";
     if (!what.empty()) return Status::failure(Error::kUnsupportedFileFormat, name + ": the glTF is " + what);
   }
   return Status::success();
 }
 
+// tinygltf 2.7 refuses an indices accessor without a bufferView, which
+// glTF allows and WFC_mesh_compression primitives have (no fallback): such
+// an accessor is pointed at the primitive's own stream view, which
+// gltf_wfc_primitives.cpp then replaces by the decoded indices before
+// anything reads it. True when root changed.
+bool pointWfcIndicesAtTheirStreams(Json& root) {
+  if (!root.contains("meshes") || !root.contains("accessors")) return false;
+  bool changed = false;
+  for (Json& mesh : root["meshes"])
+    for (Json& p : mesh["primitives"]) {
+      if (!p.contains("extensions") || !p["extensions"].is_object() || !p["extensions"].contains("WFC_mesh_compression"))
+        continue;
+      const Json& ext = p["extensions"]["WFC_mesh_compression"];
+      if (!ext.is_object() || !ext.contains("bufferView") || !ext["bufferView"].is_number_unsigned()) continue;
+      if (!p.contains("indices") || !p["indices"].is_number_unsigned()) continue;
+      const size_t index = p["indices"].get<size_t>();
+      if (index >= root["accessors"].size()) continue;
+      Json& accessor = root["accessors"][index];
+      if (accessor.contains("bufferView")) continue;
+      accessor["bufferView"] = ext["bufferView"];
+      changed = true;
+    }
+  return changed;
+}
+
+// A checked GLB's BIN chunk, or "" when it has none.
+std::string binChunk(const std::string& glb) {
+  uint32_t json_length = 0, bin_length = 0, type = 0;
+  std::memcpy(&json_length, glb.data() + 12, 4);
+  const size_t at = 20 + size_t(json_length);
+  if (glb.size() < at + 8) return std::string();
+  std::memcpy(&bin_length, glb.data() + at, 4);
+  std::memcpy(&type, glb.data() + at + 4, 4);
+  if (type != 0x004E4942 || glb.size() - at - 8 < bin_length) return std::string();
+  return glb.substr(at + 8, bin_length);
+}
+
 }  // namespace
 
 Status loadDocument(const std::string& bytes, bool binary, const std::string& name, const std::string* folder,
-                    Document& doc) {
+                    bool wfc_primitives, Document& doc) {
   try {
     std::string json;
     if (binary) {
@@ -46,7 +84,7 @@ Status loadDocument(const std::string& bytes, bool binary, const std::string& na
     Json& root = doc.root;
     Status st = checkJson(json, name, root, doc.order);
     if (!st.ok()) return st;
-    st = checkNotRequiredCompressed(root, name);
+    st = checkNotRequiredCompressed(root, name, wfc_primitives);
     if (!st.ok()) return st;
     FileAccess access;
     if (folder) {
@@ -64,6 +102,12 @@ Status loadDocument(const std::string& bytes, bool binary, const std::string& na
       st = embedFirstDataUri(root, name, embedded, done);
       if (!st.ok()) return st;
       binary = done;
+    }
+    if (wfc_primitives && pointWfcIndicesAtTheirStreams(root)) {
+      // The changed JSON is what tinygltf reads.
+      if (binary && embedded.empty()) embedded = glbContainer(root.dump(), binChunk(bytes));
+      else if (binary) embedded = glbContainer(root.dump(), binChunk(embedded));
+      else json = root.dump();
     }
     const std::string& input = embedded.empty() ? bytes : embedded;
 

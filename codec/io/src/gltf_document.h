@@ -19,8 +19,9 @@ struct Document {
 
 // Parses bytes (binary: a GLB) into doc. folder: where buffer URIs may name
 // files (the .gltf's own folder), or null for bytes alone. Errors:
-// kMalformedFile.
+// kMalformedFile; kUnsupportedFileFormat for a file that requires another
+// codec's extension (Draco, meshopt), or wfc's own unless wfc_primitives.
 Status loadDocument(const std::string& bytes, bool binary, const std::string& name, const std::string* folder,
-                    Document& doc);
+                    bool wfc_primitives, Document& doc);
 
 }  // namespace wfc::detail::gltf

@@ -18,6 +18,7 @@
 #include "file_errors.h"
 #include "gltf_accessors.h"
 #include "gltf_document.h"
+#include "gltf_wfc_primitives.h"
 #include "readers.h"
 
 namespace wfc::detail {
@@ -599,9 +600,11 @@ Status buildMesh(const tinygltf::Model& model, const AttributeOrder& order, cons
 Status readGltf(const std::string& bytes, bool binary, const std::string& name, const std::string* folder, Mesh& out,
                 std::vector<MeshNotice>& notices) {
   gltf::Document doc;
-  Status st = gltf::loadDocument(bytes, binary, name, folder, doc);
+  Status st = gltf::loadDocument(bytes, binary, name, folder, /*wfc_primitives=*/true, doc);
   if (!st.ok()) return st;
   try {
+    st = gltf::expandWfcPrimitives(doc.model, name);
+    if (!st.ok()) return st;
     return buildMesh(doc.model, doc.order, name, out, notices);
   } catch (const std::bad_alloc&) {
     return malformed(name, "glTF: out of memory while reading it");

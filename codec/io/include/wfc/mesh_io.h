@@ -70,10 +70,13 @@
 //        Buffers: the GLB BIN chunk, data: URIs, or files in the .gltf's
 //        own folder (or below) when read by readMeshFile; absolute paths,
 //        "..", other URI schemes, and any external file when reading from
-//        bytes are kMalformedFile. Refused: Draco-compressed primitives
-//        (KHR_draco_mesh_compression) and required EXT_meshopt_compression,
-//        as kUnsupportedFileFormat saying so; a scene of only lines or
-//        points. Lines and points beside triangles, morph targets (the base
+//        bytes are kMalformedFile. Primitives compressed as wfc streams
+//        (WFC_mesh_compression, what `wfc gltf` writes) are decoded and
+//        checked against their accessors (format-spec/gltf-extension.md),
+//        a damaged stream being that stream's error. Refused: Draco-
+//        compressed primitives (KHR_draco_mesh_compression) and required
+//        EXT_meshopt_compression, as kUnsupportedFileFormat saying so; a
+//        scene of only lines or points. Lines and points beside triangles, morph targets (the base
 //        shape is read), materials, textures and images (never opened),
 //        skins, animations, meshes the scene does not draw and
 //        EXT_mesh_gpu_instancing instances (not expanded) are notices.
