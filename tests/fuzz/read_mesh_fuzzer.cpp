@@ -5,8 +5,9 @@
 //
 // The reader's contract (wfc/mesh_io.h), each rule checked:
 //   an error     is kMalformedFile or kInvalidMesh (glTF also
-//                kUnsupportedFileFormat and kUnrepresentable), with a
-//                message, an empty mesh and no notices;
+//                kUnsupportedFileFormat, kUnrepresentable and a wfc
+//                stream's own errors), with a message, an empty mesh and no
+//                notices;
 //   a success    is a valid mesh (indices in range, finite positions, each
 //                attribute's bytes = vertices x components x type size) and
 //                every notice has a count and a message, one per kind;
@@ -180,9 +181,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   wfc::Status st = wfc::readMesh(bytes, kFormat, "fuzz", mesh, notices);
   if (!st.ok()) {
     // glTF also refuses files compressed by another codec (kUnsupportedFileFormat)
-    // and scenes of more vertices than a wfc::Mesh holds (kUnrepresentable).
-    const bool gltf_refusal = kFormat == wfc::MeshFileFormat::kGlb && (st.code == wfc::Error::kUnsupportedFileFormat ||
-                                                                       st.code == wfc::Error::kUnrepresentable);
+    // and scenes of more vertices than a wfc::Mesh holds (kUnrepresentable), and
+    // a damaged WFC_mesh_compression stream is that stream's error (truncated ..
+    // limit_exceeded).
+    const int code = int(st.code);
+    const bool gltf_refusal =
+        kFormat == wfc::MeshFileFormat::kGlb &&
+        (st.code == wfc::Error::kUnsupportedFileFormat || st.code == wfc::Error::kUnrepresentable ||
+         (code >= int(wfc::Error::kTruncated) && code <= int(wfc::Error::kLimitExceeded) &&
+          st.message.find("WFC_mesh_compression") != std::string::npos));
     if (st.code != wfc::Error::kMalformedFile && st.code != wfc::Error::kInvalidMesh && !gltf_refusal)
       fail("an error that is neither kMalformedFile nor kInvalidMesh", st.message);
     if (st.message.empty()) fail("an error without a message");
