@@ -195,4 +195,33 @@ class AccessorReader {
   size_t total_buffer_bytes_ = 0;
 };
 
+// glTF's componentType of a wfc attribute type; 0 for int32 and uint32,
+// which no glTF vertex attribute has (only indices are 32-bit integers).
+inline int componentTypeOf(AttributeType type) {
+  switch (type) {
+    case AttributeType::kFloat32: return TINYGLTF_COMPONENT_TYPE_FLOAT;
+    case AttributeType::kInt8: return TINYGLTF_COMPONENT_TYPE_BYTE;
+    case AttributeType::kUint8: return TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+    case AttributeType::kInt16: return TINYGLTF_COMPONENT_TYPE_SHORT;
+    case AttributeType::kUint16: return TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+    case AttributeType::kInt32:
+    case AttributeType::kUint32: break;
+  }
+  return 0;
+}
+
+// The wfc attribute type of a glTF componentType (UNSIGNED_INT: uint32);
+// false for one glTF 2.0 does not have.
+inline bool attributeTypeOf(int component_type, AttributeType& out) {
+  switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: out = AttributeType::kFloat32; return true;
+    case TINYGLTF_COMPONENT_TYPE_BYTE: out = AttributeType::kInt8; return true;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: out = AttributeType::kUint8; return true;
+    case TINYGLTF_COMPONENT_TYPE_SHORT: out = AttributeType::kInt16; return true;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: out = AttributeType::kUint16; return true;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: out = AttributeType::kUint32; return true;
+  }
+  return false;
+}
+
 }  // namespace wfc::detail::gltf

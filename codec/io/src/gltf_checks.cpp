@@ -37,7 +37,7 @@ uint32_t readU32(const std::string& bytes, size_t at) {
 
 // ---- The GLB container (glTF 2.0 section 4.4), strictly. ----
 
-Status checkGlb(const std::string& bytes, const std::string& name, std::string& json) {
+Status checkGlb(const std::string& bytes, const std::string& name, std::string& json, std::string* bin) {
   if (bytes.size() < 12) return malformed(name, "GLB header is 12 bytes, the file has " + std::to_string(bytes.size()));
   if (readU32(bytes, 0) != kGlbMagic) return malformed(name, "not a GLB file (no 'glTF' magic)");
   const uint32_t version = readU32(bytes, 4);
@@ -67,6 +67,7 @@ Status checkGlb(const std::string& bytes, const std::string& name, std::string& 
       json.assign(bytes, at + 8, chunk_length);
     } else if (chunk == 1 && type == kGlbChunkBin) {
       // tinygltf takes the BIN chunk from here (this check makes its own safe)
+      if (bin) bin->assign(bytes, at + 8, chunk_length);
     } else if (type == kGlbChunkJson || type == kGlbChunkBin) {
       return malformed(name, "GLB chunk " + std::to_string(chunk) + " is a second JSON or BIN chunk");
     }  // other chunk types are to be ignored (section 4.4.3.1)

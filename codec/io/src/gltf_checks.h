@@ -33,8 +33,9 @@ using Json = nlohmann::ordered_json;
 // [mesh][primitive]: the attribute semantics in the file's order.
 using AttributeOrder = std::vector<std::vector<std::vector<std::string>>>;
 
-// The GLB container (glTF 2.0 section 4.4), strictly; json gets its JSON chunk.
-Status checkGlb(const std::string& bytes, const std::string& name, std::string& json);
+// The GLB container (glTF 2.0 section 4.4), strictly; json gets its JSON
+// chunk, and bin, when given, its BIN chunk ("" without one).
+Status checkGlb(const std::string& bytes, const std::string& name, std::string& json, std::string* bin = nullptr);
 
 // Parses the JSON (depth-limited) into root and checks the types of what the
 // reader uses; order gets each primitive's attribute order.

@@ -31,8 +31,10 @@ using detail::gltf::Json;
 using detail::gltf::Values;
 
 constexpr const char* kExtension = "WFC_mesh_compression";
-constexpr int kByte = 5120, kUnsignedByte = 5121, kShort = 5122, kUnsignedShort = 5123, kUnsignedInt = 5125,
-              kFloat = 5126;
+constexpr int kUnsignedByte = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+constexpr int kUnsignedShort = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+constexpr int kUnsignedInt = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
 constexpr int kTriangles = 4;
 
 int intOf(const Json& o, const char* key, int fallback) {
@@ -75,14 +77,9 @@ std::vector<uint32_t> accessorUses(const Json& root) {
 // The wfc attribute of a glTF vertex attribute, its bytes as they are: the
 // accessor keeps its componentType (section 3.4), so nothing is converted.
 bool streamAttribute(const std::string& semantic, const Values& v, VertexAttribute& out, std::string& why) {
-  switch (v.component_type) {
-    case kFloat: out.type = AttributeType::kFloat32; break;
-    case kByte: out.type = AttributeType::kInt8; break;
-    case kUnsignedByte: out.type = AttributeType::kUint8; break;
-    case kShort: out.type = AttributeType::kInt16; break;
-    case kUnsignedShort: out.type = AttributeType::kUint16; break;
-    default: return (why = semantic + " has componentType " + std::to_string(v.component_type)), false;
-  }
+  // (A glTF vertex attribute is never UNSIGNED_INT: that is for indices.)
+  if (!detail::gltf::attributeTypeOf(v.component_type, out.type) || out.type == AttributeType::kUint32)
+    return (why = semantic + " has componentType " + std::to_string(v.component_type)), false;
   if (semantic.size() > 255) return (why = "an attribute name longer than 255 bytes"), false;
   out.name = semantic;
   out.components = uint32_t(v.components);

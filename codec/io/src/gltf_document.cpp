@@ -1,7 +1,6 @@
 // tinygltf's loading of a checked glTF (gltf_document.h).
 #include "gltf_document.h"
 
-#include <cstring>
 #include <limits>
 #include <string>
 
@@ -56,17 +55,6 @@ bool pointWfcIndicesAtTheirStreams(Json& root) {
   return changed;
 }
 
-// A checked GLB's BIN chunk, or "" when it has none.
-std::string binChunk(const std::string& glb) {
-  uint32_t json_length = 0, bin_length = 0, type = 0;
-  std::memcpy(&json_length, glb.data() + 12, 4);
-  const size_t at = 20 + size_t(json_length);
-  if (glb.size() < at + 8) return std::string();
-  std::memcpy(&bin_length, glb.data() + at, 4);
-  std::memcpy(&type, glb.data() + at + 4, 4);
-  if (type != 0x004E4942 || glb.size() - at - 8 < bin_length) return std::string();
-  return glb.substr(at + 8, bin_length);
-}
 
 }  // namespace
 
@@ -105,9 +93,15 @@ Status loadDocument(const std::string& bytes, bool binary, const std::string& na
     }
     if (wfc_primitives && pointWfcIndicesAtTheirStreams(root)) {
       // The changed JSON is what tinygltf reads.
-      if (binary && embedded.empty()) embedded = glbContainer(root.dump(), binChunk(bytes));
-      else if (binary) embedded = glbContainer(root.dump(), binChunk(embedded));
-      else json = root.dump();
+      if (binary) {
+        // The BIN chunk of what tinygltf would have read, under the changed JSON.
+        std::string unused, bin;
+        st = checkGlb(embedded.empty() ? bytes : embedded, name, unused, &bin);
+        if (!st.ok()) return st;
+        embedded = glbContainer(root.dump(), std::move(bin));
+      } else {
+        json = root.dump();
+      }
     }
     const std::string& input = embedded.empty() ? bytes : embedded;
 

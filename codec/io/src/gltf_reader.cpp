@@ -117,15 +117,11 @@ void put(std::vector<uint8_t>& out, T v) {
 
 void putFloat(std::vector<uint8_t>& out, double v) { put(out, float(v)); }
 
+// Integers as their type; anything else read as float32 (asFloats).
 AttributeType typeOf(int component_type) {
-  switch (component_type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE: return AttributeType::kInt8;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return AttributeType::kUint8;
-    case TINYGLTF_COMPONENT_TYPE_SHORT: return AttributeType::kInt16;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return AttributeType::kUint16;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return AttributeType::kUint32;
-  }
-  return AttributeType::kFloat32;
+  AttributeType type = AttributeType::kFloat32;
+  gltf::attributeTypeOf(component_type, type);
+  return type;
 }
 
 // Values as float32: float bytes as they are, integers as glTF means them.

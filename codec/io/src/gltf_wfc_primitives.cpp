@@ -18,17 +18,6 @@ namespace {
 
 constexpr const char* kExtension = "WFC_mesh_compression";
 
-int componentTypeOf(AttributeType type) {
-  switch (type) {
-    case AttributeType::kFloat32: return TINYGLTF_COMPONENT_TYPE_FLOAT;
-    case AttributeType::kInt8: return TINYGLTF_COMPONENT_TYPE_BYTE;
-    case AttributeType::kUint8: return TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-    case AttributeType::kInt16: return TINYGLTF_COMPONENT_TYPE_SHORT;
-    case AttributeType::kUint16: return TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-    default: return -1;  // int32, uint32: no glTF attribute type (extension 3.4)
-  }
-}
-
 }  // namespace
 
 Status expandWfcPrimitives(tinygltf::Model& model, const std::string& name) {

@@ -17,29 +17,20 @@
 #include <string>
 #include <vector>
 
+#include "gltf_accessors.h"
 #include "gltf_container.h"
 #include "readers.h"
+#include "text_numbers.h"
 
 namespace wfc::detail {
 namespace {
+
+using gltf::componentTypeOf;
 
 constexpr int kUnsignedByte = 5121;
 constexpr int kUnsignedShort = 5123;
 constexpr int kUnsignedInt = 5125;
 constexpr int kFloat = 5126;
-
-int componentTypeOf(AttributeType type) {
-  switch (type) {
-    case AttributeType::kFloat32: return kFloat;
-    case AttributeType::kInt8: return 5120;
-    case AttributeType::kUint8: return kUnsignedByte;
-    case AttributeType::kInt16: return 5122;
-    case AttributeType::kUint16: return kUnsignedShort;
-    case AttributeType::kInt32:
-    case AttributeType::kUint32: break;
-  }
-  return 0;  // glTF has no 32-bit integer vertex attributes
-}
 
 const char* accessorType(uint32_t components) {
   switch (components) {
@@ -48,18 +39,6 @@ const char* accessorType(uint32_t components) {
     case 3: return "VEC3";
   }
   return "VEC4";
-}
-
-void appendNumber(std::string& out, double v) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
-  out.append(buffer, r.ptr);
-}
-
-void appendInteger(std::string& out, uint64_t v) {
-  char buffer[24];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
-  out.append(buffer, r.ptr);
 }
 
 // A JSON string (RFC 8259 section 7): quotes, backslashes and control
@@ -83,7 +62,6 @@ void appendJsonString(std::string& out, const std::string& s) {
 }
 
 size_t align4(size_t n) { return (n + 3) & ~size_t(3); }
-
 
 // glTF's validator refuses a NORMAL that is not a unit vector (its
 // tolerance: 0.0005 on the length).
@@ -212,15 +190,15 @@ void writeGltf(const Mesh& mesh, const AttributePlan& plan, bool binary, std::st
   auto addView = [&](size_t offset, size_t length, size_t stride, int target) {
     if (view_count++) views += ',';
     views += "{\"buffer\":0,\"byteOffset\":";
-    appendInteger(views, offset);
+    appendDecimal<uint64_t>(views, offset);
     views += ",\"byteLength\":";
-    appendInteger(views, length);
+    appendDecimal<uint64_t>(views, length);
     if (stride) {
       views += ",\"byteStride\":";
-      appendInteger(views, stride);
+      appendDecimal<uint64_t>(views, stride);
     }
     views += ",\"target\":";
-    appendInteger(views, uint64_t(target));
+    appendDecimal<uint64_t>(views, uint64_t(target));
     views += '}';
     return view_count - 1;
   };
@@ -229,12 +207,12 @@ void writeGltf(const Mesh& mesh, const AttributePlan& plan, bool binary, std::st
                          const std::string& extra) {
     if (accessor_count++) accessors += ',';
     accessors += "{\"bufferView\":";
-    appendInteger(accessors, uint64_t(view));
+    appendDecimal<uint64_t>(accessors, uint64_t(view));
     accessors += ",\"componentType\":";
-    appendInteger(accessors, uint64_t(component_type));
+    appendDecimal<uint64_t>(accessors, uint64_t(component_type));
     if (normalized) accessors += ",\"normalized\":true";
     accessors += ",\"count\":";
-    appendInteger(accessors, count);
+    appendDecimal<uint64_t>(accessors, count);
     accessors += ",\"type\":\"";
     accessors += type;
     accessors += '"';
@@ -271,12 +249,12 @@ void writeGltf(const Mesh& mesh, const AttributePlan& plan, bool binary, std::st
     std::string bounds = ",\"min\":[";
     for (int c = 0; c < 3; ++c) {
       if (c) bounds += ',';
-      appendNumber(bounds, double(lo[c]));
+      appendDecimal<double>(bounds, double(lo[c]));
     }
     bounds += "],\"max\":[";
     for (int c = 0; c < 3; ++c) {
       if (c) bounds += ',';
-      appendNumber(bounds, double(hi[c]));
+      appendDecimal<double>(bounds, double(hi[c]));
     }
     bounds += ']';
     const size_t position_offset = bin.size();
@@ -284,7 +262,7 @@ void writeGltf(const Mesh& mesh, const AttributePlan& plan, bool binary, std::st
     const int position_view = addView(position_offset, mesh.positions.size() * 4, 0, 34962);
     const int position_accessor = addAccessor(position_view, kFloat, false, vertices, "VEC3", bounds);
     attributes = "\"POSITION\":";
-    appendInteger(attributes, uint64_t(position_accessor));
+    appendDecimal<uint64_t>(attributes, uint64_t(position_accessor));
     // Attributes, each element padded to 4 bytes.
     for (size_t k = 0; k < plan.written.size(); ++k) {
       const VertexAttribute& a = mesh.attributes[plan.written[k]];
@@ -304,10 +282,10 @@ void writeGltf(const Mesh& mesh, const AttributePlan& plan, bool binary, std::st
       attributes += ',';
       appendJsonString(attributes, plan.gltf_names[k]);
       attributes += ':';
-      appendInteger(attributes, uint64_t(accessor));
+      appendDecimal<uint64_t>(attributes, uint64_t(accessor));
     }
     primitive = "{\"attributes\":{" + attributes + "},\"indices\":";
-    appendInteger(primitive, uint64_t(index_accessor));
+    appendDecimal<uint64_t>(primitive, uint64_t(index_accessor));
     primitive += ",\"mode\":4}";
   }
 
@@ -318,7 +296,7 @@ void writeGltf(const Mesh& mesh, const AttributePlan& plan, bool binary, std::st
   } else {
     json += "\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0}],\"meshes\":[{\"primitives\":[" + primitive +
             "]}],\"accessors\":[" + accessors + "],\"bufferViews\":[" + views + "],\"buffers\":[{\"byteLength\":";
-    appendInteger(json, bin.size());
+    appendDecimal<uint64_t>(json, bin.size());
     if (!binary) json += ",\"uri\":\"data:application/octet-stream;base64," + base64(bin) + "\"";
     json += "}]}";
   }

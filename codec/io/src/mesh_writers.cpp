@@ -15,28 +15,11 @@
 
 #include "ply_header.h"
 #include "readers.h"
+#include "text_numbers.h"
 #include "text_cursor.h"
 
 namespace wfc::detail {
 namespace {
-
-void appendFloat(std::string& out, float value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, result.ptr);
-}
-
-void appendInteger(std::string& out, uint64_t value) {
-  char buffer[24];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, result.ptr);
-}
-
-void appendSigned(std::string& out, int64_t value) {
-  char buffer[24];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, result.ptr);
-}
 
 template <typename T>
 void appendBinary(std::string& out, T value) {
@@ -68,8 +51,8 @@ int64_t integerAt(const VertexAttribute& a, size_t v, uint32_t c) {
 
 // A value as text: the shortest decimal of a float, or the integer.
 void appendValue(std::string& out, const VertexAttribute& a, size_t v, uint32_t c) {
-  if (a.type == AttributeType::kFloat32) appendFloat(out, floatAt(a, v, c));
-  else appendSigned(out, integerAt(a, v, c));
+  if (a.type == AttributeType::kFloat32) appendDecimal<float>(out, floatAt(a, v, c));
+  else appendDecimal<int64_t>(out, integerAt(a, v, c));
 }
 
 // The unit normal of a triangle in float32 (zero for a degenerate one):
@@ -307,13 +290,13 @@ void plyHeader(const Mesh& mesh, const AttributePlan& plan, bool ascii, std::str
   const size_t v = mesh.vertexCount(), f = mesh.triangleCount();
   out = ascii ? "ply\nformat ascii 1.0\ncomment written by wfc\nelement vertex "
               : "ply\nformat binary_little_endian 1.0\ncomment written by wfc\nelement vertex ";
-  appendInteger(out, v);
+  appendDecimal<uint64_t>(out, v);
   out += "\nproperty float x\nproperty float y\nproperty float z\n";
   for (size_t k = 0; k < plan.written.size(); ++k)
     for (const std::string& name : plan.ply_names[k])
       out += std::string("property ") + plyTypeOf(mesh.attributes[plan.written[k]].type) + " " + name + "\n";
   out += "element face ";
-  appendInteger(out, f);
+  appendDecimal<uint64_t>(out, f);
   // int indices, as most readers expect; uint only where int cannot hold them.
   out += v > size_t(std::numeric_limits<int32_t>::max()) ? "\nproperty list uchar uint vertex_indices\nend_header\n"
                                                           : "\nproperty list uchar int vertex_indices\nend_header\n";
@@ -348,7 +331,7 @@ void writePlyAscii(const Mesh& mesh, const AttributePlan& plan, std::string& out
   for (size_t i = 0; i < v; ++i) {
     for (int d = 0; d < 3; ++d) {
       if (d > 0) out += ' ';
-      appendFloat(out, mesh.positions[3 * i + d]);
+      appendDecimal<float>(out, mesh.positions[3 * i + d]);
     }
     for (size_t a : plan.written) {
       for (uint32_t c = 0; c < mesh.attributes[a].components; ++c) {
@@ -362,7 +345,7 @@ void writePlyAscii(const Mesh& mesh, const AttributePlan& plan, std::string& out
     out += '3';
     for (int j = 0; j < 3; ++j) {
       out += ' ';
-      appendInteger(out, mesh.triangles[3 * k + j]);
+      appendDecimal<uint64_t>(out, mesh.triangles[3 * k + j]);
     }
     out += '\n';
   }
@@ -375,15 +358,15 @@ void writeObj(const Mesh& mesh, const AttributePlan& plan, std::string& out) {
     out += 'v';
     for (int d = 0; d < 3; ++d) {
       out += ' ';
-      appendFloat(out, mesh.positions[3 * i + d]);
+      appendDecimal<float>(out, mesh.positions[3 * i + d]);
     }
     // OBJ colours are floats in 0..1 (the convention of MeshLab, Blender,
     // trimesh): integer colours are scaled to it.
     for (uint32_t c = 0; color && c < 3; ++c) {
       out += ' ';
       const float scale = color->type == AttributeType::kUint8 ? 255.0f : 65535.0f;
-      if (color->type == AttributeType::kFloat32) appendFloat(out, floatAt(*color, i, c));
-      else appendFloat(out, float(integerAt(*color, i, c)) / scale);
+      if (color->type == AttributeType::kFloat32) appendDecimal<float>(out, floatAt(*color, i, c));
+      else appendDecimal<float>(out, float(integerAt(*color, i, c)) / scale);
     }
     out += '\n';
   }
@@ -398,7 +381,7 @@ void writeObj(const Mesh& mesh, const AttributePlan& plan, std::string& out) {
       out += list.keyword;
       for (uint32_t c = 0; c < a.components; ++c) {
         out += ' ';
-        appendFloat(out, floatAt(a, i, c));
+        appendDecimal<float>(out, floatAt(a, i, c));
       }
       out += '\n';
     }
@@ -410,12 +393,12 @@ void writeObj(const Mesh& mesh, const AttributePlan& plan, std::string& out) {
     for (int j = 0; j < 3; ++j) {
       out += ' ';
       const uint64_t index = uint64_t(mesh.triangles[3 * k + j]) + 1;
-      appendInteger(out, index);
+      appendDecimal<uint64_t>(out, index);
       if (texcoord || normal) out += '/';
-      if (texcoord) appendInteger(out, index);
+      if (texcoord) appendDecimal<uint64_t>(out, index);
       if (normal) {
         out += '/';
-        appendInteger(out, index);
+        appendDecimal<uint64_t>(out, index);
       }
     }
     out += '\n';
@@ -431,14 +414,14 @@ void writeOff(const Mesh& mesh, const AttributePlan& plan, std::string& out) {
   if (plan.color >= 0) out += "C";
   if (plan.normal >= 0) out += "N";
   out += "OFF\n";
-  appendInteger(out, mesh.vertexCount());
+  appendDecimal<uint64_t>(out, mesh.vertexCount());
   out += ' ';
-  appendInteger(out, mesh.triangleCount());
+  appendDecimal<uint64_t>(out, mesh.triangleCount());
   out += " 0\n";
   for (size_t i = 0; i < mesh.vertexCount(); ++i) {
     for (int d = 0; d < 3; ++d) {
       if (d > 0) out += ' ';
-      appendFloat(out, mesh.positions[3 * i + d]);
+      appendDecimal<float>(out, mesh.positions[3 * i + d]);
     }
     for (int place : places) {
       if (place < 0) continue;
@@ -460,7 +443,7 @@ void writeOff(const Mesh& mesh, const AttributePlan& plan, std::string& out) {
     out += '3';
     for (int j = 0; j < 3; ++j) {
       out += ' ';
-      appendInteger(out, mesh.triangles[3 * k + j]);
+      appendDecimal<uint64_t>(out, mesh.triangles[3 * k + j]);
     }
     out += '\n';
   }
@@ -495,14 +478,14 @@ void writeStlAscii(const Mesh& mesh, std::string& out) {
     out += "facet normal";
     for (float x : normal) {
       out += ' ';
-      appendFloat(out, x);
+      appendDecimal<float>(out, x);
     }
     out += "\n outer loop\n";
     for (int j = 0; j < 3; ++j) {
       out += "  vertex";
       for (int d = 0; d < 3; ++d) {
         out += ' ';
-        appendFloat(out, corner[j][d]);
+        appendDecimal<float>(out, corner[j][d]);
       }
       out += '\n';
     }

@@ -19,7 +19,7 @@ import { fileURLToPath } from 'node:url';
 
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { createDecoder } from '../../dist/wfc.mjs';
-import { WFCLoader } from '../../src/WFCLoader.js';
+import { loaderDecodingWith } from '../common/node_pool.mjs';
 import { GLTFWfcExtension, WFC_MESH_COMPRESSION } from '../../src/GLTFWfcExtension.js';
 import { glb } from '../common/gltf_asset.mjs';
 
@@ -109,13 +109,7 @@ function sourceAsset() {
 }
 
 const decoder = await createDecoder();
-function wfcLoader() {
-  const loader = new WFCLoader();
-  loader._pool = Promise.resolve({
-    decode: async (bytes) => decoder.decode(bytes), info: async (bytes) => decoder.info(bytes), dispose() {},
-  });
-  return loader;
-}
+const wfcLoader = () => loaderDecodingWith((b) => decoder.decode(b), (b) => decoder.info(b));
 
 async function geometries(bytes, withPlugin) {
   const loader = new GLTFLoader();

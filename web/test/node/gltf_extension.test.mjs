@@ -9,7 +9,7 @@ import { readFileSync } from 'node:fs';
 
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { createDecoder } from '../../dist/wfc.mjs';
-import { WFCLoader } from '../../src/WFCLoader.js';
+import { loaderDecodingWith } from '../common/node_pool.mjs';
 import { GLTFWfcExtension, WFC_MESH_COMPRESSION } from '../../src/GLTFWfcExtension.js';
 import { compressedAsset as assetOf, kGoldenAttributes } from '../common/gltf_asset.mjs';
 
@@ -17,13 +17,7 @@ const decoder = await createDecoder();
 const golden = new URL('../../../tests/golden/must-decode/', import.meta.url);
 const streamOf = (name) => new Uint8Array(readFileSync(new URL(name, golden)));
 
-function wfcLoader() {
-  const loader = new WFCLoader();
-  loader._pool = Promise.resolve({
-    decode: async (bytes) => decoder.decode(bytes), info: async (bytes) => decoder.info(bytes), dispose() {},
-  });
-  return loader;
-}
+const wfcLoader = () => loaderDecodingWith((b) => decoder.decode(b), (b) => decoder.info(b));
 
 const compressedAsset = (stream, options) => assetOf(decoder.decode(stream), stream, options);
 

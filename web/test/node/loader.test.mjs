@@ -8,16 +8,11 @@ import { readFileSync } from 'node:fs';
 
 import { BufferGeometry } from 'three';
 import { createDecoder } from '../../dist/wfc.mjs';
-import { WFCLoader } from '../../src/WFCLoader.js';
+import { loaderDecodingWith } from '../common/node_pool.mjs';
 
 const decoder = await createDecoder();
 const golden = new URL('../../../tests/golden/must-decode/', import.meta.url);
 
-function loaderDecodingWith(decode) {
-  const loader = new WFCLoader();
-  loader._pool = Promise.resolve({ decode: async (bytes) => decode(bytes), dispose() {} });
-  return loader;
-}
 
 const attribute = (name, kind, type, components, values) => ({ name, kind, type, components, values });
 
