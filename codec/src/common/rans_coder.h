@@ -203,10 +203,11 @@ class SymbolModel {
   }
   uint32_t decode(RansDecoder& d) {
     const uint32_t slot = d.slot();
-    // The last s with cum_[s] <= slot; cum_ is padded with kRansTotal.
-    uint32_t s = 0;
-    for (uint32_t step = search_start_; step > 0; step >>= 1)
-      if (cum_[s + step] <= slot) s += step;
+    // The last s with cum_[s] <= slot: the symbol at the start of slot's
+    // bucket, then forward. A frequent symbol spans whole buckets, so the
+    // scan rarely takes a step; cum_ is padded with kRansTotal.
+    uint32_t s = bucket_first_[slot >> kBucketShift];
+    while (cum_[s + 1] <= slot) ++s;
     d.advance(cum_[s], cum_[s + 1] - cum_[s]);
     update(s);
     return s;
@@ -247,9 +248,18 @@ class SymbolModel {
     freq[most] = uint16_t(freq[most] + (kRansTotal - sum));
     cum_[0] = 0;
     for (int s = 0; s < size_; ++s) cum_[s + 1] = uint16_t(cum_[s] + freq[s]);
+    // Symbol s owns the buckets whose first slot lies in [cum_[s], cum_[s+1]).
+    for (int s = 0; s < size_; ++s) {
+      const uint32_t first = (cum_[s] + kBucketSlots - 1) >> kBucketShift;
+      const uint32_t end = (cum_[s + 1] + kBucketSlots - 1) >> kBucketShift;
+      for (uint32_t b = first; b < end; ++b) bucket_first_[b] = uint8_t(s);
+    }
   }
 
   static constexpr uint32_t kCumSlots = 2 * kSearchStart + 1;
+  // The decoder's symbol search starts at the symbol of the slot's bucket.
+  static constexpr uint32_t kBucketShift = 6, kBucketSlots = 1u << kBucketShift, kBuckets = kRansTotal >> kBucketShift;
+  uint8_t bucket_first_[kBuckets];
   int size_ = 1;
   uint32_t count_[kMaxSymbols];
   uint32_t total_ = 1;

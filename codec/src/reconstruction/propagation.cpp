@@ -165,6 +165,7 @@ class Propagation {
       faces_[i] = alive_[i] - (edge_offsets_[i + 1] - edge_offsets_[i]);
     }
     pending_at_vertex_.assign(hard_vertices_.size(), 0);
+    link_dead_.assign(hard_vertices_.size(), 0);
     for (uint32_t t : pending_)
       for (uint32_t v : cands_[t].v) ++pending_at_vertex_[vertex_slot_[v]];
     queued_.assign(hard_edges_.size() + hard_vertices_.size(), 0);
@@ -234,29 +235,46 @@ class Propagation {
     if (d > kMaxLinkDegree) return;
     // v's neighbours as they appear in its candidates, each with its link
     // degree (accepted faces on edge v-x) and link partners.
-    uint32_t neighbour[kMaxLinkDegree], link_degree[kMaxLinkDegree], partner[kMaxLinkDegree][2];
+    uint32_t link_degree[kMaxLinkDegree], partner[kMaxLinkDegree][2];
     uint32_t seen = 0;
+    // x's index among them: local_of_ remembers it under this call's stamp,
+    // so a lookup is one load, not a search of the neighbours seen (a
+    // non-manifold CAD vertex has dozens).
+    if (local_of_.empty()) local_of_.assign(g_.vertex_count, 0);
+    if (++stamp_ == kStampLimit) {
+      std::fill(local_of_.begin(), local_of_.end(), 0);
+      stamp_ = 1;
+    }
+    const uint32_t stamp_base = stamp_ * kMaxLinkDegree;
     auto local = [&](uint32_t x) {
-      for (uint32_t i = 0; i < seen; ++i)
-        if (neighbour[i] == x) return i;
-      neighbour[seen] = x;
+      const uint32_t known = local_of_[x];
+      if (known >= stamp_base) return known - stamp_base;
+      local_of_[x] = stamp_base + seen;
       link_degree[seen] = 0;
       return seen++;
     };
     const uint32_t begin = vertex_offsets_[slot], end = vertex_offsets_[slot + 1];
-    // Each candidate at v costs up to d steps (the neighbour search), twice.
+    // Spec 13's charge: up to d steps per candidate at v, twice (a linear
+    // neighbour search's cost; the lookup above is cheaper, the charge stays).
     const uint64_t steps = 2 * uint64_t(end - begin) * (d + 1);
     if (steps > work_left_) {
       out_of_work_ = true;
       return;
     }
     work_left_ -= steps;
+    // Every way out below that leaves v's candidates alone stays so for the
+    // rest of the run (a need, accepted faces only growing, a closed cycle
+    // of the link staying closed): v is marked and its candidates are not
+    // scanned again. The steps are charged all the same (spec 13 counts
+    // them per application).
+    if (link_dead_[slot]) return;
+    auto leave = [&] { link_dead_[slot] = 1; };
     for (uint32_t k = begin; k < end; ++k) {
       const Candidate& c = cands_[vertex_cands_[k]];
       uint32_t x, y, e_vx, e_vy;
       otherTwo(c, v, x, y, e_vx, e_vy);
       // A border or non-manifold edge at v: its link is no single cycle.
-      if (needOf(e_vx) != 2 || needOf(e_vy) != 2 || facesOn(e_vx) > 2 || facesOn(e_vy) > 2) return;
+      if (needOf(e_vx) != 2 || needOf(e_vy) != 2 || facesOn(e_vx) > 2 || facesOn(e_vy) > 2) return leave();
       uint32_t sx = local(x), sy = local(y);
       if (state_[vertex_cands_[k]] == kAccepted) {
         partner[sx][link_degree[sx]++] = sy;
@@ -283,7 +301,7 @@ class Propagation {
       path_size[id] = size;
     }
     for (uint32_t i = 0; i < seen; ++i)
-      if (path_of[i] == kNone) return;
+      if (path_of[i] == kNone) return leave();
     for (uint32_t k = begin; k < end; ++k) {
       uint32_t t = vertex_cands_[k];
       if (state_[t] != kPending) continue;
@@ -316,6 +334,12 @@ class Propagation {
   std::vector<uint32_t> hard_edges_, hard_vertices_, edge_slot_, vertex_slot_;
   std::vector<uint32_t> edge_offsets_, edge_cands_, vertex_offsets_, vertex_cands_, pending_at_vertex_;
   std::vector<uint8_t> queued_;
+  std::vector<uint8_t> link_dead_;  // per queue vertex slot: the link rule can no longer act there
+  // vertexRule's neighbour indexes: per vertex id stamp * kMaxLinkDegree +
+  // index, valid when written under the current stamp (made on first use).
+  static constexpr uint32_t kStampLimit = UINT32_MAX / kMaxLinkDegree;
+  std::vector<uint32_t> local_of_;
+  uint32_t stamp_ = 0;
   std::vector<uint32_t> queue_;
   size_t head_ = 0;
   uint64_t work_left_;

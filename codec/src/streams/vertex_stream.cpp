@@ -36,21 +36,34 @@ enum Rule : int { kRuleParallelograms = 0, kRuleParallelogram = 1, kRuleMidpoint
 constexpr int kRuleCount = 4;
 
 
-inline int64_t floorDiv(int64_t a, int64_t b) {  // b > 0
-  int64_t q = a / b;
-  if ((a % b) != 0 && a < 0) --q;
-  return q;
-}
+// floor(a / 2): an arithmetic shift (C++20 defines >> on negative values
+// so; GCC and Clang have always done it).
+inline int64_t halfFloor(int64_t a) { return a >> 1; }
 
-// Median of count (1..16) values, sorted in place; for an even count the
-// rounded-up mean of the two middle values (for 2: the rounded mean).
+// Median of count (1..16) values; for an even count the rounded-up mean of
+// the two middle values (for 2: the rounded mean). Counts up to 4, nearly
+// every vertex, take min/max networks instead of a sort (no branch on the
+// data); larger counts are sorted in place.
 // Measured on the corpus: the mean of 3 or more parallelograms is 2% worse
 // (creases and non-manifold fans give outliers).
 inline int64_t median(int64_t* p, uint32_t count) {
+  switch (count) {
+    case 1: return p[0];
+    case 2: return halfFloor(p[0] + p[1] + 1);
+    case 3: return std::max(std::min(p[0], p[1]), std::min(std::max(p[0], p[1]), p[2]));
+    case 4: {
+      // The middle two of four: the larger of the pairs' minima and the
+      // smaller of their maxima.
+      const int64_t lo = std::max(std::min(p[0], p[1]), std::min(p[2], p[3]));
+      const int64_t hi = std::min(std::max(p[0], p[1]), std::max(p[2], p[3]));
+      return halfFloor(lo + hi + 1);
+    }
+    default: break;
+  }
   for (uint32_t i = 1; i < count; ++i)
     for (uint32_t j = i; j > 0 && p[j - 1] > p[j]; --j) std::swap(p[j - 1], p[j]);
   const uint32_t k = count / 2;
-  return count % 2 != 0 ? p[k] : floorDiv(p[k - 1] + p[k] + 1, 2);
+  return count % 2 != 0 ? p[k] : halfFloor(p[k - 1] + p[k] + 1);
 }
 
 // Components per vertex at most: positions have 3, attributes 1 to 4 (16.3).
@@ -161,7 +174,7 @@ class Predictor {
       const int32_t* a = cells + K * size_t(e.first);
       const int32_t* b = cells + K * size_t(e.second);
       for (int d = 0; d < K; ++d) {
-        out.cell[d] = floorDiv(int64_t(a[d]) + int64_t(b[d]), 2);
+        out.cell[d] = halfFloor(int64_t(a[d]) + int64_t(b[d]));
         out.scale[d] = std::abs(int64_t(a[d]) - b[d]);
       }
       out.rule = kRuleMidpoint;
