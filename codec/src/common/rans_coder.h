@@ -31,6 +31,14 @@
 
 namespace wfc {
 
+// The decoders' per-symbol steps are inlined into their loops: measured,
+// GCC otherwise keeps BitModel::decode a call (7% of a decode's time).
+#if defined(__GNUC__)
+#define WFC_INLINE inline __attribute__((always_inline))
+#else
+#define WFC_INLINE inline
+#endif
+
 constexpr int kRansPrecisionBits = 12;
 constexpr uint32_t kRansTotal = 1u << kRansPrecisionBits;  // frequencies sum to this
 constexpr uint32_t kRansLow = 1u << 16;                     // state in [kRansLow, 2^32)
@@ -100,11 +108,11 @@ class RansDecoder {
   // The slot of the next symbol: which [start, start + freq) it lies in.
   uint32_t slot() const { return x_ & (kRansTotal - 1); }
   // Consumes the symbol at [start, start + freq) that slot() lies in.
-  void advance(uint32_t start, uint32_t freq) {
+  WFC_INLINE void advance(uint32_t start, uint32_t freq) {
     x_ = freq * (x_ >> kRansPrecisionBits) + slot() - start;
     if (x_ < kRansLow) x_ = (x_ << 16) | nextWord();
   }
-  uint32_t bits(int count) {
+  WFC_INLINE uint32_t bits(int count) {
     const int shift = kRansPrecisionBits - count;
     const uint32_t value = slot() >> shift;
     advance(value << shift, 1u << shift);
@@ -154,7 +162,7 @@ struct BitModel {
   }
   // Written so that the compiler selects rather than branches: a sign bit
   // is a coin toss, and a mispredicted branch costs more than the decode.
-  uint32_t decode(RansDecoder& d) {
+  WFC_INLINE uint32_t decode(RansDecoder& d) {
     const uint32_t bit = d.slot() >= p;
     d.advance(bit ? p : 0, bit ? kRansTotal - p : p);
     update(bit);
@@ -201,12 +209,13 @@ class SymbolModel {
     e.put(cum_[s], cum_[s + 1] - cum_[s]);
     update(s);
   }
-  uint32_t decode(RansDecoder& d) {
+  WFC_INLINE uint32_t decode(RansDecoder& d) {
     const uint32_t slot = d.slot();
     // The last s with cum_[s] <= slot: the symbol at the start of slot's
     // bucket, then forward. A frequent symbol spans whole buckets, so the
     // scan rarely takes a step; cum_ is padded with kRansTotal.
     uint32_t s = bucket_first_[slot >> kBucketShift];
+    s += cum_[s + 1] <= slot;  // one step without a branch, the rare rest in a loop
     while (cum_[s + 1] <= slot) ++s;
     d.advance(cum_[s], cum_[s + 1] - cum_[s]);
     update(s);
@@ -258,7 +267,7 @@ class SymbolModel {
 
   static constexpr uint32_t kCumSlots = 2 * kSearchStart + 1;
   // The decoder's symbol search starts at the symbol of the slot's bucket.
-  static constexpr uint32_t kBucketShift = 6, kBucketSlots = 1u << kBucketShift, kBuckets = kRansTotal >> kBucketShift;
+  static constexpr uint32_t kBucketShift = 4, kBucketSlots = 1u << kBucketShift, kBuckets = kRansTotal >> kBucketShift;
   uint8_t bucket_first_[kBuckets];
   int size_ = 1;
   uint32_t count_[kMaxSymbols];
