@@ -75,7 +75,8 @@ class RansEncoder {
         emitted.push_back(uint16_t(x));
         x >>= 16;
       }
-      x = ((x / freq) << kRansPrecisionBits) + (x % freq) + start;
+      const uint32_t q = quotient(x, freq);
+      x = (q << kRansPrecisionBits) + (x - q * freq) + start;
     }
     for (int i = 0; i < 4; ++i) out.push_back(uint8_t(x >> (8 * i)));
     for (auto it = emitted.rbegin(); it != emitted.rend(); ++it) {
@@ -87,6 +88,24 @@ class RansEncoder {
   size_t symbols() const { return records_.size(); }
 
  private:
+  // floor(x / freq) for freq in [1, 4096]: a multiplication by 2^64 / freq
+  // rounded up, exact for every 32-bit x (the rounding adds less than
+  // 2^-32 to x / freq, whose fraction is at most 1 - 1/4096), where a
+  // division per symbol was a fifth of the encoder's time.
+  static uint32_t quotient(uint32_t x, uint32_t freq) {
+#if defined(__SIZEOF_INT128__)
+    static const std::vector<uint64_t> reciprocal = [] {
+      std::vector<uint64_t> r(kRansTotal + 1, 0);
+      for (uint32_t f = 2; f <= kRansTotal; ++f) r[f] = ~uint64_t(0) / f + 1;  // 2^64 / f for a power of two
+      return r;
+    }();
+    if (freq == 1) return x;
+    return uint32_t((static_cast<unsigned __int128>(x) * reciprocal[freq]) >> 64);
+#else
+    return x / freq;
+#endif
+  }
+
   std::vector<uint32_t> records_;  // start (13 bits) | freq << 13, in decode order
 };
 
