@@ -5,7 +5,11 @@
 // for each reconstruction, on the canonical vertex order a stream carries.
 // Medians of --runs runs, one core. A benchmark, not a test: nothing asserts
 // a time.
-//   wfc_reconstruction_speed MESH_FILE [--steps 0,1,2,3,4] [--runs 5]
+//   wfc_reconstruction_speed MESH_FILE [--steps 0,1,2,3,4] [--runs 5] [--target5]
+// --target5 ends the table with issue 12's target 5 judged on it (run_full.sh
+// appends that to RESULTS.md): graph + listing + propagation at least 100 M
+// triangles/s at 200k faces and above, and at the largest size within 20% of
+// the figure at the smallest size of at least 200k faces.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -53,8 +57,15 @@ int main(int argc, char** argv) {
   }
   std::vector<int> steps = {0, 1, 2, 3, 4};
   int runs = 5;
-  for (int i = 2; i + 1 < argc; i += 2) {
-    std::string k = argv[i], v = argv[i + 1];
+  bool target5 = false;
+  for (int i = 2; i < argc; ++i) {
+    const std::string k = argv[i];
+    if (k == "--target5") {
+      target5 = true;
+      continue;
+    }
+    if (i + 1 >= argc) break;
+    const std::string v = argv[++i];
     if (k == "--runs") runs = std::max(1, std::atoi(v.c_str()));
     if (k == "--steps") {
       steps.clear();
@@ -78,6 +89,10 @@ int main(int argc, char** argv) {
   }
   std::printf("| mesh | faces | graph ms | listing ms | paper ms | propagate ms | paper Mtri/s | propagate Mtri/s "
               "| full decode ms | decode Mtri/s |\n| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
+  struct Throughput {
+    double faces, mtri_per_s;
+  };
+  std::vector<Throughput> propagate_speed;
   for (const auto& bm : sizes) {
     // Canonical order: what a decoder sees. Verify the round trip first.
     std::vector<uint8_t> stream;
@@ -124,6 +139,30 @@ int main(int argc, char** argv) {
     std::printf("| %s | %.0f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n", bm.name.c_str(), f, g, l, pa, pr,
                 f / (g + l + pa) / 1e3, f / (g + l + pr) / 1e3, de, f / de / 1e3);
     std::fflush(stdout);
+    propagate_speed.push_back({f, f / (g + l + pr) / 1e3});
+  }
+  if (target5) {
+    constexpr double kMinFaces = 200e3, kTarget = 100.0, kDrift = 0.20;
+    std::vector<Throughput> judged;
+    for (const Throughput& t : propagate_speed)
+      if (t.faces >= kMinFaces) judged.push_back(t);
+    std::printf("\nTarget 5: edge graph + listing + reconstruction (propagate) at least %.0f M triangles/s at %.0fk faces "
+                "and above, and at the largest size within %.0f%% of the figure at the smallest size of at least %.0fk "
+                "faces. ",
+                kTarget, kMinFaces / 1e3, kDrift * 100, kMinFaces / 1e3);
+    if (judged.size() < 2) {
+      std::printf("Not judged: fewer than two sizes of at least %.0fk faces.\n", kMinFaces / 1e3);
+    } else {
+      bool fast = true;
+      for (const Throughput& t : judged) fast &= t.mtri_per_s >= kTarget;
+      const Throughput &first = judged.front(), &last = judged.back();
+      const double ratio = last.mtri_per_s / first.mtri_per_s;
+      std::printf("Speed: ");
+      for (size_t i = 0; i < judged.size(); ++i)
+        std::printf("%s%.1f M/s at %.0f faces", i ? ", " : "", judged[i].mtri_per_s, judged[i].faces);
+      std::printf(": **%s**. Scaling: %.0f faces at %.3fx the speed at %.0f faces: **%s**.\n", fast ? "met" : "missed",
+                  last.faces, ratio, first.faces, ratio >= 1 - kDrift ? "met" : "missed");
+    }
   }
   return 0;
 }
