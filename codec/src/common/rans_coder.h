@@ -65,23 +65,28 @@ class RansEncoder {
   // then the renormalisation words (2 bytes each, little-endian) in the
   // order the decoder reads them.
   void finish(std::vector<uint8_t>& out) const {
-    std::vector<uint16_t> emitted;  // in encoding order, i.e. reversed
-    emitted.reserve(records_.size() / 4 + 16);
+    // At most one word per symbol, written from the top down so that the
+    // words end up in reading order without a reversal.
+    std::vector<uint16_t> words(records_.size());
+    size_t first = words.size();
     uint32_t x = kRansLow;
     for (size_t i = records_.size(); i-- > 0;) {
       const uint32_t start = records_[i] & 0x1FFF, freq = records_[i] >> 13;
       const uint64_t x_max = uint64_t((kRansLow >> kRansPrecisionBits) << 16) * freq;
       if (x >= x_max) {
-        emitted.push_back(uint16_t(x));
+        words[--first] = uint16_t(x);
         x >>= 16;
       }
       const uint32_t q = quotient(x, freq);
       x = (q << kRansPrecisionBits) + (x - q * freq) + start;
     }
-    for (int i = 0; i < 4; ++i) out.push_back(uint8_t(x >> (8 * i)));
-    for (auto it = emitted.rbegin(); it != emitted.rend(); ++it) {
-      out.push_back(uint8_t(*it));
-      out.push_back(uint8_t(*it >> 8));
+    const size_t at = out.size();
+    out.resize(at + 4 + 2 * (words.size() - first));
+    uint8_t* p = out.data() + at;
+    for (int i = 0; i < 4; ++i) *p++ = uint8_t(x >> (8 * i));
+    for (size_t k = first; k < words.size(); ++k) {
+      *p++ = uint8_t(words[k]);
+      *p++ = uint8_t(words[k] >> 8);
     }
   }
 
