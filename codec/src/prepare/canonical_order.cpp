@@ -26,8 +26,62 @@ inline bool mortonLess(const uint32_t* a, const uint32_t* b) {
 
 }  // namespace
 
+namespace {
+
+// Bit i of v at bit 3i.
+inline uint64_t spreadBits(uint32_t v) {
+  uint64_t x = v & 0x1FFFFF;
+  x = (x | x << 32) & 0x1F00000000FFFFull;
+  x = (x | x << 16) & 0x1F0000FF0000FFull;
+  x = (x | x << 8) & 0x100F00F00F00F00Full;
+  x = (x | x << 4) & 0x10C30C30C30C30C3ull;
+  x = (x | x << 2) & 0x1249249249249249ull;
+  return x;
+}
+
+}  // namespace
+
 std::vector<uint32_t> mortonVertexOrder(const std::vector<uint32_t>& keys) {
-  std::vector<uint32_t> order(keys.size() / 3);
+  const size_t n = keys.size() / 3;
+  std::vector<uint32_t> order(n);
+  if (n == 0) return order;
+  // The bits in which some keys of an axis differ: mortonLess reads only
+  // those (it compares two keys at their highest differing bit).
+  uint32_t varying = 0;
+  for (int d = 0; d < 3; ++d) {
+    uint32_t any = 0, all = ~0u;
+    for (size_t v = 0; v < n; ++v) any |= keys[3 * v + d], all &= keys[3 * v + d];
+    varying |= any ^ all;
+  }
+  if (varying >> 21 == 0) {
+    // Keys that differ only below bit 21 (every grid of q <= 21): the 63-bit
+    // Morton codes of their low bits, bit i of axis d at bit 3i + 2 - d,
+    // compare as mortonLess does (at a tie of the highest differing bit the
+    // first axis decides). A stable radix sort of the codes, 11 bits a pass,
+    // gives the stable comparator sort's order at a fraction of its cost.
+    std::vector<uint64_t> code(n);
+    for (size_t v = 0; v < n; ++v)
+      code[v] = spreadBits(keys[3 * v]) << 2 | spreadBits(keys[3 * v + 1]) << 1 | spreadBits(keys[3 * v + 2]);
+    std::iota(order.begin(), order.end(), 0u);
+    std::vector<uint32_t> scratch(n);
+    constexpr int kDigitBits = 11;
+    constexpr uint32_t kDigits = 1u << kDigitBits;
+    std::vector<uint32_t> count(kDigits);
+    for (int shift = 0; shift < 63; shift += kDigitBits) {
+      std::fill(count.begin(), count.end(), 0);
+      for (uint32_t v : order) ++count[(code[v] >> shift) & (kDigits - 1)];
+      if (count[(code[order[0]] >> shift) & (kDigits - 1)] == n) continue;  // one digit for all: nothing moves
+      uint32_t sum = 0;
+      for (uint32_t& c : count) {
+        const uint32_t here = c;
+        c = sum;
+        sum += here;
+      }
+      for (uint32_t v : order) scratch[count[(code[v] >> shift) & (kDigits - 1)]++] = v;
+      order.swap(scratch);
+    }
+    return order;
+  }
   std::iota(order.begin(), order.end(), 0u);
   std::stable_sort(order.begin(), order.end(),
                    [&](uint32_t a, uint32_t b) { return mortonLess(&keys[3 * size_t(a)], &keys[3 * size_t(b)]); });
