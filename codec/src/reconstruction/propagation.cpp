@@ -268,6 +268,18 @@ class Propagation {
     // scanned again. The steps are charged all the same (spec 13 counts
     // them per application).
     if (link_dead_[slot]) return;
+    // The rule acts only on a pending candidate whose edges v-x and v-y each
+    // carry one accepted face (x and y are path ends of the link): without
+    // one, the scan below would change nothing.
+    bool can_close = false;
+    for (uint32_t k = begin; k < end && !can_close; ++k) {
+      const uint32_t t = vertex_cands_[k];
+      if (state_[t] != kPending) continue;
+      uint32_t x, y, e_vx, e_vy;
+      otherTwo(cands_[t], v, x, y, e_vx, e_vy);
+      can_close = facesOn(e_vx) == 1 && facesOn(e_vy) == 1;
+    }
+    if (!can_close) return;
     auto leave = [&] { link_dead_[slot] = 1; };
     for (uint32_t k = begin; k < end; ++k) {
       const Candidate& c = cands_[vertex_cands_[k]];
