@@ -220,8 +220,6 @@ class SymbolModel {
     uses_ = 0;
     period_ = kFirstPeriod;
     next_rebuild_ = period_;
-    // The search's first step: the largest power of two below size.
-    for (search_start_ = 1; search_start_ * 2 < uint32_t(size_); search_start_ *= 2) {}
     // Past the last symbol the cumulative frequencies stay at the total, so
     // the search never lands there.
     for (int k = size_ + 1; k < int(kCumSlots); ++k) cum_[k] = uint16_t(kRansTotal);
@@ -247,7 +245,6 @@ class SymbolModel {
   }
 
  private:
-  static constexpr uint32_t kSearchStart = 32;  // 2 * 32 > kMaxSymbols: the padding covers every search
   static constexpr uint32_t kIncrement = 16, kFirstPeriod = 2, kMaxPeriod = 32, kHalveAbove = 1u << 12;
 
   void update(uint32_t s) {
@@ -289,15 +286,14 @@ class SymbolModel {
     }
   }
 
-  static constexpr uint32_t kCumSlots = 2 * kSearchStart + 1;
+  static constexpr uint32_t kCumSlots = kMaxSymbols + 1;
   // The decoder's symbol search starts at the symbol of the slot's bucket.
-  static constexpr uint32_t kBucketShift = 4, kBucketSlots = 1u << kBucketShift, kBuckets = kRansTotal >> kBucketShift;
+  static constexpr uint32_t kBucketShift = 6, kBucketSlots = 1u << kBucketShift, kBuckets = kRansTotal >> kBucketShift;
   uint8_t bucket_first_[kBuckets];
   int size_ = 1;
   uint32_t count_[kMaxSymbols];
   uint32_t total_ = 1;
   uint32_t uses_ = 0, period_ = kFirstPeriod, next_rebuild_ = kFirstPeriod;
-  uint32_t search_start_ = 1;
   uint16_t cum_[kCumSlots];
 };
 
