@@ -194,7 +194,8 @@ function report(args, setup, rows, failed, notes) {
   const fmt = (v) => (typeof v === 'number' && !Number.isInteger(v) ? v.toFixed(4) : String(v));
   writeFileSync(join(args.out, 'results.csv'), [cols.join(','), ...rows.map((r) => cols.map((c) => fmt(r[c])).join(','))].join('\n') + '\n');
   const rev = (() => { try { return run('git', ['-C', repo, 'rev-parse', '--short', 'HEAD']).trim(); } catch { return 'unknown'; } })();
-  const dirty = (() => { try { return run('git', ['-C', repo, 'status', '--porcelain', '--untracked-files=no']).trim() ? ' (with uncommitted changes)' : ''; } catch { return ''; } })();
+  // Changes to what was measured, not to this report's own files (written just above).
+  const dirty = (() => { try { return run('git', ['-C', repo, 'status', '--porcelain', '--untracked-files=no', '--', '.', ':(exclude)bench/web']).trim() ? ' (with uncommitted changes)' : ''; } catch { return ''; } })();
   let version = '?';
   try { version = run(join(web, 'build/native/codec/wfc'), ['info', '-i', join(web, 'dist/demo.wfc')]).match(/format version (\d+)/)[1]; } catch { /* reported as ? */ }
   const corpus = rows.filter((r) => r.source === 'corpus');
