@@ -417,6 +417,26 @@ TEST(GltfRead, linesAndPointsAreSkippedBesideTrianglesAndRefusedAlone) {
   expectError(only.glb(), Error::kMalformedFile, "no triangles");
 }
 
+// A strip or fan of fewer than 3 indices draws nothing: vertices without a face are no mesh wfc codes from a glTF, nor one
+// its glTF writer could give back (fuzz_read_glb found it). Beside a primitive
+// that draws a triangle they are kept, as any unreferenced vertex is.
+TEST(GltfRead, trianglePrimitivesThatDrawNoTriangleAreRefusedAlone) {
+  Gltf g;
+  const int p = g.data(kTriangle, kFloat, 3, "VEC3");
+  const int two = g.data(bytesOf<uint16_t>({0, 1}), kUshort, 2, "SCALAR");
+  g.mesh({primitive(p, two, 5), primitive(p, two, 6)});
+  expectError(g.glb(), Error::kMalformedFile, "draw no triangle");
+
+  Gltf beside;
+  const int q = beside.data(kTriangle, kFloat, 3, "VEC3");
+  const int r = beside.data(kTriangle, kFloat, 3, "VEC3");
+  const int pair = beside.data(bytesOf<uint16_t>({0, 1}), kUshort, 2, "SCALAR");
+  beside.mesh({primitive(q, pair, 5), primitive(r)});
+  const Mesh out = readOk(beside.glb());
+  EXPECT_EQ(out.vertexCount(), 6u);
+  EXPECT_EQ(out.triangleCount(), 1u);
+}
+
 TEST(GltfRead, dracoCompressedPrimitiveIsRefusedSayingSo) {
   Gltf g;
   const int p = g.accessor(-1, kFloat, 3, "VEC3");

@@ -553,6 +553,13 @@ Status buildMesh(const tinygltf::Model& model, const AttributeOrder& order, cons
       return Status::failure(Error::kUnrepresentable, name + ": more than 2^32 - 1 triangles in the merged scene");
   }
 
+  // Strips and fans of fewer than 3 indices draw nothing: vertices without a
+  // face are no triangle mesh (and no glTF that writeMesh could give back).
+  if (mesh.triangles.empty() && !mesh.positions.empty())
+    return malformed(name, "the glTF's triangle primitives draw no triangle (" +
+                               plural(mesh.positions.size() / 3, "vertex", "vertices") +
+                               ", no face), and wfc codes triangle meshes");
+
   // What a wfc::Mesh has no place for.
   if (line_primitives)
     notes.add(MeshNoticeKind::kLinesDropped, line_primitives,
