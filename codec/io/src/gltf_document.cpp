@@ -55,7 +55,6 @@ bool pointWfcIndicesAtTheirStreams(Json& root) {
   return changed;
 }
 
-
 }  // namespace
 
 Status loadDocument(const std::string& bytes, bool binary, const std::string& name, const std::string* folder,

@@ -48,9 +48,9 @@ Status expandWfcPrimitives(tinygltf::Model& model, const std::string& name) {
       auto fail = [&](const std::string& why) { return malformed(name, where + ": " + why); };
       const tinygltf::Value& ext = found->second;
       // (tinygltf drops an empty JSON object: no map is an empty one.)
-      const tinygltf::Value& map_value = ext.IsObject() ? ext.Get("attributes") : ext;
+      const tinygltf::Value& map = ext.IsObject() ? ext.Get("attributes") : ext;
       if (!ext.IsObject() || !ext.Get("bufferView").IsInt() ||
-          !(map_value.IsObject() || map_value.Type() == tinygltf::NULL_TYPE))
+          !(map.IsObject() || map.Type() == tinygltf::NULL_TYPE))
         return fail("needs an integer bufferView and an attributes object");
       if (p.mode >= 0 && p.mode != TINYGLTF_MODE_TRIANGLES) return fail("mode " + std::to_string(p.mode) + ", not TRIANGLES");
       const int view_index = ext.Get("bufferView").GetNumberAsInt();
@@ -106,7 +106,6 @@ Status expandWfcPrimitives(tinygltf::Model& model, const std::string& name) {
                     " vertices");
       serve(position->second, mesh.positions.data(), 4 * mesh.positions.size());
 
-      const tinygltf::Value& map = map_value;
       for (const auto& entry : p.attributes)
         if (entry.first != "POSITION" && !(map.IsObject() && map.Has(entry.first)))
           return fail("attribute " + entry.first + " is not in the extension's map");

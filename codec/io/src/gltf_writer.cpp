@@ -27,10 +27,10 @@ namespace {
 
 using gltf::componentTypeOf;
 
-constexpr int kUnsignedByte = 5121;
-constexpr int kUnsignedShort = 5123;
-constexpr int kUnsignedInt = 5125;
-constexpr int kFloat = 5126;
+constexpr int kUnsignedByte = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+constexpr int kUnsignedShort = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+constexpr int kUnsignedInt = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
 
 const char* accessorType(uint32_t components) {
   switch (components) {
@@ -235,7 +235,7 @@ void writeGltf(const Mesh& mesh, const AttributePlan& plan, bool binary, std::st
       }
     }
     bin.resize(align4(bin.size()), '\0');
-    const int index_view = addView(0, index_bytes, 0, 34963);
+    const int index_view = addView(0, index_bytes, 0, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
     const int index_accessor = addAccessor(index_view, narrow ? kUnsignedShort : kUnsignedInt, false,
                                            mesh.triangles.size(), "SCALAR", "");
     // Positions, with the min and max glTF requires (as the doubles the
@@ -259,7 +259,7 @@ void writeGltf(const Mesh& mesh, const AttributePlan& plan, bool binary, std::st
     bounds += ']';
     const size_t position_offset = bin.size();
     bin.append(reinterpret_cast<const char*>(mesh.positions.data()), mesh.positions.size() * 4);
-    const int position_view = addView(position_offset, mesh.positions.size() * 4, 0, 34962);
+    const int position_view = addView(position_offset, mesh.positions.size() * 4, 0, TINYGLTF_TARGET_ARRAY_BUFFER);
     const int position_accessor = addAccessor(position_view, kFloat, false, vertices, "VEC3", bounds);
     attributes = "\"POSITION\":";
     appendDecimal<uint64_t>(attributes, uint64_t(position_accessor));
@@ -273,7 +273,7 @@ void writeGltf(const Mesh& mesh, const AttributePlan& plan, bool binary, std::st
         bin.append(reinterpret_cast<const char*>(a.data.data() + v * element), element);
         bin.append(stride - element, '\0');
       }
-      const int view = addView(offset, stride * vertices, stride == element ? 0 : stride, 34962);
+      const int view = addView(offset, stride * vertices, stride == element ? 0 : stride, TINYGLTF_TARGET_ARRAY_BUFFER);
       // Integer colours and texture coordinates are normalized (their glTF
       // meaning); generic integers are the integers they are.
       const bool normalized = a.type != AttributeType::kFloat32 && a.kind != AttributeKind::kGeneric;

@@ -69,6 +69,7 @@ class RansEncoder {
     // words end up in reading order without a reversal.
     std::vector<uint16_t> words(records_.size());
     size_t first = words.size();
+    const uint64_t* reciprocal = reciprocals();
     uint32_t x = kRansLow;
     for (size_t i = records_.size(); i-- > 0;) {
       const uint32_t start = records_[i] & 0x1FFF, freq = records_[i] >> 13;
@@ -77,7 +78,7 @@ class RansEncoder {
         words[--first] = uint16_t(x);
         x >>= 16;
       }
-      const uint32_t q = quotient(x, freq);
+      const uint32_t q = quotient(x, freq, reciprocal);
       x = (q << kRansPrecisionBits) + (x - q * freq) + start;
     }
     const size_t at = out.size();
@@ -95,20 +96,28 @@ class RansEncoder {
  private:
   // floor(x / freq) for freq in [1, 4096]: a multiplication by 2^64 / freq
   // rounded up, exact for every 32-bit x (the rounding adds less than
-  // 2^-32 to x / freq, whose fraction is at most 1 - 1/4096), where a
-  // division per symbol was a fifth of the encoder's time.
-  static uint32_t quotient(uint32_t x, uint32_t freq) {
+  // 2^-32 to x / freq, whose fraction is at most 1 - 1/4096). With a
+  // division per symbol finish() was 18% of an encode (perf on bun_zipper,
+  // horse and counter_unitsmm). reciprocal: reciprocals(), fetched once per
+  // stream, not behind a static's guard per symbol.
+  static uint32_t quotient(uint32_t x, uint32_t freq, const uint64_t* reciprocal) {
 #if defined(__SIZEOF_INT128__)
-    static const std::vector<uint64_t> reciprocal = [] {
-      std::vector<uint64_t> r(kRansTotal + 1, 0);
-      for (uint32_t f = 2; f <= kRansTotal; ++f) r[f] = ~uint64_t(0) / f + 1;  // 2^64 / f for a power of two
-      return r;
-    }();
     if (freq == 1) return x;
     return uint32_t((static_cast<unsigned __int128>(x) * reciprocal[freq]) >> 64);
 #else
+    (void)reciprocal;
     return x / freq;
 #endif
+  }
+  // ceil(2^64 / f) for f in [2, 4096] (2^64 / f for a power of two; f = 1 is
+  // quotient()'s own case).
+  static const uint64_t* reciprocals() {
+    static const std::vector<uint64_t> table = [] {
+      std::vector<uint64_t> r(kRansTotal + 1, 0);
+      for (uint32_t f = 2; f <= kRansTotal; ++f) r[f] = ~uint64_t(0) / f + 1;
+      return r;
+    }();
+    return table.data();
   }
 
   std::vector<uint32_t> records_;  // start (13 bits) | freq << 13, in decode order

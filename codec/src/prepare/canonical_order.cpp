@@ -24,10 +24,6 @@ inline bool mortonLess(const uint32_t* a, const uint32_t* b) {
   return a[dim] < b[dim];
 }
 
-}  // namespace
-
-namespace {
-
 // Bit i of v at bit 3i.
 inline uint64_t spreadBits(uint32_t v) {
   uint64_t x = v & 0x1FFFFF;
@@ -45,6 +41,7 @@ std::vector<uint32_t> mortonVertexOrder(const std::vector<uint32_t>& keys) {
   const size_t n = keys.size() / 3;
   std::vector<uint32_t> order(n);
   if (n == 0) return order;
+  std::iota(order.begin(), order.end(), 0u);
   // The bits in which some keys of an axis differ: mortonLess reads only
   // those (it compares two keys at their highest differing bit).
   uint32_t varying = 0;
@@ -62,7 +59,6 @@ std::vector<uint32_t> mortonVertexOrder(const std::vector<uint32_t>& keys) {
     std::vector<uint64_t> code(n);
     for (size_t v = 0; v < n; ++v)
       code[v] = spreadBits(keys[3 * v]) << 2 | spreadBits(keys[3 * v + 1]) << 1 | spreadBits(keys[3 * v + 2]);
-    std::iota(order.begin(), order.end(), 0u);
     std::vector<uint32_t> scratch(n);
     constexpr int kDigitBits = 11;
     constexpr uint32_t kDigits = 1u << kDigitBits;
@@ -82,7 +78,6 @@ std::vector<uint32_t> mortonVertexOrder(const std::vector<uint32_t>& keys) {
     }
     return order;
   }
-  std::iota(order.begin(), order.end(), 0u);
   std::stable_sort(order.begin(), order.end(),
                    [&](uint32_t a, uint32_t b) { return mortonLess(&keys[3 * size_t(a)], &keys[3 * size_t(b)]); });
   return order;

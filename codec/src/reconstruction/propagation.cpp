@@ -166,6 +166,7 @@ class Propagation {
     }
     pending_at_vertex_.assign(hard_vertices_.size(), 0);
     link_dead_.assign(hard_vertices_.size(), 0);
+    local_of_.assign(g_.vertex_count, 0);
     for (uint32_t t : pending_)
       for (uint32_t v : cands_[t].v) ++pending_at_vertex_[vertex_slot_[v]];
     queued_.assign(hard_edges_.size() + hard_vertices_.size(), 0);
@@ -233,29 +234,9 @@ class Propagation {
     if (pending_at_vertex_[slot] == 0) return;
     const uint32_t d = g_.degree[v];
     if (d > kMaxLinkDegree) return;
-    // v's neighbours as they appear in its candidates, each with its link
-    // degree (accepted faces on edge v-x) and link partners.
-    uint32_t link_degree[kMaxLinkDegree], partner[kMaxLinkDegree][2];
-    uint32_t seen = 0;
-    // x's index among them: local_of_ remembers it under this call's stamp,
-    // so a lookup is one load, not a search of the neighbours seen (a
-    // non-manifold CAD vertex has dozens).
-    if (local_of_.empty()) local_of_.assign(g_.vertex_count, 0);
-    if (++stamp_ == kStampLimit) {
-      std::fill(local_of_.begin(), local_of_.end(), 0);
-      stamp_ = 1;
-    }
-    const uint32_t stamp_base = stamp_ * kMaxLinkDegree;
-    auto local = [&](uint32_t x) {
-      const uint32_t known = local_of_[x];
-      if (known >= stamp_base) return known - stamp_base;
-      local_of_[x] = stamp_base + seen;
-      link_degree[seen] = 0;
-      return seen++;
-    };
     const uint32_t begin = vertex_offsets_[slot], end = vertex_offsets_[slot + 1];
     // Spec 13's charge: up to d steps per candidate at v, twice (a linear
-    // neighbour search's cost; the lookup above is cheaper, the charge stays).
+    // neighbour search's cost; the lookup below is cheaper, the charge stays).
     const uint64_t steps = 2 * uint64_t(end - begin) * (d + 1);
     if (steps > work_left_) {
       out_of_work_ = true;
@@ -281,6 +262,25 @@ class Propagation {
     }
     if (!can_close) return;
     auto leave = [&] { link_dead_[slot] = 1; };
+    // v's neighbours as they appear in its candidates, each with its link
+    // degree (accepted faces on edge v-x) and link partners.
+    uint32_t link_degree[kMaxLinkDegree], partner[kMaxLinkDegree][2];
+    uint32_t seen = 0;
+    // x's index among them: local_of_ remembers it under this call's stamp,
+    // so a lookup is one load, not a search of the neighbours seen (a
+    // non-manifold CAD vertex has dozens).
+    if (++stamp_ == kStampLimit) {
+      std::fill(local_of_.begin(), local_of_.end(), 0);
+      stamp_ = 1;
+    }
+    const uint32_t stamp_base = stamp_ * kMaxLinkDegree;
+    auto local = [&](uint32_t x) {
+      const uint32_t known = local_of_[x];
+      if (known >= stamp_base) return known - stamp_base;
+      local_of_[x] = stamp_base + seen;
+      link_degree[seen] = 0;
+      return seen++;
+    };
     for (uint32_t k = begin; k < end; ++k) {
       const Candidate& c = cands_[vertex_cands_[k]];
       uint32_t x, y, e_vx, e_vy;
@@ -348,7 +348,8 @@ class Propagation {
   std::vector<uint8_t> queued_;
   std::vector<uint8_t> link_dead_;  // per queue vertex slot: the link rule can no longer act there
   // vertexRule's neighbour indexes: per vertex id stamp * kMaxLinkDegree +
-  // index, valid when written under the current stamp (made on first use).
+  // index, valid when written under the current stamp (sized with the queue
+  // indexes, which phase 2 alone builds).
   static constexpr uint32_t kStampLimit = UINT32_MAX / kMaxLinkDegree;
   std::vector<uint32_t> local_of_;
   uint32_t stamp_ = 0;

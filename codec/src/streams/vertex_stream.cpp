@@ -1,7 +1,6 @@
 #include "streams/vertex_stream.h"
 
 #include <algorithm>
-#include <array>
 #include <cassert>
 #include <cmath>
 #include <cstdlib>
@@ -461,8 +460,8 @@ std::vector<uint32_t> copyDistances(const std::vector<int32_t>& cells_by_place) 
   const uint32_t n = uint32_t(cells_by_place.size() / 3);
   const int32_t* cells = cells_by_place.data();
   // Open addressing over places, keyed by their cells: each slot holds the
-  // latest place with its cell (measured: a third of the time of the
-  // unordered_map it replaces, which was 3% of an encode).
+  // latest place with its cell (measured with perf: writeSmaller's own share
+  // of an encode went from 3.5% with an unordered_map to 1.3%).
   size_t slots = 16;
   while (slots < 2 * size_t(n)) slots *= 2;
   constexpr uint32_t kEmpty = std::numeric_limits<uint32_t>::max();

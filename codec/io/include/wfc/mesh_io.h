@@ -76,10 +76,12 @@
 //        a damaged stream being that stream's error. Refused: Draco-
 //        compressed primitives (KHR_draco_mesh_compression) and required
 //        EXT_meshopt_compression, as kUnsupportedFileFormat saying so; a
-//        scene of only lines or points. Lines and points beside triangles, morph targets (the base
-//        shape is read), materials, textures and images (never opened),
-//        skins, animations, meshes the scene does not draw and
-//        EXT_mesh_gpu_instancing instances (not expanded) are notices.
+//        scene that draws no triangle (only lines or points, or strips and
+//        fans of fewer than 3 indices). Lines and points beside triangles,
+//        morph targets (the base shape is read), materials, textures and
+//        images (never opened), skins, animations, meshes the scene does
+//        not draw and EXT_mesh_gpu_instancing instances (not expanded) are
+//        notices.
 //        Cameras, lights and extras carry no mesh data and are ignored.
 //
 // Nothing is dropped in silence: what a file holds that a wfc::Mesh has no
