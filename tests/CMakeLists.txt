@@ -3,7 +3,8 @@
 #   wfc_codec_tests   the public API only (wfc::wfc): round trips,
 #                     reconstruction, work limits
 #   wfc_stream_tests  white-box (wfc_internal): each stream's writer and
-#                     reader, the container, golden and forged streams
+#                     reader, the container, golden and forged streams, the
+#                     propagation against the specification's pseudo-code
 #   wfc_io_tests      the mesh-file library, and its readings against
 #                     OpenMesh's readers (the only use of OpenMesh here)
 find_package(GTest CONFIG REQUIRED)
@@ -28,6 +29,7 @@ add_executable(wfc_stream_tests
   hint_stream_test.cpp
   vertex_stream_test.cpp
   edge_stream_test.cpp
+  propagation_test.cpp
   support/reference_faces.cpp
   fuzz/raw_container.cpp
 )

@@ -23,7 +23,12 @@
 // reading the per-edge candidate counts the listing took (edge_share). Only
 // the rest enters the queue, with indexes and live counters built for its
 // edges and vertices alone: on a mesh that phase 1 settles whole, no
-// per-edge array is written at all.
+// per-edge array is written at all. Phase 2 works on slots (the queue's
+// edges and vertices numbered densely) and keeps each queue vertex's link as
+// its candidates are accepted, so an application of the link rule reads only
+// the paths formed since the last one instead of every candidate at the
+// vertex (on a non-manifold mesh, where nearly every vertex is in the queue,
+// rebuilding the link took two thirds of the decode).
 #include <algorithm>
 
 #include "reconstruction/reconstruction.h"
@@ -51,22 +56,23 @@ class Propagation {
     settleEasyCandidates();
     if (pending_.empty()) return true;
     buildQueueIndexes();
-    for (uint32_t e : hard_edges_) push(e);
-    for (uint32_t v : hard_vertices_) push(g_.edge_count + v);
-    size_t next = 0;  // into pending_, ascending candidate ids
+    // Slots follow ids, so this is 6.4.4's order: edges, then vertices,
+    // ascending.
+    for (uint32_t slot = 0; slot < hard_edge_count_; ++slot) push(edgeItem(slot));
+    for (uint32_t slot = 0; slot < uint32_t(hard_vertices_.size()); ++slot) push(vertexItem(slot));
+    uint32_t next = 0;  // a pending_ rank: ascending candidate ids
     for (;;) {
       while (head_ < queue_.size()) {
-        uint32_t item = queue_[head_++];
-        queued_[slotOf(item)] = 0;
-        if (item < g_.edge_count) edgeRule(item);
-        else vertexRule(item - g_.edge_count);
+        const uint32_t item = queue_[head_++];
+        queued_[item] = 0;
+        if (item < hard_edge_count_) edgeRule(item);
+        else vertexRule(item - hard_edge_count_);
         if (out_of_work_) return false;
       }
-      while (next < pending_.size() && state_[pending_[next]] != kPending) ++next;
+      while (next < pending_.size() && hard_state_[next] != kPending) ++next;
       if (next == pending_.size()) break;
-      uint32_t t = pending_[next];
-      if (decisions.isFace(t)) accept(t);
-      else reject(t);
+      if (decisions.isFace(pending_[next])) accept(next);
+      else reject(next);
     }
     return true;
   }
@@ -77,6 +83,11 @@ class Propagation {
   }
 
  private:
+  // A pending candidate's edges and vertices by slot (phase 2's indexes).
+  struct HardCandidate {
+    uint32_t edge_slot[3], vertex_slot[3];
+  };
+
   // Phase 1 (6.4.1): share[e] = candidates on e. A candidate with an edge
   // where share <= need is accepted; the others (every edge over its need)
   // stay pending for phase 2.
@@ -105,17 +116,26 @@ class Propagation {
 
   uint32_t needOf(uint32_t e) const { return need_.empty() ? 2 : need_[e]; }
 
-  // Accepted faces on edge e. An edge of no pending candidate (no slot)
-  // had all its candidates accepted by phase 1.
-  uint32_t facesOn(uint32_t e) const {
-    const uint32_t slot = edge_slot_[e];
-    return slot == kNone ? share_[e] : faces_[slot];
+  // Phase 2 indexes, for the pending candidates only: their edges (each with
+  // its pending candidates) and their vertices (each with its link, 6.4.3).
+  void buildQueueIndexes() {
+    indexQueueItems();
+    indexHardCandidates();
+    buildLinks();
+    // Live counts of the queue's edges: after phase 1 each of an edge's
+    // candidates is accepted or pending.
+    alive_.resize(hard_edge_count_);
+    edge_need_.resize(hard_edge_count_);
+    for (uint32_t slot = 0; slot < hard_edge_count_; ++slot) {
+      alive_[slot] = share_[hard_edges_[slot]];
+      edge_need_[slot] = needOf(hard_edges_[slot]);
+    }
+    queued_.assign(hard_edge_count_ + hard_vertices_.size(), 0);
   }
 
-  // Phase 2 indexes, for the pending candidates only: their edges (each with
-  // its pending candidates) and their vertices (each with every candidate on
-  // it, accepted ones too, for the link rule).
-  void buildQueueIndexes() {
+  // The queue's edges and vertices, those of the pending candidates, each
+  // numbered by a slot in id order.
+  void indexQueueItems() {
     std::vector<uint32_t> edge_slot(g_.edge_count, kNone), vertex_slot(g_.vertex_count, kNone);
     for (uint32_t t : pending_)
       for (int k = 0; k < 3; ++k) {
@@ -133,54 +153,92 @@ class Propagation {
     std::sort(hard_vertices_.begin(), hard_vertices_.end());
     for (uint32_t i = 0; i < hard_edges_.size(); ++i) edge_slot[hard_edges_[i]] = i;
     for (uint32_t i = 0; i < hard_vertices_.size(); ++i) vertex_slot[hard_vertices_[i]] = i;
+    hard_edge_count_ = uint32_t(hard_edges_.size());
     edge_slot_ = std::move(edge_slot);
     vertex_slot_ = std::move(vertex_slot);
+  }
 
-    edge_offsets_.assign(hard_edges_.size() + 1, 0);
-    for (uint32_t t : pending_)
-      for (uint32_t e : cands_[t].e) ++edge_offsets_[edge_slot_[e] + 1];
-    for (size_t i = 0; i < hard_edges_.size(); ++i) edge_offsets_[i + 1] += edge_offsets_[i];
-    edge_cands_.resize(edge_offsets_.back());
-    std::vector<uint32_t> fill(edge_offsets_.begin(), edge_offsets_.end() - 1);
-    for (uint32_t t : pending_)
-      for (uint32_t e : cands_[t].e) edge_cands_[fill[edge_slot_[e]]++] = t;
-
-    vertex_offsets_.assign(hard_vertices_.size() + 1, 0);
-    for (const Candidate& c : cands_)
-      for (uint32_t v : c.v)
-        if (vertex_slot_[v] != kNone) ++vertex_offsets_[vertex_slot_[v] + 1];
-    for (size_t i = 0; i < hard_vertices_.size(); ++i) vertex_offsets_[i + 1] += vertex_offsets_[i];
-    vertex_cands_.resize(vertex_offsets_.back());
-    fill.assign(vertex_offsets_.begin(), vertex_offsets_.end() - 1);
-    for (uint32_t t = 0; t < uint32_t(cands_.size()); ++t)
-      for (uint32_t v : cands_[t].v)
-        if (vertex_slot_[v] != kNone) vertex_cands_[fill[vertex_slot_[v]]++] = t;
-    // Live and accepted counts of the queue's edges: after phase 1 each of
-    // an edge's candidates is accepted or pending, and the pending ones are
-    // the edge's list above.
-    alive_.resize(hard_edges_.size());
-    faces_.resize(hard_edges_.size());
-    for (size_t i = 0; i < hard_edges_.size(); ++i) {
-      alive_[i] = share_[hard_edges_[i]];
-      faces_[i] = alive_[i] - (edge_offsets_[i + 1] - edge_offsets_[i]);
-    }
+  // The pending candidates by slots, each queue edge's list of them
+  // (ascending, for the edge rule) and each queue vertex's pending count.
+  void indexHardCandidates() {
+    hard_.resize(pending_.size());
+    hard_state_.assign(pending_.size(), kPending);
     pending_at_vertex_.assign(hard_vertices_.size(), 0);
-    link_dead_.assign(hard_vertices_.size(), 0);
-    local_of_.assign(g_.vertex_count, 0);
-    for (uint32_t t : pending_)
-      for (uint32_t v : cands_[t].v) ++pending_at_vertex_[vertex_slot_[v]];
-    queued_.assign(hard_edges_.size() + hard_vertices_.size(), 0);
+    edge_offsets_.assign(hard_edge_count_ + 1, 0);
+    for (uint32_t rank = 0; rank < pending_.size(); ++rank) {
+      const Candidate& c = cands_[pending_[rank]];
+      for (int k = 0; k < 3; ++k) {
+        hard_[rank].edge_slot[k] = edge_slot_[c.e[k]];
+        hard_[rank].vertex_slot[k] = vertex_slot_[c.v[k]];
+        ++edge_offsets_[hard_[rank].edge_slot[k] + 1];
+        ++pending_at_vertex_[hard_[rank].vertex_slot[k]];
+      }
+    }
+    for (uint32_t i = 0; i < hard_edge_count_; ++i) edge_offsets_[i + 1] += edge_offsets_[i];
+    edge_ranks_.resize(edge_offsets_.back());
+    std::vector<uint32_t> fill(edge_offsets_.begin(), edge_offsets_.end() - 1);
+    for (uint32_t rank = 0; rank < pending_.size(); ++rank)
+      for (uint32_t slot : hard_[rank].edge_slot) edge_ranks_[fill[slot]++] = rank;
   }
 
-  // Queue items: edge ids, and edge_count + vertex ids.
-  uint32_t slotOf(uint32_t item) const {
-    return item < g_.edge_count ? edge_slot_[item] : uint32_t(hard_edges_.size()) + vertex_slot_[item - g_.edge_count];
+  // The links of the queue's vertices as phase 1 left them. Every edge at a
+  // queue vertex gets a slot (after the queue's edges) so that its accepted
+  // faces, the link degree of its far end (6.4.3), are counted; the link
+  // itself is built by adding the accepted candidates one by one, as phase 2
+  // adds the ones it accepts. A vertex the rule can never act on (6.4.3's
+  // skip conditions: a degree over 64, a listed edge) is marked inert from
+  // the start and gets no link.
+  void buildLinks() {
+    std::vector<uint32_t> at_queue_vertex;
+    for (uint32_t t = 0; t < uint32_t(cands_.size()); ++t) {
+      const Candidate& c = cands_[t];
+      // kNone has every bit set: the AND is kNone only when no vertex has
+      // a slot (one test instead of three branches, on every candidate).
+      if ((vertex_slot_[c.v[0]] & vertex_slot_[c.v[1]] & vertex_slot_[c.v[2]]) != kNone) at_queue_vertex.push_back(t);
+    }
+    candidates_at_vertex_.assign(hard_vertices_.size(), 0);
+    vertex_degree_.resize(hard_vertices_.size());
+    link_inert_.resize(hard_vertices_.size());
+    for (uint32_t slot = 0; slot < hard_vertices_.size(); ++slot) {
+      vertex_degree_[slot] = g_.degree[hard_vertices_[slot]];
+      link_inert_[slot] = vertex_degree_[slot] > kMaxLinkDegree;
+    }
+    uint32_t edge_slots = hard_edge_count_;
+    for (uint32_t t : at_queue_vertex) {
+      const Candidate& c = cands_[t];
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t slot = vertex_slot_[c.v[k]];
+        if (slot == kNone) continue;
+        ++candidates_at_vertex_[slot];
+        for (int i : kEdgesAtCorner[k]) {
+          if (needOf(c.e[i]) != 2) link_inert_[slot] = 1;
+          if (edge_slot_[c.e[i]] == kNone) edge_slot_[c.e[i]] = edge_slots++;
+        }
+      }
+    }
+    faces_.assign(edge_slots, 0);
+    path_ends_.resize(2 * size_t(edge_slots));
+    noted_head_.assign(hard_vertices_.size(), kNone);
+    for (uint32_t t : at_queue_vertex) {
+      if (state_[t] != kAccepted) continue;
+      const Candidate& c = cands_[t];
+      uint32_t edge_slot[3], vertex_slot[3];
+      for (int k = 0; k < 3; ++k) {
+        edge_slot[k] = edge_slot_[c.e[k]];
+        vertex_slot[k] = vertex_slot_[c.v[k]];
+      }
+      addFace(edge_slot, vertex_slot);
+    }
   }
+
+  // Queue items: edge slots, then hard_edge_count_ + vertex slots. Slots
+  // ascend with ids, so the queue's order is 6.4.4's.
+  static uint32_t edgeItem(uint32_t edge_slot) { return edge_slot; }
+  uint32_t vertexItem(uint32_t vertex_slot) const { return hard_edge_count_ + vertex_slot; }
 
   void push(uint32_t item) {
-    uint32_t slot = slotOf(item);
-    if (queued_[slot]) return;
-    queued_[slot] = 1;
+    if (queued_[item]) return;
+    queued_[item] = 1;
     queue_.push_back(item);
     // Reclaim the consumed prefix so the queue stays as small as its items.
     if (head_ > 4096 && head_ * 2 > queue_.size()) {
@@ -189,151 +247,181 @@ class Propagation {
     }
   }
 
-  void touch(uint32_t t) {
-    const Candidate& c = cands_[t];
-    for (uint32_t e : c.e) push(e);
-    for (uint32_t v : c.v) {
-      --pending_at_vertex_[vertex_slot_[v]];
-      push(g_.edge_count + v);
+  void touch(const HardCandidate& h) {
+    for (uint32_t slot : h.edge_slot) push(edgeItem(slot));
+    for (uint32_t slot : h.vertex_slot) {
+      --pending_at_vertex_[slot];
+      push(vertexItem(slot));
     }
   }
 
-  // Only pending candidates are decided here, and all their edges have slots.
-  void accept(uint32_t t) {
-    state_[t] = kAccepted;
-    for (uint32_t e : cands_[t].e) ++faces_[edge_slot_[e]];
-    touch(t);
+  // Phase 2's reads go to the dense copy by rank; the caller's array gets
+  // each decision as it is made, so that it is the same whether or not the
+  // run completes.
+  void decide(uint32_t rank, uint8_t state) {
+    hard_state_[rank] = state;
+    state_[pending_[rank]] = state;
   }
 
-  void reject(uint32_t t) {
-    state_[t] = kRejected;
-    for (uint32_t e : cands_[t].e) --alive_[edge_slot_[e]];
-    touch(t);
+  // Only pending candidates are decided here (by pending_ rank).
+  void accept(uint32_t rank) {
+    decide(rank, kAccepted);
+    addFace(hard_[rank].edge_slot, hard_[rank].vertex_slot);
+    touch(hard_[rank]);
+  }
+
+  void reject(uint32_t rank) {
+    decide(rank, kRejected);
+    for (uint32_t slot : hard_[rank].edge_slot) --alive_[slot];
+    touch(hard_[rank]);
+  }
+
+  // An accepted candidate, by the slots of its edges and vertices (kNone
+  // off the queue's vertices and the edges at them): a link edge at each of
+  // its queue vertices, read against the face counts before it, then one
+  // face more on each counted edge.
+  void addFace(const uint32_t edge_slot[3], const uint32_t vertex_slot[3]) {
+    for (int k = 0; k < 3; ++k)
+      if (vertex_slot[k] != kNone && !link_inert_[vertex_slot[k]]) addLinkEdge(vertex_slot[k], edge_slot, k);
+    for (int k = 0; k < 3; ++k)
+      if (edge_slot[k] != kNone) ++faces_[edge_slot[k]];
   }
 
   // 6.4.2: an edge with need faces rejects the rest; one whose live
   // candidates number at most its need keeps them all.
-  void edgeRule(uint32_t e) {
-    const uint32_t need = needOf(e);
-    const uint32_t slot = edge_slot_[e];
+  void edgeRule(uint32_t slot) {
+    const uint32_t need = edge_need_[slot];
     if (faces_[slot] < need && alive_[slot] > need) return;
     const bool closed = faces_[slot] >= need;
     for (uint32_t k = edge_offsets_[slot]; k < edge_offsets_[slot + 1]; ++k) {
-      uint32_t t = edge_cands_[k];
-      if (state_[t] != kPending) continue;
+      const uint32_t rank = edge_ranks_[k];
+      if (hard_state_[rank] != kPending) continue;
       if (closed)
-        reject(t);
+        reject(rank);
       else
-        accept(t);
+        accept(rank);
     }
   }
 
-  // 6.4.3: the link rule at vertex v.
-  void vertexRule(uint32_t v) {
-    const uint32_t slot = vertex_slot_[v];
+  // The link of a queue vertex v (6.4.3) is kept up to date as its
+  // candidates are accepted, instead of being rebuilt from all candidates at
+  // v on every application of the rule. A neighbour x of v is named by the
+  // edge v-x seen from v: the link end endOf(slot of v-x, side), side 1 when
+  // v is the edge's larger vertex. x's link degree is the accepted faces on
+  // v-x, so only the ends of paths carry data: the other end of their path
+  // and the path's vertex count (a neighbour of no link edge is its own path
+  // of one).
+  struct PathEnd {
+    uint32_t other_end, size;
+  };
+  static uint32_t endOf(uint32_t edge_slot, uint32_t side) { return 2 * edge_slot + side; }
+  static uint32_t edgeSlotOfEnd(uint32_t end) { return end / 2; }
+
+  // The two edges at corner k of a candidate (e[0] = {v0,v1}, e[1] = {v1,v2},
+  // e[2] = {v0,v2}), and the side of each on which corner k lies.
+  static constexpr int kEdgesAtCorner[3][2] = {{0, 2}, {0, 1}, {1, 2}};
+  static constexpr uint32_t kSideAtCorner[3][2] = {{0, 0}, {1, 0}, {1, 1}};
+
+  static void linkEndsAt(const uint32_t edge_slot[3], int k, uint32_t ends[2]) {
+    for (int i = 0; i < 2; ++i) ends[i] = endOf(edge_slot[kEdgesAtCorner[k][i]], kSideAtCorner[k][i]);
+  }
+
+  // The link edge {x, y} of an accepted candidate (v, x, y), v its corner k:
+  // it joins the paths ending at x and y. v turns inert where 6.4.3 would
+  // skip it from now on: x or y gets a third link edge (faces > 2 on its
+  // edge; the count only grows), or x and y end one path, which the edge
+  // closes into a cycle (link edges are never removed, and a cycle grows
+  // only by a third edge at one of its vertices).
+  void addLinkEdge(uint32_t vertex_slot, const uint32_t edge_slot[3], int k) {
+    uint32_t ends[2];
+    linkEndsAt(edge_slot, k, ends);
+    PathEnd far[2];
+    for (int i = 0; i < 2; ++i) {
+      const uint32_t degree = faces_[edgeSlotOfEnd(ends[i])];
+      if (degree >= 2) {
+        link_inert_[vertex_slot] = 1;
+        return;
+      }
+      far[i] = degree == 0 ? PathEnd{ends[i], 1} : path_ends_[ends[i]];
+    }
+    if (far[0].other_end == ends[1]) {
+      link_inert_[vertex_slot] = 1;
+      return;
+    }
+    const uint32_t size = far[0].size + far[1].size;
+    path_ends_[far[0].other_end] = {far[1].other_end, size};
+    path_ends_[far[1].other_end] = {far[0].other_end, size};
+    notePath(vertex_slot, far[0].other_end, far[1].other_end);
+  }
+
+  // A path of v's link just formed, by its ends: the rule's next application
+  // at v looks for its closer. A noted path that has since grown or closed
+  // never ends at both again, and is dropped then.
+  void notePath(uint32_t vertex_slot, uint32_t a, uint32_t b) {
+    noted_paths_.push_back({a, b, noted_head_[vertex_slot]});
+    noted_head_[vertex_slot] = uint32_t(noted_paths_.size() - 1);
+  }
+
+  struct PathCloser {
+    uint32_t rank, path_size;
+  };
+
+  // The closers of v's link, read before any is decided (6.4.3 computes L
+  // once; deciding one changes only its own path): for each noted path that
+  // still is one, with ends x and y, the pending candidate (v, x, y) if there
+  // is one, on both their edges. Ascending (by rank, which is by id), each
+  // with its path's vertex count; v's noted paths are consumed. A path has
+  // at most one closer and v at most d / 2 paths of two or more vertices.
+  uint32_t takePathClosers(uint32_t vertex_slot, PathCloser* out) {
+    uint32_t count = 0;
+    for (uint32_t i = noted_head_[vertex_slot]; i != kNone; i = noted_paths_[i].next) {
+      const uint32_t a = noted_paths_[i].end_a, b = noted_paths_[i].end_b;
+      if (faces_[edgeSlotOfEnd(a)] != 1 || faces_[edgeSlotOfEnd(b)] != 1 || path_ends_[a].other_end != b) continue;
+      const uint32_t rank = pendingOnBoth(edgeSlotOfEnd(a), edgeSlotOfEnd(b));
+      if (rank != kNone) out[count++] = {rank, path_ends_[a].size};
+    }
+    noted_head_[vertex_slot] = kNone;
+    std::sort(out, out + count, [](const PathCloser& p, const PathCloser& q) { return p.rank < q.rank; });
+    return count;
+  }
+
+  // The pending candidate on edge slots a and b (two edges at one vertex:
+  // at most one candidate has both), or kNone. Beyond the queue's edges no
+  // candidate is pending (phase 1 accepted all).
+  uint32_t pendingOnBoth(uint32_t a, uint32_t b) const {
+    if (a >= hard_edge_count_) return kNone;
+    for (uint32_t k = edge_offsets_[a]; k < edge_offsets_[a + 1]; ++k) {
+      const uint32_t rank = edge_ranks_[k];
+      const uint32_t* slots = hard_[rank].edge_slot;
+      if ((slots[0] == b || slots[1] == b || slots[2] == b) && hard_state_[rank] == kPending) return rank;
+    }
+    return kNone;
+  }
+
+  // 6.4.3: the link rule at the vertex of a queue vertex slot.
+  void vertexRule(uint32_t slot) {
     if (pending_at_vertex_[slot] == 0) return;
-    const uint32_t d = g_.degree[v];
+    const uint32_t d = vertex_degree_[slot];
     if (d > kMaxLinkDegree) return;
-    const uint32_t begin = vertex_offsets_[slot], end = vertex_offsets_[slot + 1];
     // Spec 13's charge: up to d steps per candidate at v, twice (a linear
-    // neighbour search's cost; the lookup below is cheaper, the charge stays).
-    const uint64_t steps = 2 * uint64_t(end - begin) * (d + 1);
+    // neighbour search's cost over a link rebuilt on each application; the
+    // link kept here costs far less, the charge stays).
+    const uint64_t steps = 2 * uint64_t(candidates_at_vertex_[slot]) * (d + 1);
     if (steps > work_left_) {
       out_of_work_ = true;
       return;
     }
     work_left_ -= steps;
-    // Every way out below that leaves v's candidates alone stays so for the
-    // rest of the run (a need, accepted faces only growing, a closed cycle
-    // of the link staying closed): v is marked and its candidates are not
-    // scanned again. The steps are charged all the same (spec 13 counts
-    // them per application).
-    if (link_dead_[slot]) return;
-    // The rule acts only on a pending candidate whose edges v-x and v-y each
-    // carry one accepted face (x and y are path ends of the link): without
-    // one, the scan below would change nothing.
-    bool can_close = false;
-    for (uint32_t k = begin; k < end && !can_close; ++k) {
-      const uint32_t t = vertex_cands_[k];
-      if (state_[t] != kPending) continue;
-      uint32_t x, y, e_vx, e_vy;
-      otherTwo(cands_[t], v, x, y, e_vx, e_vy);
-      can_close = facesOn(e_vx) == 1 && facesOn(e_vy) == 1;
-    }
-    if (!can_close) return;
-    auto leave = [&] { link_dead_[slot] = 1; };
-    // v's neighbours as they appear in its candidates, each with its link
-    // degree (accepted faces on edge v-x) and link partners.
-    uint32_t link_degree[kMaxLinkDegree], partner[kMaxLinkDegree][2];
-    uint32_t seen = 0;
-    // x's index among them: local_of_ remembers it under this call's stamp,
-    // so a lookup is one load, not a search of the neighbours seen (a
-    // non-manifold CAD vertex has dozens).
-    if (++stamp_ == kStampLimit) {
-      std::fill(local_of_.begin(), local_of_.end(), 0);
-      stamp_ = 1;
-    }
-    const uint32_t stamp_base = stamp_ * kMaxLinkDegree;
-    auto local = [&](uint32_t x) {
-      const uint32_t known = local_of_[x];
-      if (known >= stamp_base) return known - stamp_base;
-      local_of_[x] = stamp_base + seen;
-      link_degree[seen] = 0;
-      return seen++;
-    };
-    for (uint32_t k = begin; k < end; ++k) {
-      const Candidate& c = cands_[vertex_cands_[k]];
-      uint32_t x, y, e_vx, e_vy;
-      otherTwo(c, v, x, y, e_vx, e_vy);
-      // A border or non-manifold edge at v: its link is no single cycle.
-      if (needOf(e_vx) != 2 || needOf(e_vy) != 2 || facesOn(e_vx) > 2 || facesOn(e_vy) > 2) return leave();
-      uint32_t sx = local(x), sy = local(y);
-      if (state_[vertex_cands_[k]] == kAccepted) {
-        partner[sx][link_degree[sx]++] = sy;
-        partner[sy][link_degree[sy]++] = sx;
-      }
-    }
-    // Label the link's paths and count their vertices; a closed cycle means
-    // the accepted link is complete or v is no manifold vertex: leave it.
-    uint32_t path_of[kMaxLinkDegree], path_size[kMaxLinkDegree];
-    uint32_t paths = 0;
-    for (uint32_t i = 0; i < seen; ++i) path_of[i] = kNone;
-    for (uint32_t i = 0; i < seen; ++i) {
-      if (link_degree[i] == 2 || path_of[i] != kNone) continue;
-      uint32_t id = paths++, size = 0, previous = kNone, at = i;
-      while (at != kNone) {
-        path_of[at] = id;
-        ++size;
-        uint32_t next = kNone;
-        for (uint32_t j = 0; j < link_degree[at]; ++j)
-          if (partner[at][j] != previous && path_of[partner[at][j]] == kNone) next = partner[at][j];
-        previous = at;
-        at = next;
-      }
-      path_size[id] = size;
-    }
-    for (uint32_t i = 0; i < seen; ++i)
-      if (path_of[i] == kNone) return leave();
-    for (uint32_t k = begin; k < end; ++k) {
-      uint32_t t = vertex_cands_[k];
-      if (state_[t] != kPending) continue;
-      uint32_t x, y, e_vx, e_vy;
-      otherTwo(cands_[t], v, x, y, e_vx, e_vy);
-      uint32_t sx = local(x), sy = local(y);
-      if (link_degree[sx] != 1 || link_degree[sy] != 1 || path_of[sx] != path_of[sy]) continue;
-      // t would close the path x ... y into a cycle around v.
-      if (path_size[path_of[sx]] < d)
-        reject(t);
+    if (link_inert_[slot]) return;
+    PathCloser closers[kMaxLinkDegree / 2];
+    const uint32_t count = takePathClosers(slot, closers);
+    for (uint32_t i = 0; i < count; ++i) {
+      // The closer would close its path x ... y into a cycle around v.
+      if (closers[i].path_size < d)
+        reject(closers[i].rank);
       else
-        accept(t);
+        accept(closers[i].rank);
     }
-  }
-
-  static void otherTwo(const Candidate& c, uint32_t v, uint32_t& x, uint32_t& y, uint32_t& e_vx, uint32_t& e_vy) {
-    // e[0] = {v0,v1}, e[1] = {v1,v2}, e[2] = {v0,v2}.
-    if (c.v[0] == v) x = c.v[1], y = c.v[2], e_vx = c.e[0], e_vy = c.e[2];
-    else if (c.v[1] == v) x = c.v[0], y = c.v[2], e_vx = c.e[0], e_vy = c.e[1];
-    else x = c.v[0], y = c.v[1], e_vx = c.e[2], e_vy = c.e[1];
   }
 
   const EdgeGraph& g_;
@@ -341,18 +429,32 @@ class Propagation {
   const std::vector<uint32_t>& share_;  // candidates per edge id
   const std::vector<uint32_t>& need_;
   std::vector<uint8_t>& state_;
-  std::vector<uint32_t> alive_, faces_;  // per queue edge slot: live candidates, accepted faces
-  std::vector<uint32_t> pending_;  // phase-2 candidates, ascending
-  std::vector<uint32_t> hard_edges_, hard_vertices_, edge_slot_, vertex_slot_;
-  std::vector<uint32_t> edge_offsets_, edge_cands_, vertex_offsets_, vertex_cands_, pending_at_vertex_;
-  std::vector<uint8_t> queued_;
-  std::vector<uint8_t> link_dead_;  // per queue vertex slot: the link rule can no longer act there
-  // vertexRule's neighbour indexes: per vertex id stamp * kMaxLinkDegree +
-  // index, valid when written under the current stamp (sized with the queue
-  // indexes, which phase 2 alone builds).
-  static constexpr uint32_t kStampLimit = UINT32_MAX / kMaxLinkDegree;
-  std::vector<uint32_t> local_of_;
-  uint32_t stamp_ = 0;
+  std::vector<uint32_t> pending_;  // phase-2 candidates, ascending: their ids by rank
+  std::vector<HardCandidate> hard_;  // per rank
+  std::vector<uint8_t> hard_state_;  // per rank: state_[pending_[rank]]
+  // Edge slots: first the queue's edges (hard_edge_count_ of them, by id),
+  // then the other edges at queue vertices. hard_edges_: the queue edges' ids.
+  std::vector<uint32_t> hard_edges_, edge_slot_;
+  uint32_t hard_edge_count_ = 0;
+  std::vector<uint32_t> hard_vertices_, vertex_slot_;  // queue vertices by slot (ascending ids), and back
+  std::vector<uint32_t> faces_;  // per edge slot: accepted faces
+  // Per queue edge slot: live candidates, need, and its pending candidates'
+  // ranks (edge_ranks_ from edge_offsets_[slot]).
+  std::vector<uint32_t> alive_, edge_need_, edge_offsets_, edge_ranks_;
+  // Per queue vertex slot: its degree, its candidates in any state (spec
+  // 13's charge), its pending ones, and whether the link rule can no longer
+  // act there.
+  std::vector<uint32_t> vertex_degree_, candidates_at_vertex_, pending_at_vertex_;
+  std::vector<uint8_t> link_inert_;
+  std::vector<PathEnd> path_ends_;  // per link end (endOf): valid at a path's ends
+  // Per queue vertex slot, the head of its list of paths noted since its
+  // rule last ran (entries never reclaimed: at most one per link edge added).
+  struct NotedPath {
+    uint32_t end_a, end_b, next;
+  };
+  std::vector<NotedPath> noted_paths_;
+  std::vector<uint32_t> noted_head_;
+  std::vector<uint8_t> queued_;  // per queue item
   std::vector<uint32_t> queue_;
   size_t head_ = 0;
   uint64_t work_left_;
