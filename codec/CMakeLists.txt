@@ -7,6 +7,7 @@ include(GNUInstallDirs)
 
 set(wfc_codec_sources
   src/common/byte_io.cpp
+  src/common/raw_bits.cpp
   src/common/crc32.cpp
   src/common/errors.cpp
   src/attributes/attribute_types.cpp

@@ -26,6 +26,7 @@ add_executable(wfc_stream_tests
   correction_stream_test.cpp
   winding_stream_test.cpp
   rans_coder_test.cpp
+  raw_bits_test.cpp
   hint_stream_test.cpp
   vertex_stream_test.cpp
   edge_stream_test.cpp

@@ -14,8 +14,10 @@
 #include <vector>
 
 #include "common/rans_coder.h"
+#include "common/raw_bits.h"
 #include "prepare/quantization.h"
 #include "reconstruction/face_model.h"
+#include "streams/residual_model.h"
 #include "streams/vertex_prediction_order.h"
 #include "streams/vertex_stream.h"
 #include "support/reference_faces.h"
@@ -392,6 +394,13 @@ TEST(PredictionOrder, predictionOrderIsSmallerThanIdOrderOnSmoothMeshes) {
     EXPECT_LT(encode(m, Stream::kPredictionOrder).size(), encode(m, Stream::kIdOrder).size());
 }
 
+// A stream's rANS part and raw bits (spec 2.6).
+wfc::RansAndRawParts ransPart(const std::vector<uint8_t>& bytes) {
+  wfc::RansAndRawParts parts;
+  EXPECT_TRUE(wfc::splitRansAndRawBits(bytes.data(), bytes.size(), "vertex stream", parts).ok());
+  return parts;
+}
+
 TEST(PredictionOrder, theFirstDecisionOfAStreamNamesItsOrder) {
   // Both orders allowed: the writer keeps the smaller stream, which decodes
   // without being told its order. The two single-order streams differ from
@@ -411,24 +420,48 @@ TEST(PredictionOrder, theFirstDecisionOfAStreamNamesItsOrder) {
   // The first decision flipped: read in the other order, the stream gives
   // other cells or is rejected, never these.
   std::vector<uint8_t> flipped = pred;
-  flipped[1] ^= 0x08;  // bit 11 of the initial state: the first raw bit (spec 2.4)
+  // Bit 11 of the initial state: the first raw bit (spec 2.4), in the rANS
+  // part after its size (2.6).
+  flipped[size_t(ransPart(pred).rans - pred.data()) + 1] ^= 0x08;
   std::vector<int32_t> cells;
   if (decode(flipped, flipped.size(), m, kInt32Min, kInt32Max, cells).ok()) {
     EXPECT_NE(cells, m.cells);
   }
 }
 
+TEST(ResidualModel, magnitudeSymbolsNameTheClassAndTheBitBelowTheTop) {
+  // Spec 9.1.6's table: 1 -> 0; 2, 3 -> 1, 2; 4..5 -> 3 and 6..7 -> 4 with
+  // one raw bit; class k -> 2k - 3 and 2k - 2 with k - 2 raw bits.
+  EXPECT_EQ(wfc::magnitudeSymbolOf(1), 0u);
+  EXPECT_EQ(wfc::magnitudeSymbolOf(2), 1u);
+  EXPECT_EQ(wfc::magnitudeSymbolOf(3), 2u);
+  EXPECT_EQ(wfc::magnitudeSymbolOf(5), 3u);
+  EXPECT_EQ(wfc::magnitudeSymbolOf(6), 4u);
+  EXPECT_EQ(wfc::magnitudeSymbolOf(0xFFFFFFFFull), 62u);  // the last of 33 classes' 63 symbols
+  EXPECT_EQ(wfc::magnitudeSymbols(33), 63);
+  EXPECT_EQ(wfc::magnitudeSymbols(1), 1);  // a model needs one symbol
+  std::mt19937_64 rng(9);
+  for (int i = 0; i < 100000; ++i) {
+    const uint64_t m = 1 + (rng() >> (32 + rng() % 32));  // 1 .. 2^32 - 1, every class
+    const uint32_t symbol = wfc::magnitudeSymbolOf(m);
+    const int low = wfc::lowBitsOf(symbol);
+    ASSERT_EQ(low, std::max(0, wfc::bitLength(m) - 2)) << m;
+    ASSERT_EQ(wfc::magnitudeOf(symbol, m & ((uint64_t(1) << low) - 1)), m) << m;
+  }
+}
+
 TEST(VertexStream, encodeMatchesGoldenBytes) {
   // Pins the stream format (spec 9.1): any change to the order, a rule,
   // a table, a context or a model must be a deliberate format change.
-  EXPECT_EQ(hexOf(encode(goldenMesh(), Stream::kIdOrder)), "80a14700dea1e9221852dd535a5d844269922f1b0fd1ac1057122913d1a2bd9cf55036acb595eb3f6b2c3d9b48cc5334596960ee43ee340923c84f0cc4f8c4be74ad612bcd3b8a99661a1e2a2e58985c3acce35ef2d80484a5e8467a3a17886009bbae9b5bdc52674a3cfcdff48c741342a7d636ea15c4927618905a0ecdbd3c6f81d08f4389ed57e7c54040");
-  EXPECT_EQ(hexOf(encode(goldenMesh(), Stream::kPredictionOrder)), "a8690300c469e4a2158b5512a45e948a0b7dec21ef7a3030f8805e4591fe6d01e453efd655b05f6dd509319045362e32fe352bcf7ecd7f7a178295623b23ffcc636a752dd18af779dc2feca997988176977e78b4f8ab74696f87fd37873786d02909555684afa1fda816f72a17b7194ef3673056339bc94aed217a8e03ebadd806cc80ca");
+  EXPECT_EQ(hexOf(encode(goldenMesh(), Stream::kIdOrder)), "5648216d4d965263a21295265318dbebd5ca415601d9187321e9cdae2242bc5f14ff2aa30b71e13a7fefde444b171a7e28795d485eb91b0e9e15fa210dcc8975585d19620d8e122943a25659216720004ca99ee394b1ab9a64090b490a243349214452a3e95c5e10088e53eb6d8da609c579bed731b2dcb408335a0b7d0fb363a8d63a5b25006cb99a5710");
+  EXPECT_EQ(hexOf(encode(goldenMesh(), Stream::kPredictionOrder)), "5455a910005cd12c534392a65ae94a97d2ff4811f10d0389f1e588e1c715e8bf3aa8a19434d588ef5e115ed759a2e81bdfc1ec2dbb4e3e55939a0c21b88e6ad578609b8230e8f82ab70bf1230b3bf71cebbbe3f5cb9a844cc45323a5207cb4e7f27a053d7985ca68bdadd134a138cff73a46969b1661466ba1ef61760cd55a67ab048045f801");
 }
 
 // The snapping decision (spec 9.1.6): the second of a stream, after the
 // order (9.1.2).
 bool snappingOn(const std::vector<uint8_t>& bytes) {
-  wfc::RansDecoder rc(bytes.data(), bytes.size());
+  const wfc::RansAndRawParts parts = ransPart(bytes);
+  wfc::RansDecoder rc(parts.rans, parts.rans_size);
   rc.bits(1);  // the order
   return rc.bits(1) == 1;
 }

@@ -1032,12 +1032,25 @@ int main(int argc, char** argv) {
     writeMustFail(fail_dir, "corrupt_stream-copies-flag-on-a-stream-without", header(tet, 5, {0x10}));
   }
   writeMustFail(fail_dir, "corrupt_stream-vertex-stream-cut-short", raw(tet, [](RawContainer& c) { c.raw[kVertex].resize(c.raw[kVertex].size() - 2); }));
-  writeMustFail(fail_dir, "corrupt_stream-vertex-stream-odd-size",
+  // The vertex stream is the size of its rANS part (one varint byte for the
+  // tetrahedron), that part, the raw bits (format-spec 2.5).
+  writeMustFail(fail_dir, "corrupt_stream-vertex-stream-rans-part-odd-size",
+                raw(tet, [](RawContainer& c) { ++c.raw[kVertex][0]; }));
+  writeMustFail(fail_dir, "corrupt_stream-vertex-stream-rans-part-past-the-end",
+                raw(tet, [](RawContainer& c) { c.raw[kVertex][0] = uint8_t(c.raw[kVertex].size()); }));
+  writeMustFail(fail_dir, "corrupt_stream-vertex-stream-rans-size-not-canonical", raw(tet, [](RawContainer& c) {
+    std::vector<uint8_t>& v = c.raw[kVertex];
+    v[0] |= 0x80;  // the same value with a redundant zero group (format-spec 2.2)
+    v.insert(v.begin() + 1, 0x00);
+  }));
+  writeMustFail(fail_dir, "corrupt_stream-vertex-stream-trailing-byte",
                 raw(tet, [](RawContainer& c) { c.raw[kVertex].push_back(0); }));
   writeMustFail(fail_dir, "corrupt_stream-vertex-stream-trailing-word",
                 raw(tet, [](RawContainer& c) { c.raw[kVertex].insert(c.raw[kVertex].end(), {0, 0}); }));
+  writeMustFail(fail_dir, "corrupt_stream-vertex-stream-raw-padding-bit-set",
+                raw(tet, [](RawContainer& c) { c.raw[kVertex].back() |= 0x80; }));
   writeMustFail(fail_dir, "corrupt_stream-vertex-stream-bad-initial-state", raw(tet, [](RawContainer& c) {
-    c.raw[kVertex][2] = 0, c.raw[kVertex][3] = 0;
+    c.raw[kVertex][3] = 0, c.raw[kVertex][4] = 0;  // the state's upper half: below 2^16
   }));
   writeMustFail(fail_dir, "corrupt_stream-vertex-stream-empty-with-vertices",
                 raw(tet, [](RawContainer& c) { c.raw[kVertex].clear(); }));

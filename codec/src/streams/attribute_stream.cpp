@@ -52,33 +52,38 @@ void writeNormals(const std::vector<int32_t>& cells, int bits, const AttributeCo
   const std::vector<int32_t> predicted = predictedNormalCells(c, bits, flip);
   NormalModels models(bits);
   RansEncoder rc;
+  RawBitWriter raw;
   rc.putBits(flip, 1);
   int previous_u = 0, previous_v = 0;
   for (uint32_t v = 0; v < c.vertex_count; ++v) {
     const int64_t ru = int64_t(cells[2 * size_t(v)]) - predicted[2 * size_t(v)];
     const int64_t rv = int64_t(cells[2 * size_t(v) + 1]) - predicted[2 * size_t(v) + 1];
-    models.u(previous_u, previous_v).encode(rc, ru);
+    models.u(previous_u, previous_v).encode(rc, raw, ru);
     const int u_bits = bitLength(uint64_t(ru < 0 ? -ru : ru));
-    models.v(u_bits).encode(rc, rv);
+    models.v(u_bits).encode(rc, raw, rv);
     previous_u = u_bits;
     previous_v = bitLength(uint64_t(rv < 0 ? -rv : rv));
   }
-  rc.finish(out);
+  writeRansWithRawBits(rc, raw, out);
 }
 
 Status readNormals(const AttributeHeader& coding, const AttributeContext& c, std::vector<int32_t>& cells) {
   const std::string what = "attribute stream '" + coding.name + "'";
-  RansDecoder rc(coding.stream.data, coding.stream.size);
+  RansAndRawParts parts;
+  Status st = splitRansAndRawBits(coding.stream.data, coding.stream.size, what.c_str(), parts);
+  if (!st.ok()) return st;
+  RansDecoder rc(parts.rans, parts.rans_size);
+  RawBitReader raw(parts.raw, parts.raw_size);
   const bool flip = rc.bits(1) != 0;
   const std::vector<int32_t> predicted = predictedNormalCells(c, coding.bits, flip);
   const int64_t max_cell = (int64_t(1) << coding.bits) - 1;
   NormalModels models(coding.bits);
   cells.resize(size_t(c.vertex_count) * 2);
   int previous_u = 0, previous_v = 0;
-  for (uint32_t v = 0; v < c.vertex_count && !rc.overrun(); ++v) {
-    const int64_t ru = models.u(previous_u, previous_v).decode(rc);
+  for (uint32_t v = 0; v < c.vertex_count && !rc.overrun() && !raw.overrun(); ++v) {
+    const int64_t ru = models.u(previous_u, previous_v).decode(rc, raw);
     const int u_bits = bitLength(uint64_t(ru < 0 ? -ru : ru));
-    const int64_t rv = models.v(u_bits).decode(rc);
+    const int64_t rv = models.v(u_bits).decode(rc, raw);
     previous_u = u_bits;
     previous_v = bitLength(uint64_t(rv < 0 ? -rv : rv));
     const int64_t u = predicted[2 * size_t(v)] + ru, w = predicted[2 * size_t(v) + 1] + rv;
@@ -87,10 +92,11 @@ Status readNormals(const AttributeHeader& coding, const AttributeContext& c, std
     cells[2 * size_t(v)] = int32_t(u);
     cells[2 * size_t(v) + 1] = int32_t(w);
   }
-  if (!rc.finishedExactly())
+  if (!rc.finishedExactly() || !raw.finishedExactly())
     return Status::failure(Error::kCorruptStream,
-                           what + (rc.overrun() ? ": its bytes end before its last symbol"
-                                                : ": bytes left after the last vertex, or a bad coder state"));
+                           what + (rc.overrun() || raw.overrun()
+                                       ? ": its bytes end before its last symbol"
+                                       : ": bytes left after the last vertex, or a bad coder state"));
   return Status::success();
 }
 

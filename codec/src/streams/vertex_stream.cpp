@@ -10,6 +10,7 @@
 
 #include "common/byte_io.h"
 #include "common/rans_coder.h"
+#include "common/raw_bits.h"
 #include "streams/residual_model.h"
 #include "streams/vertex_prediction_order.h"
 
@@ -319,7 +320,8 @@ struct CopyModels {
 template <int K>
 class Contexts {
  public:
-  Contexts(uint32_t n, int classes) : bits_(size_t(n) * K, 0), models_(kRuleCount * K * kBuckets, ResidualModel(classes)) {}
+  Contexts(uint32_t n, int classes)
+      : bits_(size_t(n) * K, 0), models_(size_t(kRuleCount) * K * kBuckets, ResidualModel(classes)) {}
 
   ResidualModel& model(const Prediction& p, int axis, const int current_bits[K]) const {
     int neighbours = 0;
@@ -381,6 +383,7 @@ void writeWithPredictor(const Predictor& predictor, const std::vector<int32_t>& 
   CopyModels copy;
   uint32_t last_distance = 0;
   RansEncoder rc;
+  RawBitWriter raw;
   if (order_decision != kNoOrderDecision) rc.putBits(uint32_t(order_decision != 0), 1);
   rc.putBits(snapping, 1);
   for (uint32_t v = 0; v < n; ++v) {  // v: a place
@@ -406,9 +409,8 @@ void writeWithPredictor(const Predictor& predictor, const std::vector<int32_t>& 
       ResidualModel& m = contexts.model(p, d, current_bits);
       const int64_t r = int64_t(cells[K * size_t(v) + d]) - p.cell[d];
       const uint64_t magnitude = uint64_t(r < 0 ? -r : r);  // < 2^32: both sides are in int32
-      const int size_class = bitLength(magnitude);
-      m.nonzero.encode(rc, size_class != 0);
-      if (size_class != 0) {
+      m.nonzero.encode(rc, magnitude != 0);
+      if (magnitude != 0) {
         int32_t values[kMaxSnapValues];
         const uint32_t count = snapping ? predictor.snapValues<K>(v, d, p.cell[d], cells.data(), values) : 0;
         uint32_t rank = 0;
@@ -419,13 +421,13 @@ void writeWithPredictor(const Predictor& predictor, const std::vector<int32_t>& 
           if (rank + 1 < count) snap.rank[std::min<uint32_t>(rank, 3)].encode(rc, 0);
           snapped = 1;
         } else {
-          m.encodeMagnitude(rc, magnitude, r < 0);
+          m.encodeMagnitude(rc, raw, magnitude, r < 0);
         }
       }
       current_bits[d] = contexts.record(v, d, magnitude);
     }
   }
-  rc.finish(out);
+  writeRansWithRawBits(rc, raw, out);
 }
 
 // A decision says whether snapping is on (spec 9.1.6): the encoder writes
@@ -547,8 +549,9 @@ void writeSmallest(const std::vector<int32_t>& cells, const EdgeList& edges, con
 // or an attribute stream's name, for messages.
 // copies: the header's COPIES (spec 9.1.8), positions only.
 template <int K>
-Status readWithPredictor(const Predictor& predictor, RansDecoder& rc, uint32_t vertex_count, int64_t min_cell,
-                         int64_t max_cell, const char* what, bool copies, std::vector<int32_t>& cells) {
+Status readWithPredictor(const Predictor& predictor, RansDecoder& rc, RawBitReader& raw, uint32_t vertex_count,
+                         int64_t min_cell, int64_t max_cell, const char* what, bool copies,
+                         std::vector<int32_t>& cells) {
   Contexts<K> contexts(vertex_count, sizeClasses(min_cell, max_cell));
   SnapModels snap;
   CopyModels copy;
@@ -595,7 +598,7 @@ Status readWithPredictor(const Predictor& predictor, RansDecoder& rc, uint32_t v
           snapped = 1;
         } else {
           bool negative = false;
-          magnitude = m.decodeMagnitude(rc, negative);  // < 2^33: c stays far inside int64
+          magnitude = m.decodeMagnitude(rc, raw, negative);  // < 2^32: c stays far inside int64
           c = negative ? c - int64_t(magnitude) : c + int64_t(magnitude);
         }
       }
@@ -609,13 +612,14 @@ Status readWithPredictor(const Predictor& predictor, RansDecoder& rc, uint32_t v
       current_bits[d] = contexts.record(v, d, magnitude);
     }
     // A truncated stream decodes zeros from here on; its end is rejected below.
-    if (rc.overrun()) break;
+    if (rc.overrun() || raw.overrun()) break;
   }
-  if (!rc.finishedExactly()) {
+  if (!rc.finishedExactly() || !raw.finishedExactly()) {
     cells.clear();
-    return Status::failure(Error::kCorruptStream, std::string(what) +
-                                                      (rc.overrun() ? ": truncated (read past the end)"
-                                                                    : ": bytes left after the last vertex, or a bad coder state"));
+    return Status::failure(Error::kCorruptStream,
+                           std::string(what) + (rc.overrun() || raw.overrun()
+                                                    ? ": truncated (read past the end)"
+                                                    : ": bytes left after the last vertex, or a bad coder state"));
   }
   if (!predictor.inIdOrder()) {
     std::vector<int32_t> by_id(cells.size());
@@ -651,14 +655,18 @@ Status readPredictedCells(const uint8_t* data, size_t size, uint32_t vertex_coun
   cells.clear();
   Status st = checkCellRange(min_cell, max_cell, vertex_count);
   if (!st.ok()) return st;
+  RansAndRawParts parts;
+  st = splitRansAndRawBits(data, size, "vertex stream", parts);
+  if (!st.ok()) return st;
+  RansDecoder rc(parts.rans, parts.rans_size);
+  RawBitReader raw(parts.raw, parts.raw_size);
   // The first decision names the prediction order (spec 9.1.1).
-  RansDecoder rc(data, size);
   const VertexPredictionOrder order =
       rc.bits(1) ? VertexPredictionOrder::kPredictionDegree : VertexPredictionOrder::kVertexIds;
   Predictor predictor;
   predictor.build(vertex_count, faces, edges, order);
   if (tables_built) tables_built();
-  return readWithPredictor<3>(predictor, rc, vertex_count, min_cell, max_cell, "vertex stream", copies, cells);
+  return readWithPredictor<3>(predictor, rc, raw, vertex_count, min_cell, max_cell, "vertex stream", copies, cells);
 }
 
 void writePredictedComponents(const std::vector<int32_t>& cells, int components, const PredictorFaces& faces,
@@ -683,14 +691,18 @@ Status readPredictedComponents(const uint8_t* data, size_t size, uint32_t vertex
   if (!st.ok()) return st;
   if (components < 1 || components > kMaxComponents)
     return Status::failure(Error::kInvalidArgument, "attribute: components must be 1..4");
-  RansDecoder rc(data, size);
+  RansAndRawParts parts;
+  st = splitRansAndRawBits(data, size, what, parts);
+  if (!st.ok()) return st;
+  RansDecoder rc(parts.rans, parts.rans_size);
+  RawBitReader raw(parts.raw, parts.raw_size);
   Predictor predictor;
   predictor.build(vertex_count, faces, edges, VertexPredictionOrder::kVertexIds);
   switch (components) {
-    case 1: return readWithPredictor<1>(predictor, rc, vertex_count, min_cell, max_cell, what, false, cells);
-    case 2: return readWithPredictor<2>(predictor, rc, vertex_count, min_cell, max_cell, what, false, cells);
-    case 3: return readWithPredictor<3>(predictor, rc, vertex_count, min_cell, max_cell, what, false, cells);
-    default: return readWithPredictor<4>(predictor, rc, vertex_count, min_cell, max_cell, what, false, cells);
+    case 1: return readWithPredictor<1>(predictor, rc, raw, vertex_count, min_cell, max_cell, what, false, cells);
+    case 2: return readWithPredictor<2>(predictor, rc, raw, vertex_count, min_cell, max_cell, what, false, cells);
+    case 3: return readWithPredictor<3>(predictor, rc, raw, vertex_count, min_cell, max_cell, what, false, cells);
+    default: return readWithPredictor<4>(predictor, rc, raw, vertex_count, min_cell, max_cell, what, false, cells);
   }
 }
 

@@ -5,7 +5,8 @@
 // vertex_prediction_order.h (the stream's first decision says which, 9.1.1),
 // by the per-axis median of up to 16 parallelograms over the decoded faces
 // (falling back to a face midpoint, the breadth-first parent, the previous
-// vertex), and the residuals are range coded (common/rans_coder.h) with contexts
+// vertex), and the residuals are range coded (common/rans_coder.h, their low
+// bits raw beside it: common/raw_bits.h) with contexts
 // from the prediction rule, the axis, the spread or size of the predicting
 // shape and the sizes of nearby residuals; a coordinate may instead name an
 // earlier neighbour's equal value (snapping, 9.1.6).
