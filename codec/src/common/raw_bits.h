@@ -2,7 +2,7 @@
 // predict (the bits below a residual's top two) packed least significant
 // first into bytes, so that reading them is a shift of a 64-bit word and not
 // a step of the coder's state: the decoder's next symbol does not wait for
-// them (measured: 2% of a decode against the same bits through the coder).
+// them (measured: 1.5-2% of a decode against the same bits through the coder).
 // A stream with both parts is a varint, the byte size of its rANS part,
 // that part, then the raw bytes to the stream's end.
 //

@@ -11,8 +11,10 @@
 // of coder steps per coordinate sets the decoder's pace. Three steps (zero
 // flag, magnitude, sign) replace five (the bit below the top had a model
 // of its own, the raw bits went through the coder 12 at a time); measured:
-// 0.16% more bytes over 22 corpus streams, 3.5-5% faster decoding of 6 of
-// them (bench/DECODE_SPEED.md). The
+// 3.5-5% faster decoding of 6 corpus streams, 0.16% more bytes summed over
+// 22, but 0.5-0.6% more vertex-stream bytes per mesh (geometric mean of the
+// full benchmark) and 2-3% on meshes under 900 vertices: the twice larger
+// alphabet learns slower (bench/DECODE_SPEED.md). The
 // sign keeps its model: on smooth meshes a parallelogram's residual leans
 // to one side (1.5% of camelhead's stream at q 11).
 #pragma once
