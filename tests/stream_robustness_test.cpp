@@ -124,7 +124,7 @@ TEST(StreamRobustness, decodeRejectsUnknownVersion) {
   const std::vector<uint8_t> base = encodeOrDie(awkwardMesh());
   // Every other version, older ones included: one format version until a
   // release (format-spec 1.3).
-  for (int version : {0, 1, 2, 3, 4, 5, 6, 7, 9, 255}) {
+  for (int version : {0, 1, 2, 3, 4, 5, 6, 7, 8, 10, 255}) {
     std::vector<uint8_t> s = withHeaderByte(base, 4, uint8_t(version));
     wfc::Mesh out;
     EXPECT_EQ(decodeCopy(s.data(), s.size(), out), Error::kUnsupportedVersion) << "version " << version;

@@ -429,32 +429,36 @@ TEST(PredictionOrder, theFirstDecisionOfAStreamNamesItsOrder) {
   }
 }
 
-TEST(ResidualModel, magnitudeSymbolsNameTheClassAndTheBitBelowTheTop) {
-  // Spec 9.1.6's table: 1 -> 0; 2, 3 -> 1, 2; 4..5 -> 3 and 6..7 -> 4 with
-  // one raw bit; class k -> 2k - 3 and 2k - 2 with k - 2 raw bits.
-  EXPECT_EQ(wfc::magnitudeSymbolOf(1), 0u);
-  EXPECT_EQ(wfc::magnitudeSymbolOf(2), 1u);
-  EXPECT_EQ(wfc::magnitudeSymbolOf(3), 2u);
-  EXPECT_EQ(wfc::magnitudeSymbolOf(5), 3u);
-  EXPECT_EQ(wfc::magnitudeSymbolOf(6), 4u);
-  EXPECT_EQ(wfc::magnitudeSymbolOf(0xFFFFFFFFull), 62u);  // the last of 33 classes' 63 symbols
-  EXPECT_EQ(wfc::magnitudeSymbols(33), 63);
-  EXPECT_EQ(wfc::magnitudeSymbols(1), 1);  // a model needs one symbol
+TEST(ResidualModel, residualsOfEveryClassRoundTripThroughCoderAndRawBits) {
+  // Spec 9.1.6: class, sign and the bit below the top through the coder,
+  // the bits below those two raw (2.6); every class up to 32 bits.
   std::mt19937_64 rng(9);
-  for (int i = 0; i < 100000; ++i) {
-    const uint64_t m = 1 + (rng() >> (32 + rng() % 32));  // 1 .. 2^32 - 1, every class
-    const uint32_t symbol = wfc::magnitudeSymbolOf(m);
-    const int low = wfc::lowBitsOf(symbol);
-    ASSERT_EQ(low, std::max(0, wfc::bitLength(m) - 2)) << m;
-    ASSERT_EQ(wfc::magnitudeOf(symbol, m & ((uint64_t(1) << low) - 1)), m) << m;
+  std::vector<int64_t> sent;
+  for (int i = 0; i < 20000; ++i) {
+    const int64_t m = i % 7 == 0 ? 0 : int64_t(1 + (rng() >> (32 + rng() % 32)));  // 0 .. 2^32 - 1
+    sent.push_back(rng() % 2 ? -m : m);
   }
+  wfc::ResidualModel model(33);
+  wfc::RansEncoder rc;
+  wfc::RawBitWriter raw;
+  for (int64_t r : sent) model.encode(rc, raw, r);
+  std::vector<uint8_t> bytes;
+  wfc::writeRansWithRawBits(rc, raw, bytes);
+  wfc::RansAndRawParts parts;
+  ASSERT_TRUE(wfc::splitRansAndRawBits(bytes.data(), bytes.size(), "test", parts).ok());
+  wfc::RansDecoder d(parts.rans, parts.rans_size);
+  wfc::RawBitReader bits(parts.raw, parts.raw_size);
+  wfc::ResidualModel twin(33);
+  for (int64_t r : sent) ASSERT_EQ(twin.decode(d, bits), r);
+  EXPECT_TRUE(d.finishedExactly());
+  EXPECT_TRUE(bits.finishedExactly());
 }
 
 TEST(VertexStream, encodeMatchesGoldenBytes) {
   // Pins the stream format (spec 9.1): any change to the order, a rule,
   // a table, a context or a model must be a deliberate format change.
-  EXPECT_EQ(hexOf(encode(goldenMesh(), Stream::kIdOrder)), "5648216d4d965263a21295265318dbebd5ca415601d9187321e9cdae2242bc5f14ff2aa30b71e13a7fefde444b171a7e28795d485eb91b0e9e15fa210dcc8975585d19620d8e122943a25659216720004ca99ee394b1ab9a64090b490a243349214452a3e95c5e10088e53eb6d8da609c579bed731b2dcb408335a0b7d0fb363a8d63a5b25006cb99a5710");
-  EXPECT_EQ(hexOf(encode(goldenMesh(), Stream::kPredictionOrder)), "5455a910005cd12c534392a65ae94a97d2ff4811f10d0389f1e588e1c715e8bf3aa8a19434d588ef5e115ed759a2e81bdfc1ec2dbb4e3e55939a0c21b88e6ad578609b8230e8f82ab70bf1230b3bf71cebbbe3f5cb9a844cc45323a5207cb4e7f27a053d7985ca68bdadd134a138cff73a46969b1661466ba1ef61760cd55a67ab048045f801");
+  EXPECT_EQ(hexOf(encode(goldenMesh(), Stream::kIdOrder)), "58a221d800d2a105b3608b6b0c73315711afea22febb8203b4e0727048bf6c25885594211eb17bc8d93c0b0aa8032cb97954ea9f3c339fe40967bd369e849052e7ea3ebb083962dc94427a96e1d780f9a00caa1877a8e9800b9a64090b490a243349214452a3e95c5e10088e53eb6d8da609c579bed731b2dcb408335a0b7d0fb363a8d63a5b25006cb99a5710");
+  EXPECT_EQ(hexOf(encode(goldenMesh(), Stream::kPredictionOrder)), "52b3a9a17cb2223a339bba7a3214c0ff5f3e90b702b19088c261670198390c3008478816eceeb90839b28be14d223976886cb7412e5f5d890856c1c1c86e3f921ca0a4ea5f028519c3c62126a20328f90c00549a844cc45323a5207cb4e7f27a053d7985ca68bdadd134a138cff73a46969b1661466ba1ef61760cd55a67ab048045f801");
 }
 
 // The snapping decision (spec 9.1.6): the second of a stream, after the

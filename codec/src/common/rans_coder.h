@@ -218,7 +218,7 @@ struct BitModel {
 // larger, most on CAD meshes whose statistics change from part to part.
 class SymbolModel {
  public:
-  static constexpr int kMaxSymbols = 63;  // the magnitude symbols of 33 size classes (9.1.6)
+  static constexpr int kMaxSymbols = 40;
 
   explicit SymbolModel(int size = 1) { reset(size); }
 

@@ -22,7 +22,7 @@ constexpr uint8_t kMagic[4] = {'W', 'F', 'C', 0x1A};
 // The one format version this code writes and reads. Until a release is
 // tagged, a format change replaces it (format-spec 1.3): the decoder reads
 // no other version.
-constexpr uint8_t kFormatVersion = 8;
+constexpr uint8_t kFormatVersion = 9;
 constexpr int kStreamCount = StreamInfo::kStreamCount;
 enum StreamId {
   kVertexStream = 0,

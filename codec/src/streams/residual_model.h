@@ -1,20 +1,17 @@
 // A signed residual under adaptive models (format-spec 9.1.6): whether it
-// is zero; its magnitude symbol, which names the magnitude's size class
-// (its bit length) and, from class 2 on, the bit below the top one; its
-// sign; and the bits below those two, raw (2.6). The vertex stream codes
-// positions with it (one model per context, between the zero flag and the
-// magnitude it may name a snap value instead), and the attribute streams
-// their cells (16.3, 16.4).
+// is zero, its size class (the bit length of its magnitude), its sign, the
+// bit below the top one (modelled per class) and the bits below those two,
+// raw (2.6). The vertex stream codes positions with it (one model per
+// context, between the zero flag and the class it may name a snap value
+// instead), and the attribute streams their cells (16.3, 16.4).
 //
-// Why one symbol for class and bit below the top, and the rest raw: a
-// decode waits for the coder state the one before it left, so the number
-// of coder steps per coordinate sets the decoder's pace. Three steps (zero
-// flag, magnitude, sign) replace five (the bit below the top had a model
-// of its own, the raw bits went through the coder 12 at a time); measured:
-// 0.16% more bytes over 22 corpus streams, 3.5-5% faster decoding of 6 of
-// them (bench/DECODE_SPEED.md). The
-// sign keeps its model: on smooth meshes a parallelogram's residual leans
-// to one side (1.5% of camelhead's stream at q 11).
+// Why the bits below the top two are raw, outside the coder: a decode waits
+// for the coder state the one before it left, so the coder steps per
+// coordinate set the decoder's pace, and a raw bit read from its own part
+// is not one. Measured (bench/DECODE_SPEED.md): against format 8's merged
+// symbol for class and bit below the top, the generated families' size
+// within 0.07% of format 7's (format 8: 0.4-0.5% larger) for about 1.3%
+// of decode time.
 #pragma once
 
 #include <algorithm>
@@ -32,39 +29,34 @@ inline int sizeClasses(int64_t min_cell, int64_t max_cell) {
   return std::min(33, bitLength(uint64_t(2 * (max_cell - min_cell))) + 1);
 }
 
-// Magnitude symbols: 0 is the magnitude 1; class c >= 2 has the two
-// symbols 2c - 3 + (the bit below the top one).
-inline int magnitudeSymbols(int classes) { return std::max(1, 2 * classes - 3); }
-inline uint32_t magnitudeSymbolOf(uint64_t magnitude) {
-  const int c = bitLength(magnitude);
-  return c == 1 ? 0 : uint32_t(2 * c - 3) + uint32_t((magnitude >> (c - 2)) & 1);
-}
-// The raw bits below a magnitude symbol's top two.
-inline int lowBitsOf(uint32_t symbol) { return symbol == 0 ? 0 : int(symbol + 1) / 2 - 1; }
-inline uint64_t magnitudeOf(uint32_t symbol, uint64_t low_bits) {
-  if (symbol == 0) return 1;
-  return ((uint64_t(2) | ((symbol + 1) & 1)) << lowBitsOf(symbol)) | low_bits;
-}
-
 struct ResidualModel {
-  explicit ResidualModel(int classes) : magnitude(magnitudeSymbols(classes)) {}
+  explicit ResidualModel(int classes) : size_class(classes - 1) {}
   BitModel nonzero;
-  SymbolModel magnitude;
+  SymbolModel size_class;  // class - 1
   BitModel sign;
+  BitModel below_top[34];
 
-  // The part after the zero flag: magnitude symbol, sign, low bits.
-  void encodeMagnitude(RansEncoder& rc, RawBitWriter& raw, uint64_t value, bool negative) {
-    const uint32_t symbol = magnitudeSymbolOf(value);
-    magnitude.encode(rc, symbol);
+  // The part after the zero flag: class, sign, the bit below the top one,
+  // the rest raw.
+  void encodeMagnitude(RansEncoder& rc, RawBitWriter& raw, uint64_t magnitude, bool negative) {
+    const int c = bitLength(magnitude);
+    size_class.encode(rc, uint32_t(c - 1));
     sign.encode(rc, negative);
-    const int low = lowBitsOf(symbol);
-    raw.put(value & ((uint64_t(1) << low) - 1), low);
+    if (c > 1) {
+      below_top[c].encode(rc, uint32_t(magnitude >> (c - 2)) & 1);
+      raw.put(magnitude & ((uint64_t(1) << (c - 2)) - 1), c - 2);
+    }
   }
   // Returns the magnitude (>= 1, < 2^32) and sets negative.
   WFC_INLINE uint64_t decodeMagnitude(RansDecoder& rc, RawBitReader& raw, bool& negative) {
-    const uint32_t symbol = magnitude.decode(rc);
+    const int c = int(size_class.decode(rc)) + 1;
     negative = sign.decode(rc) != 0;
-    return magnitudeOf(symbol, raw.get(lowBitsOf(symbol)));
+    uint64_t magnitude = uint64_t(1) << (c - 1);  // the top bit is implied by the class
+    if (c > 1) {
+      magnitude |= uint64_t(below_top[c].decode(rc)) << (c - 2);
+      magnitude |= raw.get(c - 2);
+    }
+    return magnitude;
   }
   // The whole residual, zero flag first.
   void encode(RansEncoder& rc, RawBitWriter& raw, int64_t r) {
@@ -74,8 +66,8 @@ struct ResidualModel {
   int64_t decode(RansDecoder& rc, RawBitReader& raw) {
     if (!nonzero.decode(rc)) return 0;
     bool negative = false;
-    const uint64_t value = decodeMagnitude(rc, raw, negative);
-    return negative ? -int64_t(value) : int64_t(value);
+    const uint64_t magnitude = decodeMagnitude(rc, raw, negative);
+    return negative ? -int64_t(magnitude) : int64_t(magnitude);
   }
 };
 
