@@ -277,9 +277,11 @@ wfc::EncodeOptions encodeOptions(int quantization_bits, int level, bool keep_ord
   return o;
 }
 
+// weld: merge the copies of each vertex first (wfc::weldVertices), as the
+// CLI's --weld does before it encodes.
 nb::bytes encode(const AnyArray& vertices, const AnyArray& faces, const std::vector<AttributeIn>& attributes,
                  int quantization_bits, int level, bool keep_order, bool lossless, bool has_grid, double gx, double gy,
-                 double gz, double gstep, const std::string& reconstruction, const AttributeBits& bits) {
+                 double gz, double gstep, const std::string& reconstruction, const AttributeBits& bits, bool weld) {
   checkShape(vertices, "vertices");
   checkShape(faces, "faces");
   const wfc::EncodeOptions options = encodeOptions(quantization_bits, level, keep_order, lossless, has_grid, gx, gy,
@@ -292,6 +294,7 @@ nb::bytes encode(const AnyArray& vertices, const AnyArray& faces, const std::vec
     nb::gil_scoped_release release;
     copyAttributeValues(attributes, mesh.attributes);
     st = toMesh(vertices, faces, mesh);
+    if (st.ok() && weld) st = wfc::weldVertices(mesh);
     if (st.ok()) st = wfc::encode(mesh, options, out);
   }
   throwIfFailed(st);

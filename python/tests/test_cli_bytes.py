@@ -152,3 +152,20 @@ def test_cli_decodes_the_attributes_python_encodes(wfc_cli, tmp_path):
     assert back.attribute_kinds == {"normal": "normal", "color": "color"}
     for name, x in attributes.items():
         assert np.array_equal(back.attributes[name], x), name
+
+
+def test_weld_gives_the_cli_bytes_and_merges_a_soup(wfc_cli, tmp_path):
+    v, f = ALL["torus"]()
+    soup_v, soup_f = v[f.reshape(-1)], np.arange(f.size, dtype=np.uint32).reshape(-1, 3)  # 3 copies a face
+    path, out = tmp_path / "soup.ply", tmp_path / "cli.wfc"
+    wfc.save(path, wfc.Mesh(soup_v, soup_f))
+    subprocess.run([wfc_cli, "encode", "-i", str(path), "-o", str(out), "--quiet", "--weld"], check=True)
+    welded = wfc.encode(soup_v, soup_f, weld=True)
+    assert welded == out.read_bytes()
+    assert len(welded) < len(wfc.encode(soup_v, soup_f)) / 2
+    back = wfc.decode(welded)
+    assert back.vertex_count == len(v) and back.face_count == len(f)
+    # Without weld every copy is kept; save passes the option on.
+    assert wfc.decode(wfc.encode(soup_v, soup_f)).vertex_count == len(soup_v)
+    wfc.save(tmp_path / "w.wfc", wfc.Mesh(soup_v, soup_f), weld=True)
+    assert (tmp_path / "w.wfc").read_bytes() == welded

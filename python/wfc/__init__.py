@@ -418,10 +418,11 @@ def encode(
     texcoord_bits: Optional[int] = None,
     color_bits: Optional[int] = None,
     generic_bits: Optional[int] = None,
+    weld: bool = False,
 ) -> bytes:
     """Encode a mesh into a wfc stream: the same bytes as ``wfc encode`` for the same mesh and
     options (``-q``, ``--level``, ``--keep-order``, ``--lossless``, ``--grid X,Y,Z,STEP``,
-    ``--reconstruct``, ``-qn``, ``-qt``, ``-qc``, ``-qg``).
+    ``--reconstruct``, ``-qn``, ``-qt``, ``-qc``, ``-qg``, ``--weld``).
 
     quantization_bits: 1..30 on Draco's grid (a cube whose side is the largest bounding-box
         extent, step = extent / (2**bits - 1)); ignored when ``lossless``.
@@ -446,12 +447,16 @@ def encode(
         grid of 2**bits - 1 steps over their largest extent, within half a step; 0 keeps them
         bit for bit. Integer values are always kept exactly.
     All four default to 0 with ``lossless``.
+    weld: first merge the copies of each vertex (bitwise equal float32 position and equal values
+        of every attribute) into the first of them, as Draco's encoder does and as the CLI's
+        ``--weld``: the stream then has fewer vertices and other indices, so it no longer
+        decodes to the arrays given (a triangle soup shrinks to a fraction of its size).
     """
     q, lossless, grid_args = _options(quantization_bits, lossless, grid)
     bits = _attribute_bits(lossless, normal_bits, texcoord_bits, color_bits, generic_bits)
     v = _vertices(vertices)
     return _wfc.encode(v, _faces(faces), _attributes(attributes, len(v)), q, int(level), bool(keep_order), lossless,
-                       *grid_args, str(reconstruction), bits)
+                       *grid_args, str(reconstruction), bits, bool(weld))
 
 
 def _limits(limits: Union[None, DecodeLimits, Mapping[str, int]]) -> Tuple[int, ...]:
