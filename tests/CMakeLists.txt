@@ -7,6 +7,8 @@
 #                     propagation against the specification's pseudo-code
 #   wfc_io_tests      the mesh-file library, and its readings against
 #                     OpenMesh's readers (the only use of OpenMesh here)
+#   wfc_memory_tests  the decoder's peak heap against format-spec 13's bound
+#                     (a program of its own: it replaces operator new/delete)
 find_package(GTest CONFIG REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)
 
@@ -47,7 +49,11 @@ add_executable(wfc_io_tests mesh_io_test.cpp mesh_io_attributes_test.cpp mesh_io
 target_include_directories(wfc_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/codec/io/src)
 target_link_libraries(wfc_io_tests PRIVATE wfc_io wfc_test_support GTest::gtest_main OpenMeshCore)
 
-foreach(program wfc_codec_tests wfc_stream_tests wfc_io_tests)
+# Its own program: its global operator new and delete count the heap.
+add_executable(wfc_memory_tests decode_memory_test.cpp)
+target_link_libraries(wfc_memory_tests PRIVATE wfc_test_support wfc GTest::gtest_main)
+
+foreach(program wfc_codec_tests wfc_stream_tests wfc_io_tests wfc_memory_tests)
   target_compile_options(${program} PRIVATE -Wall -Wextra)
   add_test(NAME ${program} COMMAND ${program} --gtest_brief=1)
 endforeach()

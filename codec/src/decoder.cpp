@@ -66,6 +66,14 @@ Status decodeFaces(const Header& h, const Streams& streams, const DecodeLimits& 
                                " 3-cycles would take more working memory than DecodeLimits::max_memory_bytes (" +
                                std::to_string(limits.max_memory_bytes) + ")");
   if (!st.ok()) return st;
+  // Spec 13 charges each 3-cycle 40 bytes, the candidate's 24 and its
+  // reconstruction state among them. A list that outgrew its reserve
+  // (volume meshes: more 3-cycles than 2/3 of the edges) holds up to as much
+  // again unused, through the reconstruction, the decode's peak there: on
+  // cube_40k-like grids of 22^3 cubes and more, 2-7% above B + 40 C. So it
+  // is cut to size before the reconstruction's state is built.
+  if (model.candidates.capacity() - model.candidates.size() > model.candidates.size() / 8)
+    std::vector<Candidate>(model.candidates).swap(model.candidates);
   clock.stageDone(2);
 
   Hints hints;
