@@ -117,7 +117,7 @@ foreach(target decode roundtrip decode_raw)
 endforeach()
 # The mesh-file readers on hostile files: one source, compiled per format,
 # so that each reader has its own corpus (fuzz/corpus/read_FORMAT).
-foreach(format ply obj off stl glb)
+foreach(format ply obj off stl gltf glb)
   string(SUBSTRING ${format} 0 1 first)
   string(SUBSTRING ${format} 1 -1 rest)
   string(TOUPPER ${first} first)

@@ -363,6 +363,93 @@ TEST(GltfRead, primitivesWithDifferentAttributesKeepOnlyWhatAllHave) {
   EXPECT_NE(dropped->message.find("TEXCOORD_0"), std::string::npos) << dropped->message;
 }
 
+// fuzz_read_gltf found it (tests/fuzz/corpus/read_gltf/
+// regression_texcoord_set_after_a_dropped_set.gltf): a set dropped (TEXCOORD_0 not VEC2, or not alike in every primitive) left
+// "texcoord1" alone, which the writer gave back as TEXCOORD_0, read back as
+// "texcoord".
+TEST(GltfRead, setsAfterADroppedSetAreNumberedWithoutGaps) {
+  Gltf g;
+  const int p = g.data(kTriangle, kFloat, 3, "VEC3");
+  const int uv3 = g.data(floats({0, 0, 0, 1, 0, 0, 0, 1, 0}), kFloat, 3, "VEC3");
+  const int uv = g.data(floats({0, 0, 1, 0, 0, 1}), kFloat, 3, "VEC2");
+  const int rg = g.data(floats({1, 0, 0, 1, 1, 1}), kFloat, 3, "VEC2");
+  const int rgb = g.data(floats({1, 0, 0, 0, 1, 0, 0, 0, 1}), kFloat, 3, "VEC3");
+  const std::string set = ",\"TEXCOORD_1\":" + std::to_string(uv) + ",\"COLOR_1\":" + std::to_string(rgb);
+  // TEXCOORD_0 VEC3 and COLOR_0 VEC2 are no sets.
+  g.mesh({primitive(p, -1, -1, ",\"TEXCOORD_0\":" + std::to_string(uv3) + ",\"COLOR_0\":" + std::to_string(rg) + set)});
+  // TEXCOORD_0 float in one primitive and uint8 in the other is kept in neither.
+  Gltf h;
+  const int hp = h.data(kTriangle, kFloat, 3, "VEC3");
+  const int hq = h.data(floats({0, 0, 1, 1, 0, 1, 0, 1, 1}), kFloat, 3, "VEC3");
+  const int huv = h.data(floats({0, 0, 1, 0, 0, 1}), kFloat, 3, "VEC2");
+  const int huv8 = h.data(bytesOf<uint8_t>({0, 0, 0, 0, 255, 0, 0, 0, 0, 255, 0, 0}), kUbyte, 3, "VEC2",
+                          ",\"normalized\":true,\"byteOffset\":0");
+  h.mesh({primitive(hp, -1, -1, ",\"TEXCOORD_0\":" + std::to_string(huv) + ",\"TEXCOORD_1\":" + std::to_string(huv)),
+          primitive(hq, -1, -1, ",\"TEXCOORD_0\":" + std::to_string(huv8) + ",\"TEXCOORD_1\":" + std::to_string(huv))});
+  for (const std::string& json : {g.dataUriJson(), h.dataUriJson()}) {
+    std::vector<MeshNotice> notices;
+    const Mesh out = readOk(json, MeshFileFormat::kGltf, notices);
+    ASSERT_TRUE(findAttribute(out, "texcoord")) << json;
+    EXPECT_FALSE(findAttribute(out, "texcoord1"));
+    EXPECT_EQ(findAttribute(out, "texcoord")->data.size(), out.vertexCount() * 8);
+    EXPECT_EQ(findAttribute(out, "color") != nullptr, json == g.dataUriJson());
+    EXPECT_FALSE(findAttribute(out, "color1"));
+    std::string bytes;
+    ASSERT_TRUE(wfc::writeMesh(out, MeshFileFormat::kGltf, bytes).ok());
+    const Mesh back = readOk(bytes, MeshFileFormat::kGltf);
+    ASSERT_EQ(back.attributes.size(), out.attributes.size());
+    for (size_t i = 0; i < out.attributes.size(); ++i) {
+      EXPECT_EQ(back.attributes[i].name, out.attributes[i].name);
+      EXPECT_EQ(back.attributes[i].data, out.attributes[i].data) << out.attributes[i].name;
+    }
+  }
+}
+
+// fuzz_read_gltf (regression_empty_attribute_name.gltf): the writer writes
+// an attribute named "" (which a glTF's "" reads as) as "_", glTF's
+// application prefix alone, which the reader read back as "_".
+TEST(GltfRead, emptyAttributeNameReadsBackAsItself) {
+  for (const char* semantic : {"", "_"}) {
+    Gltf g;
+    const int p = g.data(kTriangle, kFloat, 3, "VEC3");
+    const int x = g.data(bytesOf<uint8_t>({1, 2, 3, 0}), kUbyte, 3, "SCALAR");
+    g.mesh({primitive(p, -1, -1, ",\"" + std::string(semantic) + "\":" + std::to_string(x))});
+    const Mesh out = readOk(g.dataUriJson(), MeshFileFormat::kGltf);
+    ASSERT_EQ(out.attributes.size(), 1u);
+    EXPECT_EQ(out.attributes[0].name, "") << "'" << semantic << "'";
+    std::string bytes;
+    ASSERT_TRUE(wfc::writeMesh(out, MeshFileFormat::kGltf, bytes).ok());
+    EXPECT_NE(bytes.find("\"_\":"), std::string::npos);
+    const Mesh back = readOk(bytes, MeshFileFormat::kGltf);
+    ASSERT_EQ(back.attributes.size(), 1u);
+    EXPECT_EQ(back.attributes[0].name, "") << "'" << semantic << "'";
+    EXPECT_EQ(back.attributes[0].data, out.attributes[0].data);
+  }
+}
+
+// fuzz_read_gltf (regression_underscored_name_beside_its_name.gltf):
+// JOINTS_0 and _JOINTS_0 read as "JOINTS_0" and "_JOINTS_0", written as
+// "_JOINTS_0" and "__JOINTS_0", and "__JOINTS_0" read back as itself.
+TEST(GltfRead, namesBesideTheirUnderscoredSelvesReadBackAsThemselves) {
+  const std::vector<std::vector<std::string>> files = {
+      {"JOINTS_0", "_JOINTS_0"}, {"_JOINTS_0", "JOINTS_0"}, {"X", "_X", "__X"}, {"__X", "_X", "X", "___X"}};
+  for (const std::vector<std::string>& semantics : files) {
+    Gltf g;
+    const int p = g.data(kTriangle, kFloat, 3, "VEC3");
+    const int x = g.data(bytesOf<uint8_t>({1, 2, 3, 0}), kUbyte, 3, "SCALAR");
+    std::string more;
+    for (const std::string& semantic : semantics) more += ",\"" + semantic + "\":" + std::to_string(x);
+    g.mesh({primitive(p, -1, -1, more)});
+    const Mesh out = readOk(g.dataUriJson(), MeshFileFormat::kGltf);
+    ASSERT_EQ(out.attributes.size(), semantics.size());
+    std::string bytes;
+    ASSERT_TRUE(wfc::writeMesh(out, MeshFileFormat::kGltf, bytes).ok());
+    const Mesh back = readOk(bytes, MeshFileFormat::kGltf);
+    ASSERT_EQ(back.attributes.size(), out.attributes.size());
+    for (size_t i = 0; i < out.attributes.size(); ++i) EXPECT_EQ(back.attributes[i].name, out.attributes[i].name) << more;
+  }
+}
+
 TEST(GltfRead, morphTargetsMaterialsSkinsAndAnimationsAreNoticed) {
   Gltf g;
   const int p = g.data(kTriangle, kFloat, 3, "VEC3");
@@ -890,6 +977,33 @@ TEST(GltfWrite, attributeNamesAreEscapedInTheJson) {
 }  // namespace
 
 namespace {
+
+// fuzz_read_gltf (tests/fuzz/corpus/read_gltf/regression_texcoord_nan_then_set_1.gltf):
+// "texcoord" with a NaN is left out, and "texcoord1", written as TEXCOORD_0,
+// read back as "texcoord", with the other set's name.
+TEST(GltfWrite, aSetNumberedDownToTheNumberOfOneLeftOutIsLeftOutToo) {
+  Mesh m;
+  m.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  m.triangles = {0, 1, 2};
+  auto texcoords = [](const char* name, float first) {
+    VertexAttribute a{name, AttributeKind::kTexCoord, AttributeType::kFloat32, 2, {}};
+    const std::string bytes = floats({first, 0, 1, 0, 0, 1});
+    a.data.assign(bytes.begin(), bytes.end());
+    return a;
+  };
+  m.attributes = {texcoords("texcoord", std::numeric_limits<float>::quiet_NaN()), texcoords("texcoord1", 0)};
+  std::string bytes;
+  const Status refused = wfc::writeMesh(m, MeshFileFormat::kGltf, bytes);
+  EXPECT_EQ(refused.code, Error::kUnrepresentable);
+  EXPECT_NE(refused.message.find("'texcoord'"), std::string::npos) << refused.message;
+  wfc::MeshWriteOptions drop;
+  drop.drop_unrepresentable_attributes = true;
+  std::vector<MeshNotice> dropped;
+  ASSERT_TRUE(wfc::writeMesh(m, MeshFileFormat::kGltf, drop, bytes, dropped).ok());
+  ASSERT_EQ(dropped.size(), 2u);
+  EXPECT_NE(dropped[1].message.find("reads back as 'texcoord'"), std::string::npos) << dropped[1].message;
+  EXPECT_TRUE(readOk(bytes, MeshFileFormat::kGltf).attributes.empty());
+}
 
 TEST(GltfWrite, textureSetsKeepTheirNumbersWhateverTheMeshOrder) {
   // "texcoord1" before "texcoord": written as TEXCOORD_1 and TEXCOORD_0, so

@@ -1,7 +1,10 @@
 // libFuzzer target: one mesh-file reader on arbitrary bytes. Compiled once
 // per format (WFC_FUZZ_READ_FORMAT is a wfc::MeshFileFormat enumerator:
-// fuzz_read_ply, fuzz_read_obj, fuzz_read_off, fuzz_read_stl, fuzz_read_glb),
-// so that each reader has a corpus and a coverage map of its own.
+// fuzz_read_ply, fuzz_read_obj, fuzz_read_off, fuzz_read_stl, fuzz_read_gltf,
+// fuzz_read_glb), so that each reader has a corpus and a coverage map of its
+// own. readMesh reads from memory only: a .gltf's buffers must be data: URIs
+// (an external file's URI is kMalformedFile before the loader opens
+// anything), so the target never touches the file system.
 //
 // The reader's contract (wfc/mesh_io.h), each rule checked:
 //   an error     is kMalformedFile or kInvalidMesh (glTF also
@@ -30,7 +33,7 @@
 #include "wfc/wfc.h"
 
 #ifndef WFC_FUZZ_READ_FORMAT
-#error "define WFC_FUZZ_READ_FORMAT as kPly, kObj, kOff, kStl or kGlb"
+#error "define WFC_FUZZ_READ_FORMAT as kPly, kObj, kOff, kStl, kGltf or kGlb"
 #endif
 
 namespace {
@@ -186,7 +189,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // limit_exceeded).
     const int code = int(st.code);
     const bool gltf_refusal =
-        kFormat == wfc::MeshFileFormat::kGlb &&
+        (kFormat == wfc::MeshFileFormat::kGltf || kFormat == wfc::MeshFileFormat::kGlb) &&
         (st.code == wfc::Error::kUnsupportedFileFormat || st.code == wfc::Error::kUnrepresentable ||
          (code >= int(wfc::Error::kTruncated) && code <= int(wfc::Error::kLimitExceeded) &&
           st.message.find("WFC_mesh_compression") != std::string::npos));

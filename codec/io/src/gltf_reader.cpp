@@ -193,8 +193,19 @@ bool convertAttribute(const std::string& semantic, const Values& v, const std::m
   a.kind = AttributeKind::kGeneric;
   a.name = semantic;
   // "_NAME" (an application's own attribute) is read as NAME, which the
-  // writer turns back into "_NAME", unless the primitive has NAME too.
-  if (semantic.size() > 1 && semantic[0] == '_' && all.count(semantic.substr(1)) == 0) a.name = semantic.substr(1);
+  // writer turns back into "_NAME" ("_" too, as the "" the writer writes as
+  // "_"), unless the primitive has NAME too and NAME reads as itself:
+  // "_JOINTS_0" beside JOINTS_0 keeps its name, but "__X" beside "_X"
+  // (itself read as "X") reads as "_X": the writer's names for "_X" and "X".
+  if (!semantic.empty() && semantic[0] == '_') {
+    bool name_reads_as_itself = false;
+    for (size_t k = 1; all.count(semantic.substr(k)) != 0; ++k)
+      if (k == semantic.size() || semantic[k] != '_') {
+        name_reads_as_itself = true;
+        break;
+      }
+    if (!name_reads_as_itself) a.name = semantic.substr(1);
+  }
   if (a.name.size() > 255) return (why = "its name is longer than the 255 bytes a wfc attribute name holds"), false;
   if (semantic == "TANGENT") {
     // A direction: read as float32 whatever its quantization, so that a
@@ -448,6 +459,34 @@ Status buildMesh(const tinygltf::Model& model, const AttributeOrder& order, cons
     VertexAttribute a = k.attribute;
     a.data.clear();
     mesh.attributes.push_back(std::move(a));
+  }
+  // The kept texture and colour sets renumbered without gaps, as the writer
+  // numbers them: a set dropped above (TEXCOORD_0 not VEC2, or not alike in
+  // every primitive) must not leave "texcoord1" alone, which would be
+  // written back as TEXCOORD_0 and read back as "texcoord". (The data below
+  // is matched to kept[k] by its own name, so only the mesh's names change.)
+  for (AttributeKind kind : {AttributeKind::kTexCoord, AttributeKind::kColor}) {
+    const std::string base = kind == AttributeKind::kTexCoord ? "texcoord" : "color";
+    std::vector<std::pair<long, size_t>> sets;  // (set number, index in mesh.attributes)
+    for (size_t k = 0; k < mesh.attributes.size(); ++k) {
+      const VertexAttribute& a = mesh.attributes[k];
+      if (a.kind != kind || a.name.compare(0, base.size(), base) != 0) continue;
+      const std::string rest = a.name.substr(base.size());
+      if (rest.empty()) sets.emplace_back(0, k);
+      else if (rest.size() < 6 && rest[0] != '0' && std::all_of(rest.begin(), rest.end(), ::isdigit))
+        sets.emplace_back(std::stol(rest), k);
+    }
+    std::sort(sets.begin(), sets.end());
+    // Ranks only go down, so a set's new name is never a later set's; it can
+    // only be another attribute's (a generic "texcoord" from "_texcoord"),
+    // and then the set keeps its name.
+    for (size_t r = 0; r < sets.size(); ++r) {
+      const std::string renamed = base + (r == 0 ? "" : std::to_string(r));
+      bool taken = false;
+      for (size_t k = 0; k < mesh.attributes.size(); ++k)
+        taken = taken || (k != sets[r].second && mesh.attributes[k].name == renamed);
+      if (!taken) mesh.attributes[sets[r].second].name = renamed;
+    }
   }
   std::vector<size_t> base(triangles.size(), 0);
   for (size_t t = 0; t < triangles.size(); ++t) {

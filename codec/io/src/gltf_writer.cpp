@@ -137,6 +137,21 @@ bool planGltf(const Mesh& mesh, const std::vector<bool>& refused, AttributePlan&
     std::sort(order.begin(), order.end());
     for (size_t r = 0; r < order.size(); ++r) set_of[order[r].second] = int(r);
   }
+  // glTF stores no set names: the reader names TEXCOORD_n and COLOR_n by
+  // their number ("texcoord", "texcoord1", ...). A set numbered down past
+  // one left out ("texcoord1" after a "texcoord" with a NaN) would read back
+  // under the name of the one left out, as if it were that one.
+  std::string back;
+  auto backAsLeftOut = [&](size_t i, const char* base) {
+    back = std::string(base) + (set_of[i] == 0 ? "" : std::to_string(set_of[i]));
+    for (size_t j = 0; j < mesh.attributes.size(); ++j)
+      if (refused[j] && mesh.attributes[j].name == back && back != mesh.attributes[i].name) return true;
+    return false;
+  };
+  auto leftOutsName = [&](const std::string& semantic) {
+    return "it would be written as " + semantic + ", which reads back as '" + back +
+           "', the name of an attribute left out";
+  };
   bool normal = false;
   for (size_t i = 0; i < mesh.attributes.size(); ++i) {
     if (refused[i]) continue;
@@ -160,12 +175,14 @@ bool planGltf(const Mesh& mesh, const std::vector<bool>& refused, AttributePlan&
                                   a.type != AttributeType::kUint16))
           return refuse(why, "glTF texture coordinates are 2 components of float32, uint8 or uint16");
         semantic = "TEXCOORD_" + std::to_string(set_of[i]);
+        if (backAsLeftOut(i, "texcoord")) return refuse(why, leftOutsName(semantic));
         break;
       case AttributeKind::kColor:
         if (a.components < 3 || (a.type != AttributeType::kFloat32 && a.type != AttributeType::kUint8 &&
                                  a.type != AttributeType::kUint16))
           return refuse(why, "glTF colours are 3 or 4 components of float32, uint8 or uint16");
         semantic = "COLOR_" + std::to_string(set_of[i]);
+        if (backAsLeftOut(i, "color")) return refuse(why, leftOutsName(semantic));
         break;
       case AttributeKind::kGeneric:
         if (componentTypeOf(a.type) == 0)

@@ -218,7 +218,9 @@ struct MeshWriteOptions {
 //        unit vector, within 0.0005, as glTF requires); texture sets of 2
 //        float32, uint8 or uint16 -> TEXCOORD_0, _1, ... (integers as
 //        normalized); colours of 3 or 4 float32, uint8, uint16 -> COLOR_0,
-//        _1, ... (integers normalized); generic values of float32, int8,
+//        _1, ... (integers normalized; a set whose number would fall to
+//        that of a set left out, which its name would then read back as,
+//        is left out too); generic values of float32, int8,
 //        uint8, int16, uint16 -> "_NAME" (read back as NAME). No float may be
 //        NaN or infinite. Every element is padded to 4 bytes (byteStride),
 //        as glTF requires; .glb is a GLB, .gltf holds its buffer in a data:
