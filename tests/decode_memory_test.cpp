@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -138,42 +139,168 @@ Measured measuredDecode(const std::vector<uint8_t>& stream, const wfc::DecodeLim
   return m;
 }
 
-// Encodes mesh, then decodes the stream and checks the decoder's peak heap
-// against B + 40 C, C the 3-cycles the encoder found (the decoder lists the
-// same graph); then that B + 40 C is exactly the least max_memory_bytes that
-// admits the stream, and that a limit below it, at the listing (B + 40 C - 1)
-// or at the header (B - 1), fails with limit_exceeded, an empty mesh and a
-// peak below the limit given.
-void expectDecodeWithinSpecMemoryBound(const char* name, const wfc::Mesh& mesh,
-                                       const wfc::EncodeOptions& options = wfc::EncodeOptions{}) {
+// The stream with its header's triangle_count (format-spec 3.1: the second
+// varint, after vertex_count at byte 8) replaced, and reconstruction 1
+// (propagation) when propagate is set; the CRC-32 of 2.3 recomputed so that
+// the header passes 3.4's checks. The count is only compared with the
+// decoded faces after the reconstruction (7.1), so until then the decoder
+// works from the smaller B the header makes it compute.
+uint32_t crc32Of(const uint8_t* p, size_t n) {
+  uint32_t c = 0xFFFFFFFFu;
+  for (size_t i = 0; i < n; ++i) {
+    c ^= p[i];
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (c & 1 ? 0xEDB88320u : 0);
+  }
+  return c ^ 0xFFFFFFFFu;
+}
+
+size_t varintEnd(const std::vector<uint8_t>& s, size_t p) {
+  while (s[p] & 0x80) ++p;
+  return p + 1;
+}
+
+std::vector<uint8_t> withDeclaredTriangles(const std::vector<uint8_t>& stream, uint32_t triangles, bool propagate) {
+  const size_t t_begin = varintEnd(stream, 8), t_end = varintEnd(stream, t_begin);
+  std::vector<uint8_t> out(stream.begin(), stream.begin() + long(t_begin));
+  for (uint32_t v = triangles;; v >>= 7) {
+    out.push_back(uint8_t((v & 0x7F) | (v >= 0x80 ? 0x80 : 0)));
+    if (v < 0x80) break;
+  }
+  out.insert(out.end(), stream.begin() + long(t_end), stream.end() - 4);
+  if (propagate) out[7] = uint8_t(wfc::Reconstruction::kPropagate);
+  const uint32_t crc = crc32Of(out.data(), out.size());
+  for (int k = 0; k < 4; ++k) out.push_back(uint8_t(crc >> (8 * k)));
+  return out;
+}
+
+// Format-spec 13's phase-2 term for a stream that lists no edge (every need
+// 2, 6.4), counted here from the mesh's edge graph: P candidates on no edge
+// with at most 2 candidates (left to phase 2, 6.4.1), H_E and H_V their
+// edges and vertices, S the edges with a candidate at a vertex of H_V, D the
+// sum over H_V of deg - 1 where deg <= 64, C the 3-cycles.
+uint64_t phase2BytesWithoutListedEdges(const wfc::Mesh& mesh) {
+  const uint32_t n = uint32_t(mesh.vertexCount());
+  std::vector<std::vector<uint32_t>> adjacent(n);
+  for (size_t f = 0; f < mesh.triangleCount(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t a = mesh.triangles[3 * f + k], b = mesh.triangles[3 * f + (k + 1) % 3];
+      if (a == b) continue;
+      adjacent[a].push_back(b);
+      adjacent[b].push_back(a);
+    }
+  for (auto& list : adjacent) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  auto key = [](uint32_t a, uint32_t b) { return a < b ? uint64_t(a) << 32 | b : uint64_t(b) << 32 | a; };
+  std::vector<std::array<uint32_t, 3>> cycles;
+  std::vector<uint64_t> edge_keys;
+  for (uint32_t a = 0; a < n; ++a)
+    for (uint32_t b : adjacent[a]) {
+      if (b <= a) continue;
+      edge_keys.push_back(key(a, b));
+      for (uint32_t c : adjacent[b])
+        if (c > b && std::binary_search(adjacent[a].begin(), adjacent[a].end(), c)) cycles.push_back({a, b, c});
+    }
+  std::sort(edge_keys.begin(), edge_keys.end());
+  auto edgeId = [&](uint32_t a, uint32_t b) {
+    return size_t(std::lower_bound(edge_keys.begin(), edge_keys.end(), key(a, b)) - edge_keys.begin());
+  };
+  std::vector<uint32_t> share(edge_keys.size(), 0);
+  for (const auto& t : cycles)
+    for (int k = 0; k < 3; ++k) ++share[edgeId(t[k], t[(k + 1) % 3])];
+  std::vector<uint8_t> queue_edge(edge_keys.size(), 0), queue_vertex(n, 0);
+  uint64_t pending = 0, queue_edges = 0, queue_vertices = 0, notes = 0;
+  for (const auto& t : cycles) {
+    bool easy = false;
+    for (int k = 0; k < 3; ++k) easy = easy || share[edgeId(t[k], t[(k + 1) % 3])] <= 2;
+    if (easy) continue;
+    ++pending;
+    for (int k = 0; k < 3; ++k) {
+      uint8_t& e = queue_edge[edgeId(t[k], t[(k + 1) % 3])];
+      queue_edges += !e;
+      e = 1;
+      if (!queue_vertex[t[k]]) {
+        queue_vertex[t[k]] = 1;
+        ++queue_vertices;
+        if (adjacent[t[k]].size() <= 64) notes += adjacent[t[k]].size() - 1;
+      }
+    }
+  }
+  if (pending == 0) return 0;
+  uint64_t slots = 0;
+  for (size_t e = 0; e < edge_keys.size(); ++e)
+    slots += share[e] > 0 && (queue_vertex[edge_keys[e] >> 32] || queue_vertex[uint32_t(edge_keys[e])]);
+  return 45 * pending + 25 * queue_edges + 26 * queue_vertices + 20 * slots + 12 * notes +
+         8 * ((cycles.size() + 63) / 64) + 4;
+}
+
+bool refusedForMemory(const wfc::Status& st) {
+  return st.code == wfc::Error::kLimitExceeded && st.message.find("max_memory_bytes") != std::string::npos;
+}
+
+// Decodes stream (of a mesh of `triangles` faces, with `cycles` 3-cycles)
+// and checks the decoder's peak heap against format-spec 13's bound
+// B + 40 C + phase 2; then that this is exactly the least max_memory_bytes
+// that admits the stream, and that a limit below it, at phase 2 (bound - 1),
+// at the listing (B + 40 C - 1) or at the header (B - 1), fails with
+// limit_exceeded, an empty mesh and a peak below the limit given.
+// expected_phase2: the test's own count of the phase-2 term (UINT64_MAX:
+// unknown, the stream lists edges); it is otherwise read from the decoder's
+// refusal at max_memory_bytes = B + 40 C. A stream whose header was forged
+// (hostile) may fail after the check: only a refusal for memory counts then.
+void expectStreamWithinSpecMemoryBound(const std::string& name, const std::vector<uint8_t>& stream,
+                                       uint64_t cycles, size_t triangles, bool hostile,
+                                       uint64_t expected_phase2 = UINT64_MAX) {
   SCOPED_TRACE(name);
-  std::vector<uint8_t> stream;
-  wfc::EncodeReport report;
-  wfc::Status st = wfc::encode(mesh, options, stream, &report);
-  ASSERT_TRUE(st.ok()) << st.message;
   wfc::StreamInfo info;
   ASSERT_TRUE(wfc::readInfo(stream.data(), stream.size(), info).ok());
   const uint64_t before_listing = memoryBoundBeforeListing(info);
-  const uint64_t cycles = report.candidate_triangles;
-  const uint64_t bound = before_listing + kBytesPerCycle * cycles;
+  const uint64_t listed = before_listing + kBytesPerCycle * cycles;
+  wfc::DecodeLimits limits;
+  limits.max_memory_bytes = listed;
+  const Measured at_listed = measuredDecode(stream, limits);
+  uint64_t phase2 = 0;
+  const std::string kTakes = "phase 2's state takes ";
+  if (refusedForMemory(at_listed.status)) {
+    const size_t at = at_listed.status.message.find(kTakes);
+    ASSERT_NE(at, std::string::npos) << at_listed.status.message;
+    phase2 = std::stoull(at_listed.status.message.substr(at + kTakes.size()));
+    ASSERT_GT(phase2, 0u);
+  }
+  if (expected_phase2 != UINT64_MAX) {
+    EXPECT_EQ(phase2, expected_phase2) << "phase 2's bytes against format-spec 13";
+  }
+  const uint64_t bound = listed + phase2;
 
   const Measured full = measuredDecode(stream, wfc::DecodeLimits{});
-  ASSERT_TRUE(full.status.ok()) << full.status.message;
-  EXPECT_EQ(full.triangles, mesh.triangleCount());
-  std::printf("[ memory   ] %-28s %s, V %llu E %llu T %llu C %llu: peak %zu bytes, bound B + 40 C = %llu (%.1f%%)\n",
-              name, info.reconstruction == wfc::Reconstruction::kPaper ? "paper" : "propagate",
+  if (hostile) {
+    EXPECT_FALSE(refusedForMemory(full.status)) << full.status.message;
+  } else {
+    ASSERT_TRUE(full.status.ok()) << full.status.message;
+    EXPECT_EQ(full.triangles, triangles);
+  }
+  std::printf("[ memory   ] %-30s %s, V %llu E %llu T %llu C %llu: %s, peak %zu bytes, B + 40 C = %llu (%.3f), "
+              "+ phase 2 = %llu (%.3f)\n",
+              name.c_str(), info.reconstruction == wfc::Reconstruction::kPaper ? "paper" : "propagate",
               (unsigned long long)info.vertex_count, (unsigned long long)info.edge_count,
-              (unsigned long long)info.triangle_count, (unsigned long long)cycles, full.peak,
-              (unsigned long long)bound, 100.0 * double(full.peak) / double(bound));
-  EXPECT_LE(full.peak, bound) << "decoder's peak heap above format-spec 13's B + 40 C";
+              (unsigned long long)info.triangle_count, (unsigned long long)cycles, wfc::errorName(full.status.code),
+              full.peak, (unsigned long long)listed, double(full.peak) / double(listed), (unsigned long long)bound,
+              double(full.peak) / double(bound));
+  EXPECT_LE(full.peak, bound) << "decoder's peak heap above format-spec 13's B + 40 C + phase 2";
 
-  wfc::DecodeLimits limits;
   limits.max_memory_bytes = bound;
   const Measured at_bound = measuredDecode(stream, limits);
-  EXPECT_TRUE(at_bound.status.ok()) << "max_memory_bytes = B + 40 C: " << at_bound.status.message;
+  if (hostile) {
+    EXPECT_FALSE(refusedForMemory(at_bound.status)) << at_bound.status.message;
+  } else {
+    EXPECT_TRUE(at_bound.status.ok()) << "max_memory_bytes = B + 40 C + phase 2: " << at_bound.status.message;
+  }
   EXPECT_LE(at_bound.peak, bound);
 
-  for (const uint64_t limit : {bound - 1, before_listing - 1}) {
+  std::vector<uint64_t> below = {bound - 1, before_listing - 1};
+  if (phase2 > 0) below.insert(below.begin() + 1, listed - 1);
+  for (const uint64_t limit : below) {
     limits.max_memory_bytes = limit;
     const Measured refused = measuredDecode(stream, limits);
     EXPECT_EQ(refused.status.code, wfc::Error::kLimitExceeded)
@@ -181,9 +308,37 @@ void expectDecodeWithinSpecMemoryBound(const char* name, const wfc::Mesh& mesh,
     EXPECT_NE(refused.status.message.find("max_memory_bytes"), std::string::npos) << refused.status.message;
     EXPECT_TRUE(refused.empty) << "max_memory_bytes = " << limit << ": output mesh not left empty";
     EXPECT_LT(refused.peak, limit) << "max_memory_bytes = " << limit << ": refused after taking the memory";
-    std::printf("[ memory   ] %-28s max_memory_bytes %llu: %s, peak %zu bytes\n", name, (unsigned long long)limit,
-                wfc::errorName(refused.status.code), refused.peak);
+    std::printf("[ memory   ] %-30s max_memory_bytes %llu: %s, peak %zu bytes\n", name.c_str(),
+                (unsigned long long)limit, wfc::errorName(refused.status.code), refused.peak);
   }
+}
+
+// Encodes mesh and checks its stream with expectStreamWithinSpecMemoryBound.
+void expectDecodeWithinSpecMemoryBound(const char* name, const wfc::Mesh& mesh,
+                                       const wfc::EncodeOptions& options = wfc::EncodeOptions{}) {
+  std::vector<uint8_t> stream;
+  wfc::EncodeReport report;
+  wfc::Status st = wfc::encode(mesh, options, stream, &report);
+  ASSERT_TRUE(st.ok()) << st.message;
+  const bool counted = report.listed_edges == 0 && report.reconstruction == wfc::Reconstruction::kPropagate;
+  expectStreamWithinSpecMemoryBound(name, stream, report.candidate_triangles, mesh.triangleCount(), false,
+                                    counted ? phase2BytesWithoutListedEdges(mesh) : UINT64_MAX);
+}
+
+// The same of mesh's stream with its header forged (withDeclaredTriangles)
+// to declare no triangle and the propagation: the smallest B the stream's
+// edges allow, and every candidate of a graph of cliques in phase 2. Before
+// the phase-2 check (format-spec 13) the peak passed B + 40 C by up to 34%
+// (K14 cliques, C = 1M), so that max_memory_bytes = B + 40 C let it through.
+void expectForgedStreamWithinSpecMemoryBound(const char* name, const wfc::Mesh& mesh) {
+  std::vector<uint8_t> stream;
+  wfc::EncodeReport report;
+  wfc::Status st = wfc::encode(mesh, wfc::EncodeOptions{}, stream, &report);
+  ASSERT_TRUE(st.ok()) << st.message;
+  const bool counted = report.listed_edges == 0;  // the paper's streams list none
+  expectStreamWithinSpecMemoryBound(std::string(name) + " T = 0", withDeclaredTriangles(stream, 0, true),
+                                    report.candidate_triangles, 0, true,
+                                    counted ? phase2BytesWithoutListedEdges(mesh) : UINT64_MAX);
 }
 
 // cube_40k.obj of the corpus for n = 20 (9,261 vertices, 96,000 faces): an
@@ -335,6 +490,23 @@ TEST(DecodeMemory, closedSurfaceWithAttributesInInputOrderStaysWithinTheSpecBoun
   options.keep_order = true;
   expectDecodeWithinSpecMemoryBound("icosphere 5 attributes order", withNormalsAndTexCoords(wfc_test::icosphere(5)),
                                     options);
+}
+
+// Hostile streams (expectForgedStreamWithinSpecMemoryBound): graphs whose
+// phase 2 holds the most per byte of B + 40 C. Peaks before the phase-2
+// check, over B + 40 C: K14 cliques 1.20 (here; 1.34 at C = 1M, where 2^20
+// weighs less), K5 1.10, the tetrahedral grid 1.17 (1.28 at 30^3).
+TEST(DecodeMemory, forgedTriangleCountOverCliquesIsRefusedBeforePhaseTwo) {
+  expectForgedStreamWithinSpecMemoryBound("fan cliques 329 x K14", fanCliques(329, 14));
+}
+
+TEST(DecodeMemory, forgedTriangleCountOverSmallCliquesIsRefusedBeforePhaseTwo) {
+  expectForgedStreamWithinSpecMemoryBound("fan cliques 12000 x K5", fanCliques(12000, 5));
+  expectForgedStreamWithinSpecMemoryBound("fan cliques 2142 x K8", fanCliques(2142, 8));
+}
+
+TEST(DecodeMemory, forgedTriangleCountOverAVolumeGridIsRefusedBeforePhaseTwo) {
+  expectForgedStreamWithinSpecMemoryBound("cube_40k grid 20^3", tetrahedralCubeGrid(20));
 }
 
 }  // namespace

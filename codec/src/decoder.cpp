@@ -81,8 +81,12 @@ Status decodeFaces(const Header& h, const Streams& streams, const DecodeLimits& 
   st = readHints(hs.data, hs.size, h.edge_count, model.candidates.size(), hints);
   if (!st.ok()) return st;
   ReplayedDecisions decisions(hints.decisions);
+  // What B + 40 C (format-spec 13, within max_memory_bytes since the
+  // listing) leaves the propagation's phase 2, checked before it allocates.
+  const uint64_t phase2_budget =
+      limits.max_memory_bytes - memoryBeforeListing(h) - kBytesPerCandidate * model.candidates.size();
   st = reconstructModel(Reconstruction(h.reconstruction), edgeFaceNeeds(h.edge_count, hints.edge_face_counts), decisions,
-                        max_work, model);
+                        max_work, phase2_budget, model);
   if (!st.ok()) return st;
   if (decisions.ranShort())
     return Status::failure(Error::kCorruptStream, "hint stream: the reconstruction asks for more decisions");

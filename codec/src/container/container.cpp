@@ -134,20 +134,14 @@ Status checkAttribute(size_t i, const AttributeHeader& a) {
   return Status::success();
 }
 
+}  // namespace
 
-// Bytes of the decoder's working memory a header's counts ask for, at most,
-// before the 3-cycle listing (format-spec 13): per vertex, edge and triangle,
-// what the decoder's arrays hold for it, with room for vectors that grow by
-// doubling. Checked against DecodeLimits::max_memory_bytes before anything
-// is decoded; what remains bounds the candidates (candidateBudget).
 uint64_t memoryBeforeListing(const Header& h) {
   uint64_t per_vertex = 96;
   for (const AttributeHeader& a : h.attributes) per_vertex += attributeBytesPerVertex(a);
   return per_vertex * uint64_t(h.vertex_count) + 72 * uint64_t(h.edge_count) + 40 * uint64_t(h.triangle_count) +
          (uint64_t(1) << 20);
 }
-
-}  // namespace
 
 uint64_t attributeBytesPerVertex(const AttributeHeader& a) {
   return 16 * uint64_t(a.components) + (a.coding == kCodingOctahedral ? 32 : 0);

@@ -124,6 +124,14 @@ Status readHeader(const uint8_t* data, size_t size, Header& header);
 Status readContainer(const uint8_t* data, size_t size, const DecodeLimits& limits, Header& header,
                      Streams& streams);
 
+// Bytes of the decoder's working memory a header's counts ask for, at most,
+// before the 3-cycle listing (format-spec 13's B): per vertex, edge and
+// triangle, what the decoder's arrays hold for it, with room for vectors
+// that grow by doubling. Checked against DecodeLimits::max_memory_bytes
+// before anything is decoded; what remains bounds the candidates
+// (candidateBudget), and what they leave the propagation's phase 2.
+uint64_t memoryBeforeListing(const Header& header);
+
 // Working memory per candidate the 3-cycle listing finds (the candidate, its
 // reconstruction state, room for doubling; format-spec 13).
 constexpr uint64_t kBytesPerCandidate = 40;

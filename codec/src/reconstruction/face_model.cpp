@@ -8,9 +8,9 @@ Status listCandidates(uint32_t vertex_count, uint64_t max_candidates, uint64_t m
 }
 
 Status reconstructModel(Reconstruction method, const std::vector<uint32_t>& edge_faces, DecisionSource& decisions,
-                        uint64_t max_work, FaceModel& model) {
+                        uint64_t max_work, uint64_t max_bytes, FaceModel& model) {
   return reconstructFaces(method, model.graph, model.candidates, model.edge_share, edge_faces, decisions, model.accepted,
-                          model.stats, max_work);
+                          model.stats, max_work, max_bytes);
 }
 
 void canonicalFaces(const std::vector<Candidate>& candidates, const std::vector<uint32_t>& instances,

@@ -31,9 +31,10 @@ struct FaceModel {
 // Builds the graph of model.edges and lists its 3-cycles.
 Status listCandidates(uint32_t vertex_count, uint64_t max_candidates, uint64_t max_work, FaceModel& model);
 
-// Runs the reconstruction on the listed candidates (fills accepted, stats).
+// Runs the reconstruction on the listed candidates (fills accepted, stats);
+// max_bytes bounds the propagation's phase-2 state (format-spec 13).
 Status reconstructModel(Reconstruction method, const std::vector<uint32_t>& edge_faces, DecisionSource& decisions,
-                        uint64_t max_work, FaceModel& model);
+                        uint64_t max_work, uint64_t max_bytes, FaceModel& model);
 
 // The decoded faces, canonical order (format-spec 5.2): the face instances
 // with their orientation, then the explicit faces.

@@ -29,6 +29,13 @@
 // the paths formed since the last one instead of every candidate at the
 // vertex (on a non-manifold mesh, where nearly every vertex is in the queue,
 // rebuilding the link took two thirds of the decode).
+//
+// Memory: phase 2's state is counted (format-spec 13) before any of it is
+// allocated, from the marks phase 2's indexes start from, and every array of
+// it is allocated once at its size: the queue is a ring of one place per
+// queue item (each is queued at most once at a time), the noted paths are
+// reserved to their bound (one per link edge that joins two paths: fewer
+// than deg(v) at v). A state past the caller's memory is limit_exceeded.
 #include <algorithm>
 
 #include "reconstruction/reconstruction.h"
@@ -43,38 +50,66 @@ enum : uint8_t { kPending = 0, kAccepted = 1, kRejected = 2 };
 // vertex small and the scratch arrays on the stack.
 constexpr uint32_t kMaxLinkDegree = 64;
 constexpr uint32_t kNone = UINT32_MAX;
+// Slot-map values of a queue edge or vertex before it has its slot: found
+// (counted), then listed. Only the queue's own items are compared with them
+// (the other edges at queue vertices get their slots while these are in the
+// map, and are never an edge of a pending candidate).
+constexpr uint32_t kFound = kNone - 1, kListed = kNone - 2;
 
 class Propagation {
  public:
   // state: the caller's output array, used as the candidates' state.
   Propagation(const EdgeGraph& g, const std::vector<Candidate>& cands, const std::vector<uint32_t>& share,
-              const std::vector<uint32_t>& need, std::vector<uint8_t>& state, uint64_t max_work)
-      : g_(g), cands_(cands), share_(share), need_(need), state_(state), work_left_(max_work) {}
+              const std::vector<uint32_t>& need, std::vector<uint8_t>& state, uint64_t max_work, uint64_t max_bytes)
+      : g_(g), cands_(cands), share_(share), need_(need), state_(state), work_left_(max_work), max_bytes_(max_bytes) {}
 
-  // False when the link rule ran out of work (hostile input).
-  bool run(DecisionSource& decisions) {
+  enum Outcome { kDone, kOutOfWork, kOutOfMemory };
+
+  // kOutOfWork: the link rule ran out of work; kOutOfMemory: phase 2's
+  // state would take more than max_bytes (hostile input, both).
+  Outcome run(DecisionSource& decisions) {
     settleEasyCandidates();
-    if (pending_.empty()) return true;
+    if (pending_.empty()) return kDone;
+    findQueueItems();
+    if (phase2Bytes() > max_bytes_) return kOutOfMemory;
     buildQueueIndexes();
     // Slots follow ids, so this is 6.4.4's order: edges, then vertices,
     // ascending.
     for (uint32_t slot = 0; slot < hard_edge_count_; ++slot) push(edgeItem(slot));
-    for (uint32_t slot = 0; slot < uint32_t(hard_vertices_.size()); ++slot) push(vertexItem(slot));
+    for (uint32_t slot = 0; slot < hard_vertex_count_; ++slot) push(vertexItem(slot));
     uint32_t next = 0;  // a pending_ rank: ascending candidate ids
     for (;;) {
-      while (head_ < queue_.size()) {
-        const uint32_t item = queue_[head_++];
+      while (queue_size_ != 0) {
+        const uint32_t item = queue_[queue_head_];
+        if (++queue_head_ == queue_.size()) queue_head_ = 0;
+        --queue_size_;
         queued_[item] = 0;
         if (item < hard_edge_count_) edgeRule(item);
         else vertexRule(item - hard_edge_count_);
-        if (out_of_work_) return false;
+        if (out_of_work_) return kOutOfWork;
       }
       while (next < pending_.size() && hard_state_[next] != kPending) ++next;
       if (next == pending_.size()) break;
       if (decisions.isFace(pending_[next])) accept(next);
       else reject(next);
     }
-    return true;
+    return kDone;
+  }
+
+  // Format-spec 13: the bytes phase 2 holds, from the counts findQueueItems
+  // took (P pending candidates, H_E queue edges, H_V queue vertices, S edge
+  // slots, D the noted paths' bound) and C, the candidates: per pending
+  // candidate its rank in pending_ (with room for doubling, 8), slots (24),
+  // state (1) and places in the queue edges' lists (12); per queue edge its
+  // list's offset, fill position, live count, need, queued flag and queue
+  // place (4 + 4 + 4 + 4 + 1 + 4), its id (4); per queue vertex its id,
+  // degree, candidate and pending counts, noted-path head (4 each), inert
+  // and queued flags (1 each) and queue place (4); per edge slot its face
+  // count (4) and two path ends (16); 12 per noted path; one bit per
+  // candidate (the marks of those at a queue vertex); the offsets' last 4.
+  uint64_t phase2Bytes() const {
+    return 45 * uint64_t(pending_.size()) + 25 * uint64_t(hard_edge_count_) + 26 * uint64_t(hard_vertex_count_) +
+           20 * uint64_t(edge_slot_count_) + 12 * note_bound_ + 8 * uint64_t(at_queue_.size()) + 4;
   }
 
   // The state array becomes the accepted flags, in place.
@@ -116,6 +151,53 @@ class Propagation {
 
   uint32_t needOf(uint32_t e) const { return need_.empty() ? 2 : need_[e]; }
 
+  // Phase 2's items, counted before its state is allocated (phase2Bytes):
+  // the queue's edges and vertices, those of the pending candidates, marked
+  // kFound in the slot maps (of E and V entries, within B of format-spec
+  // 13); the candidates at a queue vertex, marked in at_queue_; and every
+  // other edge at a queue vertex, with its slot after the queue's edges (its
+  // accepted faces are the link degree of its far end, 6.4.3).
+  void findQueueItems() {
+    edge_slot_.assign(g_.edge_count, kNone);
+    vertex_slot_.assign(g_.vertex_count, kNone);
+    for (uint32_t t : pending_)
+      for (int k = 0; k < 3; ++k) {
+        uint32_t& edge = edge_slot_[cands_[t].e[k]];
+        if (edge == kNone) edge = kFound, ++hard_edge_count_;
+        const uint32_t v = cands_[t].v[k];
+        if (vertex_slot_[v] == kNone) {
+          vertex_slot_[v] = kFound;
+          ++hard_vertex_count_;
+          // v's noted paths: one per link edge joining two of its paths,
+          // over at most deg(v) neighbours (none past kMaxLinkDegree).
+          if (g_.degree[v] <= kMaxLinkDegree) note_bound_ += g_.degree[v] - 1;
+        }
+      }
+    at_queue_.assign((cands_.size() + 63) / 64, 0);
+    uint32_t edge_slots = hard_edge_count_;
+    for (uint32_t t = 0; t < uint32_t(cands_.size()); ++t) {
+      const Candidate& c = cands_[t];
+      // kNone has every bit set: the AND is kNone only when no vertex is
+      // marked (one test instead of three branches, on every candidate).
+      if ((vertex_slot_[c.v[0]] & vertex_slot_[c.v[1]] & vertex_slot_[c.v[2]]) == kNone) continue;
+      at_queue_[t / 64] |= uint64_t(1) << (t % 64);
+      for (int k = 0; k < 3; ++k) {
+        if (vertex_slot_[c.v[k]] == kNone) continue;
+        for (int i : kEdgesAtCorner[k])
+          if (edge_slot_[c.e[i]] == kNone) edge_slot_[c.e[i]] = edge_slots++;
+      }
+    }
+    edge_slot_count_ = edge_slots;
+  }
+
+  // f(t) for each candidate t at a queue vertex, ascending.
+  template <class F>
+  void forEachAtQueueVertex(F f) const {
+    for (size_t w = 0; w < at_queue_.size(); ++w)
+      for (uint64_t bits = at_queue_[w]; bits != 0; bits &= bits - 1)
+        f(uint32_t(64 * w + size_t(__builtin_ctzll(bits))));
+  }
+
   // Phase 2 indexes, for the pending candidates only: their edges (each with
   // its pending candidates) and their vertices (each with its link, 6.4.3).
   void buildQueueIndexes() {
@@ -130,32 +212,26 @@ class Propagation {
       alive_[slot] = share_[hard_edges_[slot]];
       edge_need_[slot] = needOf(hard_edges_[slot]);
     }
-    queued_.assign(hard_edge_count_ + hard_vertices_.size(), 0);
+    queued_.assign(size_t(hard_edge_count_) + hard_vertex_count_, 0);
+    queue_.resize(queued_.size());
   }
 
-  // The queue's edges and vertices, those of the pending candidates, each
-  // numbered by a slot in id order.
+  // The queue's edges and vertices, each numbered by a slot in id order.
   void indexQueueItems() {
-    std::vector<uint32_t> edge_slot(g_.edge_count, kNone), vertex_slot(g_.vertex_count, kNone);
+    hard_edges_.reserve(hard_edge_count_);
+    hard_vertices_.reserve(hard_vertex_count_);
     for (uint32_t t : pending_)
       for (int k = 0; k < 3; ++k) {
-        if (edge_slot[cands_[t].e[k]] == kNone) {
-          edge_slot[cands_[t].e[k]] = uint32_t(hard_edges_.size());
-          hard_edges_.push_back(cands_[t].e[k]);
-        }
-        if (vertex_slot[cands_[t].v[k]] == kNone) {
-          vertex_slot[cands_[t].v[k]] = uint32_t(hard_vertices_.size());
-          hard_vertices_.push_back(cands_[t].v[k]);
-        }
+        uint32_t& edge = edge_slot_[cands_[t].e[k]];
+        if (edge == kFound) edge = kListed, hard_edges_.push_back(cands_[t].e[k]);
+        uint32_t& vertex = vertex_slot_[cands_[t].v[k]];
+        if (vertex == kFound) vertex = kListed, hard_vertices_.push_back(cands_[t].v[k]);
       }
-    // Process in id order (normative), and renumber the slots to match.
+    // Process in id order (normative), and number the slots to match.
     std::sort(hard_edges_.begin(), hard_edges_.end());
     std::sort(hard_vertices_.begin(), hard_vertices_.end());
-    for (uint32_t i = 0; i < hard_edges_.size(); ++i) edge_slot[hard_edges_[i]] = i;
-    for (uint32_t i = 0; i < hard_vertices_.size(); ++i) vertex_slot[hard_vertices_[i]] = i;
-    hard_edge_count_ = uint32_t(hard_edges_.size());
-    edge_slot_ = std::move(edge_slot);
-    vertex_slot_ = std::move(vertex_slot);
+    for (uint32_t i = 0; i < hard_edge_count_; ++i) edge_slot_[hard_edges_[i]] = i;
+    for (uint32_t i = 0; i < hard_vertex_count_; ++i) vertex_slot_[hard_vertices_[i]] = i;
   }
 
   // The pending candidates by slots, each queue edge's list of them
@@ -163,7 +239,7 @@ class Propagation {
   void indexHardCandidates() {
     hard_.resize(pending_.size());
     hard_state_.assign(pending_.size(), kPending);
-    pending_at_vertex_.assign(hard_vertices_.size(), 0);
+    pending_at_vertex_.assign(hard_vertex_count_, 0);
     edge_offsets_.assign(hard_edge_count_ + 1, 0);
     for (uint32_t rank = 0; rank < pending_.size(); ++rank) {
       const Candidate& c = cands_[pending_[rank]];
@@ -181,46 +257,35 @@ class Propagation {
       for (uint32_t slot : hard_[rank].edge_slot) edge_ranks_[fill[slot]++] = rank;
   }
 
-  // The links of the queue's vertices as phase 1 left them. Every edge at a
-  // queue vertex gets a slot (after the queue's edges) so that its accepted
-  // faces, the link degree of its far end (6.4.3), are counted; the link
-  // itself is built by adding the accepted candidates one by one, as phase 2
-  // adds the ones it accepts. A vertex the rule can never act on (6.4.3's
-  // skip conditions: a degree over 64, a listed edge) is marked inert from
-  // the start and gets no link.
+  // The links of the queue's vertices as phase 1 left them, built by adding
+  // the accepted candidates one by one, as phase 2 adds the ones it accepts.
+  // A vertex the rule can never act on (6.4.3's skip conditions: a degree
+  // over 64, a listed edge) is marked inert from the start and gets no link.
   void buildLinks() {
-    std::vector<uint32_t> at_queue_vertex;
-    for (uint32_t t = 0; t < uint32_t(cands_.size()); ++t) {
-      const Candidate& c = cands_[t];
-      // kNone has every bit set: the AND is kNone only when no vertex has
-      // a slot (one test instead of three branches, on every candidate).
-      if ((vertex_slot_[c.v[0]] & vertex_slot_[c.v[1]] & vertex_slot_[c.v[2]]) != kNone) at_queue_vertex.push_back(t);
-    }
-    candidates_at_vertex_.assign(hard_vertices_.size(), 0);
-    vertex_degree_.resize(hard_vertices_.size());
-    link_inert_.resize(hard_vertices_.size());
-    for (uint32_t slot = 0; slot < hard_vertices_.size(); ++slot) {
+    candidates_at_vertex_.assign(hard_vertex_count_, 0);
+    vertex_degree_.resize(hard_vertex_count_);
+    link_inert_.resize(hard_vertex_count_);
+    for (uint32_t slot = 0; slot < hard_vertex_count_; ++slot) {
       vertex_degree_[slot] = g_.degree[hard_vertices_[slot]];
       link_inert_[slot] = vertex_degree_[slot] > kMaxLinkDegree;
     }
-    uint32_t edge_slots = hard_edge_count_;
-    for (uint32_t t : at_queue_vertex) {
+    forEachAtQueueVertex([this](uint32_t t) {
       const Candidate& c = cands_[t];
       for (int k = 0; k < 3; ++k) {
         const uint32_t slot = vertex_slot_[c.v[k]];
         if (slot == kNone) continue;
         ++candidates_at_vertex_[slot];
-        for (int i : kEdgesAtCorner[k]) {
-          if (needOf(c.e[i]) != 2) link_inert_[slot] = 1;
-          if (edge_slot_[c.e[i]] == kNone) edge_slot_[c.e[i]] = edge_slots++;
-        }
+        if (!need_.empty())
+          for (int i : kEdgesAtCorner[k])
+            if (need_[c.e[i]] != 2) link_inert_[slot] = 1;
       }
-    }
-    faces_.assign(edge_slots, 0);
-    path_ends_.resize(2 * size_t(edge_slots));
-    noted_head_.assign(hard_vertices_.size(), kNone);
-    for (uint32_t t : at_queue_vertex) {
-      if (state_[t] != kAccepted) continue;
+    });
+    faces_.assign(edge_slot_count_, 0);
+    path_ends_.resize(2 * size_t(edge_slot_count_));
+    noted_head_.assign(hard_vertex_count_, kNone);
+    noted_paths_.reserve(note_bound_);
+    forEachAtQueueVertex([this](uint32_t t) {
+      if (state_[t] != kAccepted) return;
       const Candidate& c = cands_[t];
       uint32_t edge_slot[3], vertex_slot[3];
       for (int k = 0; k < 3; ++k) {
@@ -228,7 +293,7 @@ class Propagation {
         vertex_slot[k] = vertex_slot_[c.v[k]];
       }
       addFace(edge_slot, vertex_slot);
-    }
+    });
   }
 
   // Queue items: edge slots, then hard_edge_count_ + vertex slots. Slots
@@ -236,15 +301,14 @@ class Propagation {
   static uint32_t edgeItem(uint32_t edge_slot) { return edge_slot; }
   uint32_t vertexItem(uint32_t vertex_slot) const { return hard_edge_count_ + vertex_slot; }
 
+  // A ring of one place per item: an item is queued at most once at a time.
   void push(uint32_t item) {
     if (queued_[item]) return;
     queued_[item] = 1;
-    queue_.push_back(item);
-    // Reclaim the consumed prefix so the queue stays as small as its items.
-    if (head_ > 4096 && head_ * 2 > queue_.size()) {
-      queue_.erase(queue_.begin(), queue_.begin() + long(head_));
-      head_ = 0;
-    }
+    size_t tail = queue_head_ + queue_size_;
+    if (tail >= queue_.size()) tail -= queue_.size();
+    queue_[tail] = item;
+    ++queue_size_;
   }
 
   void touch(const HardCandidate& h) {
@@ -435,8 +499,10 @@ class Propagation {
   // Edge slots: first the queue's edges (hard_edge_count_ of them, by id),
   // then the other edges at queue vertices. hard_edges_: the queue edges' ids.
   std::vector<uint32_t> hard_edges_, edge_slot_;
-  uint32_t hard_edge_count_ = 0;
+  uint32_t hard_edge_count_ = 0, edge_slot_count_ = 0;
   std::vector<uint32_t> hard_vertices_, vertex_slot_;  // queue vertices by slot (ascending ids), and back
+  uint32_t hard_vertex_count_ = 0;
+  std::vector<uint64_t> at_queue_;  // per candidate, a bit: at a queue vertex
   std::vector<uint32_t> faces_;  // per edge slot: accepted faces
   // Per queue edge slot: live candidates, need, and its pending candidates'
   // ranks (edge_ranks_ from edge_offsets_[slot]).
@@ -448,28 +514,41 @@ class Propagation {
   std::vector<uint8_t> link_inert_;
   std::vector<PathEnd> path_ends_;  // per link end (endOf): valid at a path's ends
   // Per queue vertex slot, the head of its list of paths noted since its
-  // rule last ran (entries never reclaimed: at most one per link edge added).
+  // rule last ran (entries never reclaimed: at most one per link edge that
+  // joins two paths, so fewer than deg(v) at v, note_bound_ in all).
   struct NotedPath {
     uint32_t end_a, end_b, next;
   };
   std::vector<NotedPath> noted_paths_;
   std::vector<uint32_t> noted_head_;
+  uint64_t note_bound_ = 0;
   std::vector<uint8_t> queued_;  // per queue item
-  std::vector<uint32_t> queue_;
-  size_t head_ = 0;
+  std::vector<uint32_t> queue_;  // a ring: queue_size_ items from queue_head_
+  size_t queue_head_ = 0, queue_size_ = 0;
   uint64_t work_left_;
   bool out_of_work_ = false;
+  uint64_t max_bytes_;
 };
 
 }  // namespace
 
 Status reconstructPropagate(const EdgeGraph& graph, const std::vector<Candidate>& candidates,
                             const std::vector<uint32_t>& edge_share, const std::vector<uint32_t>& edge_faces,
-                            DecisionSource& decisions, std::vector<uint8_t>& accepted, uint64_t max_work) {
-  Propagation p(graph, candidates, edge_share, edge_faces, accepted, max_work);
-  if (!p.run(decisions))
-    return Status::failure(Error::kLimitExceeded, "the link rule takes more than " + std::to_string(max_work) +
-                                                      " steps (decode limit)");
+                            DecisionSource& decisions, std::vector<uint8_t>& accepted, uint64_t max_work,
+                            uint64_t max_bytes) {
+  Propagation p(graph, candidates, edge_share, edge_faces, accepted, max_work, max_bytes);
+  switch (p.run(decisions)) {
+    case Propagation::kDone:
+      break;
+    case Propagation::kOutOfWork:
+      return Status::failure(Error::kLimitExceeded, "the link rule takes more than " + std::to_string(max_work) +
+                                                        " steps (decode limit)");
+    case Propagation::kOutOfMemory:
+      return Status::failure(Error::kLimitExceeded,
+                             "propagation: phase 2's state takes " + std::to_string(p.phase2Bytes()) +
+                                 " bytes, more than the " + std::to_string(max_bytes) +
+                                 " that DecodeLimits::max_memory_bytes leaves after B + 40 C (spec 13)");
+  }
   p.finish();
   return Status::success();
 }

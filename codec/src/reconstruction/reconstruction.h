@@ -28,11 +28,12 @@ struct ReconstructionStats {
 // here.
 // edge_faces[e]: faces the propagation assumes on edge e (hint stream;
 // 2 unless the encoder listed e; empty: all 2); the paper's stages ignore it.
-// max_work bounds the link rule's steps (kLimitExceeded past it).
+// max_work bounds the link rule's steps, max_bytes the propagation's phase-2
+// state (format-spec 13; kLimitExceeded past either).
 Status reconstructFaces(Reconstruction method, const EdgeGraph& graph, const std::vector<Candidate>& candidates,
                         const std::vector<uint32_t>& edge_share, const std::vector<uint32_t>& edge_faces,
-                        DecisionSource& decisions,
-                        std::vector<uint8_t>& accepted, ReconstructionStats& stats, uint64_t max_work = UINT64_MAX);
+                        DecisionSource& decisions, std::vector<uint8_t>& accepted, ReconstructionStats& stats,
+                        uint64_t max_work = UINT64_MAX, uint64_t max_bytes = UINT64_MAX);
 
 // Seed paper section 5, stages 1 to 4 and the border check (paper_stages.cpp).
 // edge_share as for reconstructFaces, one count per edge.
@@ -43,6 +44,7 @@ void reconstructPaper(const std::vector<Candidate>& candidates, const std::vecto
 // edge_share as for reconstructPaper.
 Status reconstructPropagate(const EdgeGraph& graph, const std::vector<Candidate>& candidates,
                             const std::vector<uint32_t>& edge_share, const std::vector<uint32_t>& edge_faces,
-                            DecisionSource& decisions, std::vector<uint8_t>& accepted, uint64_t max_work);
+                            DecisionSource& decisions, std::vector<uint8_t>& accepted, uint64_t max_work,
+                            uint64_t max_bytes = UINT64_MAX);
 
 }  // namespace wfc
