@@ -172,7 +172,9 @@ struct DecodeLimits {
   // counts take about 96 bytes per vertex, 72 per edge and 40 per triangle,
   // checked before anything is decoded; each 3-cycle the listing then finds
   // takes 40 more, and the listing stops with kLimitExceeded when they would
-  // pass the budget. A closed mesh of 4M triangles needs about 0.95 GB
+  // pass the budget; the propagation's phase 2 (candidates left undecided,
+  // on volume and other non-manifold meshes) is charged from its counts
+  // before it allocates, kLimitExceeded too. A closed mesh of 4M triangles needs about 0.95 GB
   // (236 bytes per triangle); the default admits about 9M triangles.
   uint64_t max_memory_bytes = uint64_t(2) << 30;
   // 3-cycles of the edge graph the decoder may list; 0 means the default,
