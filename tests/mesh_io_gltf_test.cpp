@@ -343,13 +343,25 @@ TEST(GltfRead, attributeNamesStayUnique) {
   EXPECT_EQ(out.attributes[2].kind, AttributeKind::kGeneric);
 }
 
+// Accessors of two triangles (positions p and q) and of one texture set as
+// float (uv) and as normalized uint8 (uv8): a set 0 given as uv in one
+// primitive and uv8 in the other is not alike in both, so kept in neither.
+struct MixedTexcoords {
+  int p, q, uv, uv8;
+};
+MixedTexcoords mixedTexcoords(Gltf& g) {
+  MixedTexcoords m;
+  m.p = g.data(kTriangle, kFloat, 3, "VEC3");
+  m.q = g.data(floats({0, 0, 1, 1, 0, 1, 0, 1, 1}), kFloat, 3, "VEC3");
+  m.uv = g.data(floats({0, 0, 1, 0, 0, 1}), kFloat, 3, "VEC2");
+  m.uv8 = g.data(bytesOf<uint8_t>({0, 0, 0, 0, 255, 0, 0, 0, 0, 255, 0, 0}), kUbyte, 3, "VEC2",
+                 ",\"normalized\":true,\"byteOffset\":0");
+  return m;
+}
+
 TEST(GltfRead, primitivesWithDifferentAttributesKeepOnlyWhatAllHave) {
   Gltf g;
-  const int p = g.data(kTriangle, kFloat, 3, "VEC3");
-  const int q = g.data(floats({0, 0, 1, 1, 0, 1, 0, 1, 1}), kFloat, 3, "VEC3");
-  const int uv = g.data(floats({0, 0, 1, 0, 0, 1}), kFloat, 3, "VEC2");
-  const int uv8 = g.data(bytesOf<uint8_t>({0, 0, 0, 0, 255, 0, 0, 0, 0, 255, 0, 0}), kUbyte, 3, "VEC2",
-                         ",\"normalized\":true,\"byteOffset\":0");
+  const auto [p, q, uv, uv8] = mixedTexcoords(g);
   const int n = g.data(floats({0, 0, 1, 0, 0, 1, 0, 0, 1}), kFloat, 3, "VEC3");
   g.mesh({primitive(p, -1, -1, ",\"TEXCOORD_0\":" + std::to_string(uv) + ",\"NORMAL\":" + std::to_string(n)),
           primitive(q, -1, -1, ",\"NORMAL\":" + std::to_string(n) + ",\"TEXCOORD_0\":" + std::to_string(uv8))});
@@ -379,11 +391,7 @@ TEST(GltfRead, setsAfterADroppedSetAreNumberedWithoutGaps) {
   g.mesh({primitive(p, -1, -1, ",\"TEXCOORD_0\":" + std::to_string(uv3) + ",\"COLOR_0\":" + std::to_string(rg) + set)});
   // TEXCOORD_0 float in one primitive and uint8 in the other is kept in neither.
   Gltf h;
-  const int hp = h.data(kTriangle, kFloat, 3, "VEC3");
-  const int hq = h.data(floats({0, 0, 1, 1, 0, 1, 0, 1, 1}), kFloat, 3, "VEC3");
-  const int huv = h.data(floats({0, 0, 1, 0, 0, 1}), kFloat, 3, "VEC2");
-  const int huv8 = h.data(bytesOf<uint8_t>({0, 0, 0, 0, 255, 0, 0, 0, 0, 255, 0, 0}), kUbyte, 3, "VEC2",
-                          ",\"normalized\":true,\"byteOffset\":0");
+  const auto [hp, hq, huv, huv8] = mixedTexcoords(h);
   h.mesh({primitive(hp, -1, -1, ",\"TEXCOORD_0\":" + std::to_string(huv) + ",\"TEXCOORD_1\":" + std::to_string(huv)),
           primitive(hq, -1, -1, ",\"TEXCOORD_0\":" + std::to_string(huv8) + ",\"TEXCOORD_1\":" + std::to_string(huv))});
   for (const std::string& json : {g.dataUriJson(), h.dataUriJson()}) {

@@ -66,14 +66,6 @@ Status decodeFaces(const Header& h, const Streams& streams, const DecodeLimits& 
                                " 3-cycles would take more working memory than DecodeLimits::max_memory_bytes (" +
                                std::to_string(limits.max_memory_bytes) + ")");
   if (!st.ok()) return st;
-  // Spec 13 charges each 3-cycle 40 bytes, the candidate's 24 and its
-  // reconstruction state among them. A list that outgrew its reserve
-  // (volume meshes: more 3-cycles than 2/3 of the edges) holds up to as much
-  // again unused, through the reconstruction, the decode's peak there: on
-  // cube_40k-like grids of 22^3 cubes and more, 2-7% above B + 40 C. So it
-  // is cut to size before the reconstruction's state is built.
-  if (model.candidates.capacity() - model.candidates.size() > model.candidates.size() / 8)
-    std::vector<Candidate>(model.candidates).swap(model.candidates);
   clock.stageDone(2);
 
   Hints hints;
@@ -81,10 +73,9 @@ Status decodeFaces(const Header& h, const Streams& streams, const DecodeLimits& 
   st = readHints(hs.data, hs.size, h.edge_count, model.candidates.size(), hints);
   if (!st.ok()) return st;
   ReplayedDecisions decisions(hints.decisions);
-  // What B + 40 C (format-spec 13, within max_memory_bytes since the
-  // listing) leaves the propagation's phase 2, checked before it allocates.
-  const uint64_t phase2_budget =
-      limits.max_memory_bytes - memoryBeforeListing(h) - kBytesPerCandidate * model.candidates.size();
+  // What B + 40 C (format-spec 13) leaves the propagation's phase 2,
+  // checked before it allocates.
+  const uint64_t phase2_budget = phase2Budget(h, limits, model.candidates.size());
   st = reconstructModel(Reconstruction(h.reconstruction), edgeFaceNeeds(h.edge_count, hints.edge_face_counts), decisions,
                         max_work, phase2_budget, model);
   if (!st.ok()) return st;

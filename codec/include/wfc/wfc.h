@@ -174,8 +174,9 @@ struct DecodeLimits {
   // takes 40 more, and the listing stops with kLimitExceeded when they would
   // pass the budget; the propagation's phase 2 (candidates left undecided,
   // on volume and other non-manifold meshes) is charged from its counts
-  // before it allocates, kLimitExceeded too. A closed mesh of 4M triangles needs about 0.95 GB
-  // (236 bytes per triangle); the default admits about 9M triangles.
+  // before it allocates, kLimitExceeded too. A closed mesh of 4M triangles
+  // needs about 0.95 GB (236 bytes per triangle); the default admits about
+  // 9M triangles.
   uint64_t max_memory_bytes = uint64_t(2) << 30;
   // 3-cycles of the edge graph the decoder may list; 0 means the default,
   // 4 * edge_count + 1024, far above any real mesh (false triangles are rare)

@@ -134,14 +134,20 @@ Status checkAttribute(size_t i, const AttributeHeader& a) {
   return Status::success();
 }
 
-}  // namespace
-
+// Bytes of the decoder's working memory a header's counts ask for, at most,
+// before the 3-cycle listing (format-spec 13's B): per vertex, edge and
+// triangle, what the decoder's arrays hold for it, with room for vectors
+// that grow by doubling. Checked against DecodeLimits::max_memory_bytes
+// before anything is decoded; what remains bounds the candidates
+// (candidateBudget), and what they leave phase 2 (phase2Budget).
 uint64_t memoryBeforeListing(const Header& h) {
   uint64_t per_vertex = 96;
   for (const AttributeHeader& a : h.attributes) per_vertex += attributeBytesPerVertex(a);
   return per_vertex * uint64_t(h.vertex_count) + 72 * uint64_t(h.edge_count) + 40 * uint64_t(h.triangle_count) +
          (uint64_t(1) << 20);
 }
+
+}  // namespace
 
 uint64_t attributeBytesPerVertex(const AttributeHeader& a) {
   return 16 * uint64_t(a.components) + (a.coding == kCodingOctahedral ? 32 : 0);
@@ -296,6 +302,11 @@ Status readContainer(const uint8_t* data, size_t size, const DecodeLimits& limit
 uint64_t candidateBudget(const Header& h, const DecodeLimits& limits) {
   const uint64_t before = memoryBeforeListing(h);
   return before >= limits.max_memory_bytes ? 0 : (limits.max_memory_bytes - before) / kBytesPerCandidate;
+}
+
+uint64_t phase2Budget(const Header& h, const DecodeLimits& limits, uint64_t candidates) {
+  const uint64_t taken = memoryBeforeListing(h) + kBytesPerCandidate * candidates;
+  return taken >= limits.max_memory_bytes ? 0 : limits.max_memory_bytes - taken;
 }
 
 StreamInfo streamInfoOf(const Header& h) {

@@ -124,14 +124,6 @@ Status readHeader(const uint8_t* data, size_t size, Header& header);
 Status readContainer(const uint8_t* data, size_t size, const DecodeLimits& limits, Header& header,
                      Streams& streams);
 
-// Bytes of the decoder's working memory a header's counts ask for, at most,
-// before the 3-cycle listing (format-spec 13's B): per vertex, edge and
-// triangle, what the decoder's arrays hold for it, with room for vectors
-// that grow by doubling. Checked against DecodeLimits::max_memory_bytes
-// before anything is decoded; what remains bounds the candidates
-// (candidateBudget), and what they leave the propagation's phase 2.
-uint64_t memoryBeforeListing(const Header& header);
-
 // Working memory per candidate the 3-cycle listing finds (the candidate, its
 // reconstruction state, room for doubling; format-spec 13).
 constexpr uint64_t kBytesPerCandidate = 40;
@@ -142,6 +134,12 @@ constexpr uint64_t kBytesPerCandidate = 40;
 // triangles cannot take more memory than the caller allowed, while a real
 // mesh, whose candidates are about its triangles, is not refused up front.
 uint64_t candidateBudget(const Header& header, const DecodeLimits& limits);
+
+// What max_memory_bytes leaves the propagation's phase 2 once the counts'
+// memory and the candidates listed (40 bytes each) are taken: format-spec
+// 13's max_memory_bytes - B - 40 C. candidates must be within
+// candidateBudget (the listing stops there).
+uint64_t phase2Budget(const Header& header, const DecodeLimits& limits, uint64_t candidates);
 
 StreamInfo streamInfoOf(const Header& header);
 

@@ -74,6 +74,14 @@ Status listThreeCycles(const EdgeGraph& g, const EdgeList& edges, uint64_t max_c
     }
     for (uint32_t k = begin; k < end; ++k) mark[edges[k].first] = 0;
   }
+  // A list that outgrew the reserve (volume meshes: more 3-cycles than 2/3
+  // of the edges) holds up to as much again unused through the
+  // reconstruction, whose peak it then is; format-spec 13 charges a 3-cycle
+  // 40 bytes, the candidate's 24 among them, not a doubled 48. So it is cut
+  // to size (tests/decode_memory_test.cpp, cube_40k-like grids: peak 13.4
+  // -> 11.7 MB at 20^3 cubes, 29.0 -> 25.4 MB at 26^3; within B + 40 C + M2
+  // either way since phase 2's own check, 0.99 -> 0.87 of B + 40 C).
+  if (out.capacity() - out.size() > out.size() / 8) std::vector<Candidate>(out).swap(out);
   return Status::success();
 }
 

@@ -24,9 +24,11 @@ namespace wfc {
 
 inline int bitLength(uint64_t v) { return v == 0 ? 0 : 64 - __builtin_clzll(v); }
 
-// Size classes a residual can have when |residual| <= 2 (max_cell - min_cell).
+// Size classes a residual can have when |residual| <= 2 (max_cell - min_cell):
+// at most kMaxSizeClasses, 0 (zero) to 32 bits.
+constexpr int kMaxSizeClasses = 33;
 inline int sizeClasses(int64_t min_cell, int64_t max_cell) {
-  return std::min(33, bitLength(uint64_t(2 * (max_cell - min_cell))) + 1);
+  return std::min(kMaxSizeClasses, bitLength(uint64_t(2 * (max_cell - min_cell))) + 1);
 }
 
 struct ResidualModel {
@@ -34,7 +36,7 @@ struct ResidualModel {
   BitModel nonzero;
   SymbolModel size_class;  // class - 1
   BitModel sign;
-  BitModel below_top[34];
+  BitModel below_top[kMaxSizeClasses + 1];  // by class; classes 2 and up have one
 
   // The part after the zero flag: class, sign, the bit below the top one,
   // the rest raw.
