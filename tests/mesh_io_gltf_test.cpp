@@ -989,17 +989,23 @@ namespace {
 // fuzz_read_gltf (tests/fuzz/corpus/read_gltf/regression_texcoord_nan_then_set_1.gltf):
 // "texcoord" with a NaN is left out, and "texcoord1", written as TEXCOORD_0,
 // read back as "texcoord", with the other set's name.
-TEST(GltfWrite, aSetNumberedDownToTheNumberOfOneLeftOutIsLeftOutToo) {
+// One triangle with float32 texture sets of the given names and values.
+Mesh triangleWithTexcoords(const std::vector<std::pair<const char*, std::vector<float>>>& sets) {
   Mesh m;
   m.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0};
   m.triangles = {0, 1, 2};
-  auto texcoords = [](const char* name, float first) {
+  for (const auto& [name, uv] : sets) {
     VertexAttribute a{name, AttributeKind::kTexCoord, AttributeType::kFloat32, 2, {}};
-    const std::string bytes = floats({first, 0, 1, 0, 0, 1});
-    a.data.assign(bytes.begin(), bytes.end());
-    return a;
-  };
-  m.attributes = {texcoords("texcoord", std::numeric_limits<float>::quiet_NaN()), texcoords("texcoord1", 0)};
+    a.data.resize(uv.size() * sizeof(float));
+    std::memcpy(a.data.data(), uv.data(), a.data.size());
+    m.attributes.push_back(std::move(a));
+  }
+  return m;
+}
+
+TEST(GltfWrite, aSetNumberedDownToTheNumberOfOneLeftOutIsLeftOutToo) {
+  const Mesh m = triangleWithTexcoords(
+      {{"texcoord", {std::numeric_limits<float>::quiet_NaN(), 0, 1, 0, 0, 1}}, {"texcoord1", {0, 0, 1, 0, 0, 1}}});
   std::string bytes;
   const Status refused = wfc::writeMesh(m, MeshFileFormat::kGltf, bytes);
   EXPECT_EQ(refused.code, Error::kUnrepresentable);
@@ -1016,16 +1022,7 @@ TEST(GltfWrite, aSetNumberedDownToTheNumberOfOneLeftOutIsLeftOutToo) {
 TEST(GltfWrite, textureSetsKeepTheirNumbersWhateverTheMeshOrder) {
   // "texcoord1" before "texcoord": written as TEXCOORD_1 and TEXCOORD_0, so
   // each reads back under its own name with its own values.
-  Mesh m;
-  m.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-  m.triangles = {0, 1, 2};
-  auto texcoords = [](const char* name, float base) {
-    VertexAttribute a{name, AttributeKind::kTexCoord, AttributeType::kFloat32, 2, {}};
-    const std::string bytes = floats({base, base, base + 1, base, base, base + 1});
-    a.data.assign(bytes.begin(), bytes.end());
-    return a;
-  };
-  m.attributes = {texcoords("texcoord1", 10), texcoords("texcoord", 0)};
+  const Mesh m = triangleWithTexcoords({{"texcoord1", {10, 10, 11, 10, 10, 11}}, {"texcoord", {0, 0, 1, 0, 0, 1}}});
   std::string bytes;
   ASSERT_TRUE(wfc::writeMesh(m, MeshFileFormat::kGlb, wfc::MeshWriteOptions{}, bytes).ok());
   EXPECT_NE(bytes.find("\"TEXCOORD_1\""), std::string::npos);
